@@ -1,0 +1,676 @@
+//! B-spline curves of any degree in any dimension, open or closed.
+
+use crate::knots::BASIS_LEN;
+use crate::point::{add, axpy, dist, dot, lerp, norm, normalize, sub};
+use crate::{Error, Knots, Result};
+
+/// A non-rational B-spline curve `C(u) = Σ N_{i,p}(u) P_i` with points in `D` dimensions.
+///
+/// Closed curves use [periodic knots](Knots::periodic): they are C^{p−1} everywhere, the seam included, and
+/// every parameter maps onto the curve (wrapping around the period).
+///
+/// ```
+/// use manikin_bspline::{Curve, Knots};
+/// let curve = Curve::new(Knots::clamped_uniform(4, 3)?, vec![[0., 0.], [1., 2.], [3., 2.], [4., 0.]])?;
+/// assert_eq!(curve.point(0.0), [0., 0.]);
+/// assert_eq!(curve.point(1.0), [4., 0.]);
+/// let half = curve.point(0.5);
+/// assert!((half[0] - 2.0).abs() < 1e-12 && (half[1] - 1.5).abs() < 1e-12);
+/// # Ok::<(), manikin_bspline::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve<const D: usize> {
+    knots: Knots,
+    /// One control point per basis function (periodic curves repeat their first `p` points at the end).
+    ctrl: Vec<[f64; D]>,
+}
+
+/// The foot point of a [closest-point projection](Curve::closest_point).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Projection<const D: usize> {
+    /// The curve parameter of the foot point.
+    pub parameter: f64,
+    /// The foot point on the curve.
+    pub point: [f64; D],
+    /// Distance from the query point to the foot point.
+    pub distance: f64,
+}
+
+/// A polyline approximating a curve, from [`Curve::tessellate`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polyline<const D: usize> {
+    /// Curve parameters of the vertices, increasing.
+    pub parameters: Vec<f64>,
+    /// The vertices (on the curve). A closed curve's polyline does not repeat its first vertex.
+    pub points: Vec<[f64; D]>,
+}
+
+impl<const D: usize> Curve<D> {
+    /// A curve from knots and control points: `knots.num_control_points()` of them (for periodic knots, the
+    /// distinct points only).
+    pub fn new(knots: Knots, ctrl: Vec<[f64; D]>) -> Result<Self> {
+        let expected = knots.num_control_points();
+        if ctrl.len() != expected {
+            return Err(Error::ControlPointCount { expected, got: ctrl.len() });
+        }
+        crate::error::check_finite("control points", &ctrl)?;
+        let mut ctrl = ctrl;
+        if knots.is_periodic() {
+            let p = knots.degree();
+            ctrl.extend_from_within(..p);
+        }
+        Ok(Self { knots, ctrl })
+    }
+
+    /// The knot vector.
+    pub fn knots(&self) -> &Knots {
+        &self.knots
+    }
+
+    /// The degree `p`.
+    pub fn degree(&self) -> usize {
+        self.knots.degree()
+    }
+
+    /// Whether the curve is closed (periodic).
+    pub fn is_closed(&self) -> bool {
+        self.knots.is_periodic()
+    }
+
+    /// The distinct control points.
+    pub fn control_points(&self) -> &[[f64; D]] {
+        &self.ctrl[..self.knots.num_control_points()]
+    }
+
+    /// Number of distinct control points.
+    pub fn num_control_points(&self) -> usize {
+        self.knots.num_control_points()
+    }
+
+    /// The parameter domain (one period for closed curves).
+    pub fn domain(&self) -> (f64, f64) {
+        self.knots.domain()
+    }
+
+    /// The point at `u` (clamped to the domain, or wrapped for closed curves).
+    #[inline]
+    pub fn point(&self, u: f64) -> [f64; D] {
+        let u = self.knots.wrap(u);
+        self.point_on_span(self.knots.span(u), u)
+    }
+
+    #[inline]
+    fn point_on_span(&self, span: usize, u: f64) -> [f64; D] {
+        match self.degree() {
+            1 => self.point_fixed::<1, 2>(span, u),
+            2 => self.point_fixed::<2, 3>(span, u),
+            3 => self.point_fixed::<3, 4>(span, u),
+            _ => {
+                let p = self.degree();
+                let mut n = [0.0; BASIS_LEN];
+                self.knots.basis(span, u, &mut n);
+                let mut c = [0.0; D];
+                for j in 0..=p {
+                    axpy(&mut c, n[j], &self.ctrl[span - p + j]);
+                }
+                c
+            }
+        }
+    }
+
+    /// De Boor's basis with the degree known at compile time (`L = P + 1`), so the loops unroll.
+    #[inline(always)]
+    fn point_fixed<const P: usize, const L: usize>(&self, span: usize, u: f64) -> [f64; D] {
+        let t = self.knots.values();
+        let mut n = [0.0; L];
+        let mut left = [0.0; L];
+        let mut right = [0.0; L];
+        n[0] = 1.0;
+        for j in 1..=P {
+            left[j] = u - t[span + 1 - j];
+            right[j] = t[span + j] - u;
+            let mut saved = 0.0;
+            for r in 0..j {
+                let temp = n[r] / (right[r + 1] + left[j - r]);
+                n[r] = saved + right[r + 1] * temp;
+                saved = left[j - r] * temp;
+            }
+            n[j] = saved;
+        }
+        let base = &self.ctrl[span - P..=span];
+        let mut c = [0.0; D];
+        for j in 0..=P {
+            axpy(&mut c, n[j], &base[j]);
+        }
+        c
+    }
+
+    /// Points at many parameters, in their order. Sorted parameters take an O(1) span walk instead of a search.
+    pub fn points(&self, params: &[f64]) -> Vec<[f64; D]> {
+        let mut out = vec![[0.0; D]; params.len()];
+        self.points_into(params, &mut out);
+        out
+    }
+
+    /// [`Curve::points`] into a caller's buffer of the same length.
+    ///
+    /// # Panics
+    /// If `out.len() != params.len()`.
+    pub fn points_into(&self, params: &[f64], out: &mut [[f64; D]]) {
+        assert_eq!(params.len(), out.len(), "one output point per parameter");
+        let mut span = self.degree();
+        for (o, &u) in out.iter_mut().zip(params) {
+            let u = self.knots.wrap(u);
+            span = self.knots.span_from(u, span);
+            *o = self.point_on_span(span, u);
+        }
+    }
+
+    /// [`Curve::points`] split over the rayon thread pool.
+    #[cfg(feature = "rayon")]
+    pub fn par_points(&self, params: &[f64]) -> Vec<[f64; D]> {
+        use rayon::prelude::*;
+        let mut out = vec![[0.0; D]; params.len()];
+        const CHUNK: usize = 16 * 1024;
+        out.par_chunks_mut(CHUNK)
+            .zip(params.par_chunks(CHUNK))
+            .for_each(|(o, u)| self.points_into(u, o));
+        out
+    }
+
+    /// `C(u), C'(u), …, C^{(order)}(u)` (A3.2).
+    pub fn derivatives(&self, u: f64, order: usize) -> Vec<[f64; D]> {
+        let u = self.knots.wrap(u);
+        let span = self.knots.span(u);
+        let mut out = vec![[0.0; D]; order + 1];
+        self.derivatives_on_span(span, u, &mut out);
+        out
+    }
+
+    pub(crate) fn derivatives_on_span(&self, span: usize, u: f64, out: &mut [[f64; D]]) {
+        let p = self.degree();
+        let nd = out.len() - 1;
+        let mut ders = [[0.0; BASIS_LEN]; BASIS_LEN];
+        let used = nd.min(p);
+        self.knots.basis_derivatives(span, u, used, &mut ders[..=used]);
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = [0.0; D];
+            if k <= used {
+                for j in 0..=p {
+                    axpy(o, ders[k][j], &self.ctrl[span - p + j]);
+                }
+            }
+        }
+    }
+
+    /// The unit tangent at `u` (zero where the derivative vanishes).
+    pub fn tangent(&self, u: f64) -> [f64; D] {
+        normalize(&self.derivatives(u, 1)[1])
+    }
+
+    /// The curvature `κ = sqrt(|C'|²|C''|² − (C'·C'')²) / |C'|³` at `u` (1/length units; 0 where `C' = 0`).
+    pub fn curvature(&self, u: f64) -> f64 {
+        let d = self.derivatives(u, 2);
+        let (d1, d2) = (&d[1], &d[2]);
+        let s = dot(d1, d1);
+        if s <= 1e-300 {
+            return 0.0;
+        }
+        let area2 = (s * dot(d2, d2) - dot(d1, d2).powi(2)).max(0.0);
+        area2.sqrt() / (s * s.sqrt())
+    }
+
+    /// Inserts the knot `u` `times` times (Boehm, A5.1) without changing the curve's shape.
+    ///
+    /// Fails if `u` lies outside the domain or the multiplicity would exceed the degree.
+    pub fn insert_knot(&self, u: f64, times: usize) -> Result<Self> {
+        crate::error::check_finite_values("knot", &[u])?;
+        let (a, b) = self.domain();
+        if !(u > a && u < b) && !(self.is_closed() && u == a) {
+            return Err(Error::InvalidArgument(format!("knot {u} is not inside the domain [{a}, {b}]")));
+        }
+        let mut c = self.clone();
+        for _ in 0..times {
+            c = c.insert_once(u)?;
+        }
+        Ok(c)
+    }
+
+    /// Inserts every knot of `knots` once (refinement).
+    pub fn refine(&self, knots: &[f64]) -> Result<Self> {
+        knots.iter().try_fold(self.clone(), |c, &u| c.insert_knot(u, 1))
+    }
+
+    fn insert_once(&self, u: f64) -> Result<Self> {
+        let p = self.degree();
+        if self.knots.multiplicity(u) >= p {
+            return Err(Error::InvalidArgument(format!("knot {u} already has multiplicity {p}")));
+        }
+        let t = self.knots.values();
+        let k = self.knots.span(u);
+        if !self.is_closed() {
+            let mut ctrl = Vec::with_capacity(self.ctrl.len() + 1);
+            ctrl.extend_from_slice(&self.ctrl[..=k - p]);
+            for i in k - p + 1..=k {
+                let alpha = (u - t[i]) / (t[i + p] - t[i]);
+                ctrl.push(lerp(&self.ctrl[i - 1], &self.ctrl[i], alpha));
+            }
+            ctrl.extend_from_slice(&self.ctrl[k..]);
+            let mut values = t.to_vec();
+            values.insert(k + 1, u);
+            return Self::new(Knots::new(values, p)?, ctrl);
+        }
+        // Closed curve: Boehm's formula on the cyclic index range, so both copies of the new knot
+        // (u and u ± T in the extended vector) are accounted for and the result stays periodic.
+        let n = self.num_control_points();
+        let mut breaks = self.knots.breaks().to_vec();
+        let pos = breaks.partition_point(|&x| x <= u);
+        breaks.insert(pos, u);
+        let knots = Knots::periodic(&breaks, p)?;
+        let in_range = |i: usize| i + p > k && i <= k;
+        let new_ctrl = (0..=n)
+            .map(|j| {
+                let i = if in_range(j) { Some(j) } else if in_range(j + n + 1) { Some(j + n + 1) } else { None };
+                match i {
+                    Some(i) => {
+                        let alpha = (u - t[i]) / (t[i + p] - t[i]);
+                        lerp(&self.ctrl[(i - 1) % n], &self.ctrl[i % n], alpha)
+                    }
+                    None if j <= k - p => self.ctrl[j],
+                    None => self.ctrl[(j - 1) % n],
+                }
+            })
+            .collect();
+        Self::new(knots, new_ctrl)
+    }
+
+    /// The curve's length over its whole domain.
+    pub fn arc_length(&self) -> f64 {
+        let (a, b) = self.domain();
+        self.arc_length_between(a, b)
+    }
+
+    /// The length of the piece between parameters `a < b` (within the domain), by 8-point Gauss–Legendre
+    /// quadrature on each knot span, accurate to ~1e-12 relative for smooth spans.
+    pub fn arc_length_between(&self, a: f64, b: f64) -> f64 {
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let mut cuts = vec![a];
+        cuts.extend(self.knots.breaks().iter().copied().filter(|&t| t > a && t < b));
+        cuts.push(b);
+        let mut total = 0.0;
+        let mut buf = [[0.0; D]; 2];
+        for w in cuts.windows(2) {
+            // Two halves per span keep high-curvature spans accurate.
+            for h in 0..2 {
+                let lo = w[0] + (w[1] - w[0]) * h as f64 / 2.0;
+                let hi = w[0] + (w[1] - w[0]) * (h + 1) as f64 / 2.0;
+                let (mid, half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
+                for (x, wt) in GAUSS8 {
+                    let u = mid + half * x;
+                    self.derivatives_on_span(self.knots.span(u), u, &mut buf);
+                    total += wt * half * norm(&buf[1]);
+                }
+            }
+        }
+        total
+    }
+
+    /// The point of the curve closest to `q`: dense sampling on every knot span brackets the candidates, then a
+    /// safeguarded Newton iteration on `C'(u)·(C(u) − q) = 0` polishes the best ones. Closed curves search across
+    /// the seam.
+    pub fn closest_point(&self, q: &[f64; D]) -> Projection<D> {
+        let samples = self.sample_parameters(2 * self.degree() + 2);
+        let dists: Vec<f64> = samples.iter().map(|&u| dist(&self.point(u), q)).collect();
+        let m = samples.len();
+        let closed = self.is_closed();
+        // Candidate brackets around local minima of the sampled distance; polish the best few.
+        let mut cands: Vec<usize> = (0..m)
+            .filter(|&i| {
+                let prev = if i > 0 { Some(dists[i - 1]) } else if closed { Some(dists[m - 1]) } else { None };
+                let next = if i + 1 < m { Some(dists[i + 1]) } else if closed { Some(dists[0]) } else { None };
+                prev.is_none_or(|d| dists[i] <= d) && next.is_none_or(|d| dists[i] <= d)
+            })
+            .collect();
+        cands.sort_by(|&a, &b| dists[a].total_cmp(&dists[b]));
+        cands.truncate(3);
+        let (a, b) = self.domain();
+        let period = b - a;
+        let mut best = Projection { parameter: samples[cands[0]], point: self.point(samples[cands[0]]), distance: dists[cands[0]] };
+        for &i in &cands {
+            let lo = if i > 0 { samples[i - 1] } else if closed { samples[m - 1] - period } else { samples[0] };
+            let hi = if i + 1 < m { samples[i + 1] } else if closed { samples[0] + period } else { samples[m - 1] };
+            let proj = self.project_in_bracket(q, samples[i], lo, hi);
+            if proj.distance < best.distance {
+                best = proj;
+            }
+        }
+        best
+    }
+
+    /// Parameters of `per_span` evenly spaced samples on every non-empty knot span (open curves also get the end).
+    fn sample_parameters(&self, per_span: usize) -> Vec<f64> {
+        let breaks = self.knots.breaks();
+        let mut out = Vec::new();
+        for w in breaks.windows(2).filter(|w| w[1] > w[0]) {
+            out.extend((0..per_span).map(|s| w[0] + (w[1] - w[0]) * s as f64 / per_span as f64));
+        }
+        if !self.is_closed() {
+            out.push(*breaks.last().expect("validated knots have breaks"));
+        }
+        out
+    }
+
+    /// Safeguarded Newton for the foot point in `[lo, hi]` starting at `u0` (the bracket may cross a closed seam).
+    pub(crate) fn project_in_bracket(&self, q: &[f64; D], u0: f64, lo: f64, hi: f64) -> Projection<D> {
+        let mut u = u0;
+        let (mut lo, mut hi) = (lo, hi);
+        let mut d = [[0.0; D]; 3];
+        let eval = |u: f64, d: &mut [[f64; D]; 3]| {
+            let w = self.knots.wrap(u);
+            self.derivatives_on_span(self.knots.span(w), w, d);
+        };
+        eval(u, &mut d);
+        let mut best = (dist(&d[0], q), u, d[0]);
+        for _ in 0..40 {
+            let r = sub(&d[0], q);
+            let g = dot(&d[1], &r);
+            let gp = dot(&d[2], &r) + dot(&d[1], &d[1]);
+            // Keep the sign change of g bracketed for the bisection fallback.
+            if g > 0.0 {
+                hi = u;
+            } else {
+                lo = u;
+            }
+            let newton = if gp > 0.0 { u - g / gp } else { f64::NAN };
+            let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            let step = (next - u).abs();
+            u = next;
+            eval(u, &mut d);
+            let du = dist(&d[0], q);
+            if du < best.0 {
+                best = (du, u, d[0]);
+            }
+            if step <= 1e-15 * (1.0 + u.abs()) || hi - lo <= 1e-15 * (1.0 + u.abs()) {
+                break;
+            }
+        }
+        Projection { parameter: self.knots.wrap(best.1), point: best.2, distance: best.0 }
+    }
+
+    /// A polyline whose chords stay within `tolerance` of the curve: each knot span is split recursively until the
+    /// curve's midpoint and quarter points lie within `tolerance` of the chord.
+    pub fn tessellate(&self, tolerance: f64) -> Result<Polyline<D>> {
+        if !(tolerance > 0.0) || !tolerance.is_finite() {
+            return Err(Error::InvalidArgument(format!("tolerance must be positive and finite, got {tolerance}")));
+        }
+        let breaks = self.knots.breaks();
+        let mut params = vec![breaks[0]];
+        for w in breaks.windows(2).filter(|w| w[1] > w[0]) {
+            self.subdivide(w[0], w[1], tolerance, 0, &mut params);
+        }
+        if self.is_closed() {
+            params.pop();
+        }
+        let points = self.points(&params);
+        Ok(Polyline { parameters: params, points })
+    }
+
+    fn subdivide(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
+        let (pa, pb) = (self.point(a), self.point(b));
+        let flat = [0.25, 0.5, 0.75].iter().all(|&s| {
+            let u = a + (b - a) * s;
+            distance_to_segment(&self.point(u), &pa, &pb) <= tol
+        });
+        if flat || depth >= 24 {
+            out.push(b);
+        } else {
+            let m = 0.5 * (a + b);
+            self.subdivide(a, m, tol, depth + 1, out);
+            self.subdivide(m, b, tol, depth + 1, out);
+        }
+    }
+
+    /// The same curve with control points mapped by `f` (e.g. a rigid transform).
+    pub fn map_points(&self, f: impl Fn([f64; D]) -> [f64; D]) -> Result<Self> {
+        Self::new(self.knots.clone(), self.control_points().iter().map(|&p| f(p)).collect())
+    }
+}
+
+/// Distance from `q` to the segment `[a, b]`.
+pub(crate) fn distance_to_segment<const D: usize>(q: &[f64; D], a: &[f64; D], b: &[f64; D]) -> f64 {
+    let ab = sub(b, a);
+    let len2 = dot(&ab, &ab);
+    let t = if len2 > 0.0 { (dot(&sub(q, a), &ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    dist(q, &add(a, &crate::point::scale(&ab, t)))
+}
+
+/// Gauss–Legendre nodes and weights on [−1, 1], 8 points.
+const GAUSS8: [(f64, f64); 8] = [
+    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
+    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
+    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
+    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn circle_like(n: usize) -> Curve<3> {
+        let ctrl = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                [a.cos(), a.sin(), 0.1 * (3.0 * a).sin()]
+            })
+            .collect();
+        Curve::new(Knots::periodic_uniform(n, 3).unwrap(), ctrl).unwrap()
+    }
+
+    #[test]
+    fn rejects_wrong_control_point_count() {
+        let k = Knots::clamped_uniform(5, 3).unwrap();
+        assert!(matches!(Curve::<2>::new(k.clone(), vec![[0.0; 2]; 4]), Err(Error::ControlPointCount { .. })));
+        assert!(matches!(Curve::<2>::new(k, vec![[f64::NAN; 2]; 5]), Err(Error::NonFinite { .. })));
+    }
+
+    #[test]
+    fn closed_curve_is_c2_across_the_seam() {
+        let c = circle_like(9);
+        let (a, b) = c.domain();
+        let e = 1e-9;
+        let left = c.derivatives(b - e, 2);
+        let right = c.derivatives(a + e, 2);
+        for k in 0..3 {
+            assert!(dist(&left[k], &right[k]) < 1e-5 * (1.0 + norm(&left[k])), "derivative {k} jumps at the seam");
+        }
+        assert!(dist(&c.point(a), &c.point(b)) < 1e-14);
+    }
+
+    #[test]
+    fn arc_length_of_a_line_and_a_circle() {
+        let line = Curve::new(Knots::clamped_uniform(4, 3).unwrap(), vec![[0., 0.], [1., 0.], [2., 0.], [3., 0.]])
+            .unwrap();
+        assert!((line.arc_length() - 3.0).abs() < 1e-12);
+        // A dense periodic interpolation of the unit circle has length close to 2π.
+        let pts: Vec<[f64; 2]> = (0..200)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / 200.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        let c = crate::fit::interpolate_closed(&pts, 3, crate::Parameterization::ChordLength).unwrap();
+        assert!((c.arc_length() - std::f64::consts::TAU).abs() < 1e-7);
+        assert!((c.curvature(0.3) - 1.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn closest_point_on_a_closed_curve_near_the_seam() {
+        let c = circle_like(12);
+        let target = c.point(0.999);
+        let q = [target[0] * 1.05, target[1] * 1.05, target[2]];
+        let proj = c.closest_point(&q);
+        let brute = (0..200_000).map(|i| dist(&c.point(i as f64 / 200_000.0), &q)).fold(f64::MAX, f64::min);
+        assert!(proj.distance <= brute + 1e-12);
+    }
+
+    #[test]
+    fn tessellation_respects_the_chordal_tolerance() {
+        let c = circle_like(10);
+        let poly = c.tessellate(1e-4).unwrap();
+        let n = poly.points.len();
+        for i in 0..n {
+            let (ua, ub) = (poly.parameters[i], if i + 1 < n { poly.parameters[i + 1] } else { 1.0 });
+            for s in 1..10 {
+                let q = c.point(ua + (ub - ua) * s as f64 / 10.0);
+                let d = distance_to_segment(&q, &poly.points[i], &poly.points[(i + 1) % n]);
+                assert!(d <= 1.5e-4, "chord deviation {d}");
+            }
+        }
+        assert!(c.tessellate(0.0).is_err());
+    }
+
+    fn open_curve() -> impl Strategy<Value = Curve<3>> {
+        (1usize..5, 0usize..6).prop_flat_map(|(p, extra)| {
+            let n = p + 1 + extra;
+            proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), n)
+                .prop_map(move |ctrl| Curve::new(Knots::clamped_uniform(n, p).unwrap(), ctrl).unwrap())
+        })
+    }
+
+    fn closed_curve() -> impl Strategy<Value = Curve<3>> {
+        (1usize..5, 0usize..6).prop_flat_map(|(p, extra)| {
+            let n = p + 1 + extra;
+            proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), n)
+                .prop_map(move |ctrl| Curve::new(Knots::periodic_uniform(n, p).unwrap(), ctrl).unwrap())
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn knot_insertion_keeps_the_curve(c in open_curve(), u in 0.01f64..0.99, probe in 0.0f64..=1.0) {
+            prop_assume!(c.knots().multiplicity(u) == 0);
+            let r = c.insert_knot(u, 1).unwrap();
+            prop_assert_eq!(r.num_control_points(), c.num_control_points() + 1);
+            prop_assert!(dist(&r.point(probe), &c.point(probe)) < 1e-12);
+        }
+
+        #[test]
+        fn knot_insertion_keeps_a_closed_curve(c in closed_curve(), u in 0.0f64..1.0, probe in -0.5f64..1.5) {
+            prop_assume!(c.knots().multiplicity(u) == 0);
+            let r = c.insert_knot(u, 1).unwrap();
+            prop_assert!(r.is_closed());
+            prop_assert!(dist(&r.point(probe), &c.point(probe)) < 1e-12);
+        }
+
+        #[test]
+        fn batch_evaluation_equals_single(c in open_curve(), mut us in proptest::collection::vec(0.0f64..=1.0, 1..50)) {
+            let unsorted = c.points(&us);
+            us.sort_by(f64::total_cmp);
+            let sorted = c.points(&us);
+            for (p, &u) in sorted.iter().zip(&us) {
+                prop_assert!(dist(p, &c.point(u)) < 1e-15);
+            }
+            prop_assert_eq!(unsorted.len(), sorted.len());
+        }
+
+        #[test]
+        fn derivative_matches_difference_quotient(c in open_curve(), u in 0.05f64..0.95) {
+            let h = 1e-6;
+            let d = c.derivatives(u, 1);
+            let fd = crate::point::scale(&sub(&c.point(u + h), &c.point(u - h)), 0.5 / h);
+            // Knots may sit inside [u-h, u+h] where C' is only continuous; the tolerance allows for that.
+            prop_assert!(dist(&fd, &d[1]) < 1e-3 * (1.0 + norm(&d[1])));
+        }
+    }
+}
+
+/// Control points of `C'` and `C''` on the same knot spans, so that one pass of de Boor's triangle gives the
+/// point and both derivatives (used where thousands of foot points are polished per fit).
+pub(crate) struct Hodograph<const D: usize> {
+    d1: Vec<[f64; D]>,
+    d2: Vec<[f64; D]>,
+}
+
+impl<const D: usize> Curve<D> {
+    pub(crate) fn hodograph(&self) -> Hodograph<D> {
+        let p = self.degree();
+        let t = self.knots.values();
+        let diff = |pts: &[[f64; D]], q: usize, shift: usize| -> Vec<[f64; D]> {
+            pts.windows(2)
+                .enumerate()
+                .map(|(i, w)| {
+                    let h = t[i + q + shift] - t[i + shift];
+                    if h > 0.0 {
+                        crate::point::scale(&sub(&w[1], &w[0]), q as f64 / h)
+                    } else {
+                        [0.0; D]
+                    }
+                })
+                .collect()
+        };
+        let d1 = diff(&self.ctrl, p, 1);
+        let d2 = if p >= 2 { diff(&d1, p - 1, 2) } else { Vec::new() };
+        Hodograph { d1, d2 }
+    }
+
+    /// `[C(u), C'(u), C''(u)]` on span `span` using precomputed derivative control points.
+    #[inline]
+    pub(crate) fn eval2(&self, h: &Hodograph<D>, span: usize, u: f64) -> [[f64; D]; 3] {
+        match self.degree() {
+            1 => self.eval2_fixed::<1, 2>(h, span, u),
+            2 => self.eval2_fixed::<2, 3>(h, span, u),
+            3 => self.eval2_fixed::<3, 4>(h, span, u),
+            4 => self.eval2_fixed::<4, 5>(h, span, u),
+            5 => self.eval2_fixed::<5, 6>(h, span, u),
+            _ => self.eval2_fixed::<{ crate::MAX_DEGREE }, BASIS_LEN>(h, span, u),
+        }
+    }
+
+    /// [`Curve::eval2`] for degree `P` known at compile time (the loops unroll, arrays have `L = P + 1`
+    /// entries); `P = MAX_DEGREE` stands for any degree above 5 and reads the actual degree at run time.
+    #[inline(always)]
+    fn eval2_fixed<const P: usize, const L: usize>(&self, h: &Hodograph<D>, span: usize, u: f64) -> [[f64; D]; 3] {
+        let p = if P == crate::MAX_DEGREE { self.degree() } else { P };
+        let t = self.knots.values();
+        let mut n = [0.0; L];
+        let mut lower = [[0.0; L]; 2];
+        let mut left = [0.0; L];
+        let mut right = [0.0; L];
+        n[0] = 1.0;
+        for j in 1..=p {
+            if j + 1 == p {
+                lower[1] = n;
+            }
+            if j == p {
+                lower[0] = n;
+            }
+            left[j] = u - t[span + 1 - j];
+            right[j] = t[span + j] - u;
+            let mut saved = 0.0;
+            for r in 0..j {
+                let temp = n[r] / (right[r + 1] + left[j - r]);
+                n[r] = saved + right[r + 1] * temp;
+                saved = left[j - r] * temp;
+            }
+            n[j] = saved;
+        }
+        let mut out = [[0.0; D]; 3];
+        for j in 0..=p {
+            axpy(&mut out[0], n[j], &self.ctrl[span - p + j]);
+        }
+        for r in 0..p {
+            axpy(&mut out[1], lower[0][r], &h.d1[span - p + r]);
+        }
+        if p >= 2 {
+            for r in 0..p - 1 {
+                axpy(&mut out[2], lower[1][r], &h.d2[span - p + r]);
+            }
+        }
+        out
+    }
+}

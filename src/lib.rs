@@ -1,0 +1,1 @@
+pub use manikin_bspline as bspline;
