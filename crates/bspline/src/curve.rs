@@ -121,22 +121,7 @@ impl<const D: usize> Curve<D> {
     /// De Boor's basis with the degree known at compile time (`L = P + 1`), so the loops unroll.
     #[inline(always)]
     fn point_fixed<const P: usize, const L: usize>(&self, span: usize, u: f64) -> [f64; D] {
-        let t = self.knots.values();
-        let mut n = [0.0; L];
-        let mut left = [0.0; L];
-        let mut right = [0.0; L];
-        n[0] = 1.0;
-        for j in 1..=P {
-            left[j] = u - t[span + 1 - j];
-            right[j] = t[span + j] - u;
-            let mut saved = 0.0;
-            for r in 0..j {
-                let temp = n[r] / (right[r + 1] + left[j - r]);
-                n[r] = saved + right[r + 1] * temp;
-                saved = left[j - r] * temp;
-            }
-            n[j] = saved;
-        }
+        let n = self.knots.basis_fixed::<P, L>(span, u);
         let base = &self.ctrl[span - P..=span];
         let mut c = [0.0; D];
         for j in 0..=P {

@@ -130,9 +130,9 @@ pub fn interpolate_with<const D: usize>(points: &[[f64; D]], params: &[f64], kno
             points.len()
         )));
     }
-    let data: Vec<f64> = points.iter().flatten().copied().collect();
-    let coef = solve_interpolation(&knots, params, &data, D)?;
-    Curve::new(knots, to_points(&coef))
+    let mut ctrl = points.to_vec();
+    solve_interpolation(&knots, params, ctrl.as_flattened_mut(), D)?;
+    Curve::new(knots, ctrl)
 }
 
 /// How the ends of an open least-squares fit are held (for stitching onto neighbouring geometry).
@@ -270,9 +270,8 @@ pub fn least_squares_with<const D: usize>(
             fixed.push((n - 2, std::array::from_fn(|k| last[k] - h * d[k])));
         }
     }
-    let data: Vec<f64> = points.iter().flatten().copied().collect();
     let fixed_flat: Vec<(usize, Vec<f64>)> = fixed.iter().map(|(i, v)| (*i, v.to_vec())).collect();
-    let coef = solve_least_squares(&knots, params, &data, D, &fixed_flat)?;
+    let coef = solve_least_squares(&knots, params, points.as_flattened(), D, &fixed_flat)?;
     Curve::new(knots, to_points(&coef))
 }
 
@@ -342,40 +341,37 @@ fn distinct_firsts(rows: &[(usize, [f64; BASIS_LEN])]) -> Vec<usize> {
     f
 }
 
-/// Solves the square collocation system `N X = data` (`data`: one row of `w` values per parameter).
-pub(crate) fn solve_interpolation(knots: &Knots, params: &[f64], data: &[f64], w: usize) -> Result<Vec<f64>> {
+/// Solves the square collocation system `N X = B` in place: `x` holds `B` (one row of `w` values per parameter)
+/// and receives `X` (one row per control point).
+pub(crate) fn solve_interpolation(knots: &Knots, params: &[f64], x: &mut [f64], w: usize) -> Result<()> {
     let n = knots.num_control_points();
     let p = knots.degree();
     let rows = collocation(knots, params);
     // A periodic collocation matrix is cyclically banded but its largest entries sit off the diagonal; rotating
     // the unknowns puts each row's largest entry on the diagonal so the unpivoted LU is stable.
-    let shift = if knots.is_periodic() {
+    let periodic = knots.is_periodic();
+    let shift = if periodic {
         let (first, vals) = &rows[0];
         let jmax = (0..=p).max_by(|&a, &b| vals[a].total_cmp(&vals[b])).unwrap_or(0);
         knots.ctrl_index(first + jmax)
     } else {
         0
     };
-    let col = |i: usize| (knots.ctrl_index(i) + n - shift) % n;
+    let col = |i: usize| if periodic { (i % n + n - shift) % n } else { i };
     let pattern = rows.iter().enumerate().flat_map(|(r, (first, _))| (0..=p).map(move |j| (r, col(first + j))));
     let mut a = Profile::with_pattern(n, pattern);
     for (r, (first, vals)) in rows.iter().enumerate() {
-        for j in 0..=p {
-            if vals[j] != 0.0 {
-                a.add(r, col(first + j), vals[j]);
+        for (j, &v) in vals[..=p].iter().enumerate() {
+            if v != 0.0 {
+                a.add(r, col(first + j), v);
             }
         }
     }
     a.factor()?;
-    let mut x = data.to_vec();
-    a.solve(&mut x, w);
+    a.solve(x, w);
     // Undo the rotation: unknown c holds control point (c + shift) mod n.
-    let mut out = vec![0.0; n * w];
-    for c in 0..n {
-        let i = (c + shift) % n;
-        out[i * w..(i + 1) * w].copy_from_slice(&x[c * w..(c + 1) * w]);
-    }
-    Ok(out)
+    x.rotate_right(shift * w);
+    Ok(())
 }
 
 /// Solves the normal equations `NᵀN X = Nᵀ data` with some control points held at given values.
@@ -389,6 +385,28 @@ pub(crate) fn solve_least_squares(
     let n = knots.num_control_points();
     let p = knots.degree();
     let rows = collocation(knots, params);
+    // Rows sharing their first basis index add into one dense (p+1)² block of NᵀN, and their data into Nᵀ data
+    // in basis order; the sparse matrix then sees one update per block instead of one per data point.
+    let bs = p + 1;
+    let mut blocks: Vec<(usize, Vec<f64>)> = Vec::new();
+    let mut ntd = vec![0.0; knots.num_basis() * w];
+    for (r, (first, vals)) in rows.iter().enumerate() {
+        if blocks.last().is_none_or(|b| b.0 != *first) {
+            blocks.push((*first, vec![0.0; bs * bs]));
+        }
+        let block = &mut blocks.last_mut().expect("just pushed").1;
+        for a in 0..bs {
+            for b in 0..bs {
+                block[a * bs + b] += vals[a] * vals[b];
+            }
+        }
+        let row = &data[r * w..(r + 1) * w];
+        for a in 0..bs {
+            for (x, &d) in ntd[(first + a) * w..(first + a + 1) * w].iter_mut().zip(row) {
+                *x += vals[a] * d;
+            }
+        }
+    }
     // Unknown index of each control point, or None when it is held.
     let mut unknown: Vec<Option<usize>> = vec![Some(0); n];
     for (i, _) in fixed {
@@ -403,7 +421,7 @@ pub(crate) fn solve_least_squares(
     for (i, v) in fixed {
         held[i * w..(i + 1) * w].copy_from_slice(v);
     }
-    let firsts = distinct_firsts(&rows);
+    let firsts: Vec<usize> = blocks.iter().map(|b| b.0).collect();
     let pattern = firsts.iter().flat_map(|&first| {
         let unknown = &unknown;
         (0..=p).flat_map(move |a| {
@@ -414,26 +432,28 @@ pub(crate) fn solve_least_squares(
     });
     let mut ata = Profile::with_pattern(nfree, pattern);
     let mut rhs = vec![0.0; nfree * w];
-    let mut resid = vec![0.0; w];
-    for (r, (first, vals)) in rows.iter().enumerate() {
-        resid.copy_from_slice(&data[r * w..(r + 1) * w]);
-        for j in 0..=p {
-            let c = knots.ctrl_index(first + j);
-            if unknown[c].is_none() {
-                for (x, h) in resid.iter_mut().zip(&held[c * w..(c + 1) * w]) {
-                    *x -= vals[j] * h;
-                }
+    for (i, chunk) in ntd.chunks_exact(w).enumerate() {
+        if let Some(iu) = unknown[knots.ctrl_index(i)] {
+            for (x, &v) in rhs[iu * w..(iu + 1) * w].iter_mut().zip(chunk) {
+                *x += v;
             }
         }
-        for a in 0..=p {
+    }
+    for (first, block) in &blocks {
+        for a in 0..bs {
             let Some(ia) = unknown[knots.ctrl_index(first + a)] else { continue };
-            for b in 0..=p {
-                if let Some(ib) = unknown[knots.ctrl_index(first + b)] {
-                    ata.add(ia, ib, vals[a] * vals[b]);
+            for b in 0..bs {
+                let cb = knots.ctrl_index(first + b);
+                let g = block[a * bs + b];
+                match unknown[cb] {
+                    Some(ib) => ata.add(ia, ib, g),
+                    // A held control point moves its contribution to the right-hand side.
+                    None => {
+                        for (x, &h) in rhs[ia * w..(ia + 1) * w].iter_mut().zip(&held[cb * w..(cb + 1) * w]) {
+                            *x -= g * h;
+                        }
+                    }
                 }
-            }
-            for (x, r) in rhs[ia * w..(ia + 1) * w].iter_mut().zip(&resid) {
-                *x += vals[a] * r;
             }
         }
     }
@@ -558,14 +578,14 @@ pub fn fit_tolerance<const D: usize>(points: &[[f64; D]], opts: &ToleranceFit) -
     let mut knots =
         if opts.closed { closed_lsq_knots(&u, (p + 1).min(m), p)? } else { Knots::clamped_uniform(p + 1, p)? };
     let initial = u.clone();
-    let data: Vec<f64> = points.iter().flatten().copied().collect();
+    let data = points.as_flattened();
     let mut solves = 0;
     let mut best: Option<(f64, usize)> = None;
     loop {
         // Corrected parameters can leave a span without data; then restart this knot vector from the initial
         // parameterisation.
         let lsq = |u: &[f64]| -> Result<Curve<D>> {
-            Curve::new(knots.clone(), to_points(&solve_least_squares(&knots, u, &data, D, &[])?))
+            Curve::new(knots.clone(), to_points(&solve_least_squares(&knots, u, data, D, &[])?))
         };
         let curve = match lsq(&u) {
             Err(Error::Singular(_)) => {

@@ -248,21 +248,51 @@ impl Knots {
     #[inline]
     pub fn basis(&self, span: usize, u: f64, out: &mut [f64]) {
         let p = self.degree;
-        let t = &self.values;
-        let mut left = [0.0; BASIS_LEN];
-        let mut right = [0.0; BASIS_LEN];
-        out[0] = 1.0;
-        for j in 1..=p {
-            left[j] = u - t[span + 1 - j];
-            right[j] = t[span + j] - u;
+        match p {
+            1 => out[..2].copy_from_slice(&self.basis_fixed::<1, 2>(span, u)),
+            2 => out[..3].copy_from_slice(&self.basis_fixed::<2, 3>(span, u)),
+            3 => out[..4].copy_from_slice(&self.basis_fixed::<3, 4>(span, u)),
+            _ => {
+                let t = &self.values;
+                let mut left = [0.0; BASIS_LEN];
+                let mut right = [0.0; BASIS_LEN];
+                out[0] = 1.0;
+                for j in 1..=p {
+                    left[j] = u - t[span + 1 - j];
+                    right[j] = t[span + j] - u;
+                    let mut saved = 0.0;
+                    for r in 0..j {
+                        let temp = out[r] / (right[r + 1] + left[j - r]);
+                        out[r] = saved + right[r + 1] * temp;
+                        saved = left[j - r] * temp;
+                    }
+                    out[j] = saved;
+                }
+            }
+        }
+    }
+
+    /// [`Knots::basis`] for a degree `P` known at compile time (`L = P + 1`), so the recurrence unrolls.
+    #[inline(always)]
+    pub(crate) fn basis_fixed<const P: usize, const L: usize>(&self, span: usize, u: f64) -> [f64; L] {
+        debug_assert_eq!(P, self.degree);
+        let t = &self.values[span + 1 - P..=span + P];
+        let mut n = [0.0; L];
+        let mut left = [0.0; L];
+        let mut right = [0.0; L];
+        n[0] = 1.0;
+        for j in 1..=P {
+            left[j] = u - t[P - j];
+            right[j] = t[P - 1 + j] - u;
             let mut saved = 0.0;
             for r in 0..j {
-                let temp = out[r] / (right[r + 1] + left[j - r]);
-                out[r] = saved + right[r + 1] * temp;
+                let temp = n[r] / (right[r + 1] + left[j - r]);
+                n[r] = saved + right[r + 1] * temp;
                 saved = left[j - r] * temp;
             }
-            out[j] = saved;
+            n[j] = saved;
         }
+        n
     }
 
     /// Basis functions and their derivatives up to `nd` on span `k` (A2.3): `ders[d][j]` is the `d`-th derivative

@@ -65,10 +65,10 @@ impl Profile {
             for i in rj..j {
                 let ci = self.col_start[i];
                 let k0 = rj.max(ci);
-                let lrow = &self.l[self.l_off[j]..self.l_off[j + 1]];
-                let ucol = &self.u[self.u_off[i]..self.u_off[i + 1]];
-                let s: f64 = (k0..i).map(|k| lrow[k - rj] * ucol[k - ci]).sum();
-                let diag = ucol[i - ci];
+                let lrow = &self.l[self.l_off[j] + k0 - rj..self.l_off[j] + i - rj];
+                let ucol = &self.u[self.u_off[i] + k0 - ci..self.u_off[i + 1]];
+                let s: f64 = lrow.iter().zip(ucol).map(|(a, b)| a * b).sum();
+                let diag = ucol[i - k0];
                 let idx = self.l_off[j] + i - rj;
                 self.l[idx] = (self.l[idx] - s) / diag;
             }
@@ -77,9 +77,9 @@ impl Profile {
             for i in cj..=j {
                 let ri = self.row_start[i];
                 let k0 = ri.max(cj);
-                let lrow = &self.l[self.l_off[i]..self.l_off[i + 1]];
-                let ucol = &self.u[self.u_off[j]..self.u_off[j + 1]];
-                let s: f64 = (k0..i).map(|k| lrow[k - ri] * ucol[k - cj]).sum();
+                let lrow = &self.l[self.l_off[i] + k0 - ri..self.l_off[i + 1]];
+                let ucol = &self.u[self.u_off[j] + k0 - cj..self.u_off[j] + i - cj];
+                let s: f64 = lrow.iter().zip(ucol).map(|(a, b)| a * b).sum();
                 self.u[self.u_off[j] + i - cj] -= s;
             }
             let d = self.u[self.u_off[j] + j - cj];
@@ -93,18 +93,14 @@ impl Profile {
     /// Solves `A X = B` after [`Profile::factor`]; `b` holds `n` rows of `w` values and is overwritten by `X`.
     pub(crate) fn solve(&self, b: &mut [f64], w: usize) {
         debug_assert_eq!(b.len(), self.n * w);
-        let mut acc = vec![0.0; w];
         for i in 0..self.n {
             let ri = self.row_start[i];
-            acc.fill(0.0);
+            let (done, rest) = b.split_at_mut(i * w);
+            let bi = &mut rest[..w];
             for (k, &lik) in (ri..i).zip(&self.l[self.l_off[i]..self.l_off[i + 1]]) {
-                let row = &b[k * w..(k + 1) * w];
-                for (a, &x) in acc.iter_mut().zip(row) {
-                    *a += lik * x;
+                for (y, &x) in bi.iter_mut().zip(&done[k * w..(k + 1) * w]) {
+                    *y -= lik * x;
                 }
-            }
-            for (x, a) in b[i * w..(i + 1) * w].iter_mut().zip(&acc) {
-                *x -= a;
             }
         }
         for j in (0..self.n).rev() {

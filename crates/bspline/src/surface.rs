@@ -238,11 +238,11 @@ impl<const D: usize> Surface<D> {
                 (lsq_knots(&us, nu, p, opts.closed_u)?, lsq_knots(&vs, nv, q, opts.closed_v)?)
             }
         };
-        let solve = |k: &Knots, params: &[f64], data: &[f64], w: usize| {
+        let solve = |k: &Knots, params: &[f64], mut data: Vec<f64>, w: usize| {
             if opts.control_points.is_some() {
-                solve_least_squares(k, params, data, w, &[])
+                solve_least_squares(k, params, &data, w, &[])
             } else {
-                solve_interpolation(k, params, data, w)
+                solve_interpolation(k, params, &mut data, w).map(|()| data)
             }
         };
         let (nu, nv) = (ku.num_control_points(), kv.num_control_points());
@@ -253,7 +253,7 @@ impl<const D: usize> Surface<D> {
                 data[(l * rows + k) * D..(l * rows + k + 1) * D].copy_from_slice(&points[k * cols + l]);
             }
         }
-        let r = solve(&kv, &vs, &data, rows * D)?; // nv × rows × D: r[j][k]
+        let r = solve(&kv, &vs, data, rows * D)?; // nv × rows × D: r[j][k]
         // Pass 2 along u: data[k][j] = R[j][k].
         let mut data = vec![0.0; rows * nv * D];
         for j in 0..nv {
@@ -261,7 +261,7 @@ impl<const D: usize> Surface<D> {
                 data[(k * nv + j) * D..(k * nv + j + 1) * D].copy_from_slice(&r[(j * rows + k) * D..(j * rows + k + 1) * D]);
             }
         }
-        let ctrl = solve(&ku, &us, &data, nv * D)?; // nu × nv × D
+        let ctrl = solve(&ku, &us, data, nv * D)?; // nu × nv × D
         debug_assert_eq!(ctrl.len(), nu * nv * D);
         Self::new(ku, kv, to_points(&ctrl))
     }
