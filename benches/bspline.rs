@@ -79,7 +79,7 @@ fn curve_evaluation(c: &mut Criterion) {
     g.sample_size(20);
     g.bench_function("sorted", |b| b.iter(|| curve.points_into(black_box(&sorted), &mut out)));
     g.bench_function("unsorted", |b| b.iter(|| curve.points_into(black_box(&unsorted), &mut out)));
-    g.bench_function("sorted_rayon", |b| b.iter(|| curve.par_points(black_box(&sorted))));
+    g.bench_function("sorted_rayon", |b| b.iter(|| curve.par_points_into(black_box(&sorted), &mut out)));
     g.finish();
 }
 
@@ -127,8 +127,10 @@ fn surfaces(c: &mut Criterion) {
     let mut g = c.benchmark_group("surface_eval_1000x1000");
     g.throughput(Throughput::Elements(1_000_000));
     g.sample_size(20);
-    g.bench_function("grid", |b| b.iter(|| surface.grid(black_box(&axis), black_box(&axis))));
-    g.bench_function("grid_rayon", |b| b.iter(|| surface.par_grid(black_box(&axis), black_box(&axis))));
+    let mut out = vec![[0.0; 3]; axis.len() * axis.len()];
+    g.bench_function("grid", |b| b.iter(|| surface.grid_into(black_box(&axis), black_box(&axis), &mut out)));
+    g.bench_function("grid_with_allocation", |b| b.iter(|| surface.grid(black_box(&axis), black_box(&axis))));
+    g.bench_function("grid_rayon", |b| b.iter(|| surface.par_grid_into(black_box(&axis), black_box(&axis), &mut out)));
     g.finish();
 
     let dense = torso_grid(200, 200);

@@ -154,13 +154,21 @@ impl<const D: usize> Curve<D> {
     /// [`Curve::points`] split over the rayon thread pool.
     #[cfg(feature = "rayon")]
     pub fn par_points(&self, params: &[f64]) -> Vec<[f64; D]> {
-        use rayon::prelude::*;
         let mut out = vec![[0.0; D]; params.len()];
-        const CHUNK: usize = 16 * 1024;
-        out.par_chunks_mut(CHUNK)
-            .zip(params.par_chunks(CHUNK))
-            .for_each(|(o, u)| self.points_into(u, o));
+        self.par_points_into(params, &mut out);
         out
+    }
+
+    /// [`Curve::points_into`] split over the rayon thread pool.
+    ///
+    /// # Panics
+    /// If `out.len() != params.len()`.
+    #[cfg(feature = "rayon")]
+    pub fn par_points_into(&self, params: &[f64], out: &mut [[f64; D]]) {
+        use rayon::prelude::*;
+        assert_eq!(params.len(), out.len(), "one output point per parameter");
+        const CHUNK: usize = 16 * 1024;
+        out.par_chunks_mut(CHUNK).zip(params.par_chunks(CHUNK)).for_each(|(o, u)| self.points_into(u, o));
     }
 
     /// `C(u), C'(u), …, C^{(order)}(u)` (A3.2).

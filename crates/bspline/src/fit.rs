@@ -3,7 +3,7 @@
 
 use crate::knots::{check_degree, BASIS_LEN};
 use crate::point::{dist, dot, sub};
-use crate::solve::Profile;
+use crate::solve::Matrix;
 use crate::{Curve, Error, Knots, Result};
 
 /// How data points are assigned curve parameters.
@@ -358,8 +358,14 @@ pub(crate) fn solve_interpolation(knots: &Knots, params: &[f64], x: &mut [f64], 
         0
     };
     let col = |i: usize| if periodic { (i % n + n - shift) % n } else { i };
-    let pattern = rows.iter().enumerate().flat_map(|(r, (first, _))| (0..=p).map(move |j| (r, col(first + j))));
-    let mut a = Profile::with_pattern(n, pattern);
+    let mut row_start: Vec<usize> = (0..n).collect();
+    let mut col_start = row_start.clone();
+    for (r, (first, _)) in rows.iter().enumerate() {
+        for j in 0..=p {
+            crate::solve::widen(&mut row_start, &mut col_start, r, col(first + j));
+        }
+    }
+    let mut a = Matrix::with_bounds(row_start, col_start);
     for (r, (first, vals)) in rows.iter().enumerate() {
         for (j, &v) in vals[..=p].iter().enumerate() {
             if v != 0.0 {
@@ -430,7 +436,7 @@ pub(crate) fn solve_least_squares(
             })
         })
     });
-    let mut ata = Profile::with_pattern(nfree, pattern);
+    let mut ata = Matrix::with_pattern(nfree, pattern);
     let mut rhs = vec![0.0; nfree * w];
     for (i, chunk) in ntd.chunks_exact(w).enumerate() {
         if let Some(iu) = unknown[knots.ctrl_index(i)] {
@@ -548,7 +554,7 @@ pub struct FitReport<const D: usize> {
 ///
 /// It starts from a single polynomial piece (`p + 1` control points). For each knot vector it alternates foot-point
 /// projection (every parameter moves to its point's foot point, so the error measured is geometric) with
-/// tangent-distance least squares, until a pass gains less than 1 %. While the tolerance is not met it inserts
+/// tangent-distance least squares, until a pass gains less than 5 %. While the tolerance is not met it inserts
 /// one knot in the span whose largest error is worst, at the error-weighted median of that span's parameters.
 ///
 /// ```
@@ -610,8 +616,8 @@ pub fn fit_tolerance<const D: usize>(points: &[[f64; D]], opts: &ToleranceFit) -
                 break;
             }
             (cur, cur_curve) = (foot, next);
-            // Stop correcting once a pass gains less than 1 % of the squared error.
-            if gain < 0.01 * cur.sse {
+            // Stop correcting once a pass gains less than 5 % of the squared error.
+            if gain < 0.05 * cur.sse {
                 break;
             }
         }
@@ -735,14 +741,14 @@ fn tangent_distance_fit<const D: usize>(
             })
         })
     });
-    let mut ata = Profile::with_pattern(n * D, pattern);
+    let mut ata = Matrix::with_pattern(n * D, pattern);
     let mut rhs = vec![0.0; n * D];
     // Rows that share their first basis index add into the same dense block; flush it when that index changes
     // so the sparse matrix sees one update per block instead of one per data point.
     let bs = (p + 1) * D;
     let mut block = vec![0.0; bs * bs];
     let mut block_first = None;
-    let flush = |ata: &mut Profile, block: &mut [f64], first: usize| {
+    let flush = |ata: &mut Matrix, block: &mut [f64], first: usize| {
         for a in 0..=p {
             let ia = knots.ctrl_index(first + a);
             for b in 0..=p {

@@ -142,25 +142,44 @@ impl<const D: usize> Surface<D> {
     /// `q + 1` of those, so a point costs `(q + 1)·D` multiply-adds instead of `(p + 1)(q + 1)·D`.
     pub fn grid(&self, us: &[f64], vs: &[f64]) -> Vec<[f64; D]> {
         let mut out = vec![[0.0; D]; us.len() * vs.len()];
-        let vbasis = basis_rows(&self.kv, vs);
-        self.grid_rows(us, &vbasis, &mut out);
+        self.grid_into(us, vs, &mut out);
         out
+    }
+
+    /// [`Surface::grid`] into a caller's buffer of `us.len() * vs.len()` points (no allocation of the output).
+    ///
+    /// # Panics
+    /// If `out` has the wrong length.
+    pub fn grid_into(&self, us: &[f64], vs: &[f64], out: &mut [[f64; D]]) {
+        assert_eq!(out.len(), us.len() * vs.len(), "one output point per grid node");
+        let vbasis = basis_rows(&self.kv, vs);
+        self.grid_rows(us, &vbasis, out);
     }
 
     /// [`Surface::grid`] with `u` rows split over the rayon thread pool.
     #[cfg(feature = "rayon")]
     pub fn par_grid(&self, us: &[f64], vs: &[f64]) -> Vec<[f64; D]> {
-        use rayon::prelude::*;
         let mut out = vec![[0.0; D]; us.len() * vs.len()];
+        self.par_grid_into(us, vs, &mut out);
+        out
+    }
+
+    /// [`Surface::grid_into`] with `u` rows split over the rayon thread pool.
+    ///
+    /// # Panics
+    /// If `out` has the wrong length.
+    #[cfg(feature = "rayon")]
+    pub fn par_grid_into(&self, us: &[f64], vs: &[f64], out: &mut [[f64; D]]) {
+        use rayon::prelude::*;
+        assert_eq!(out.len(), us.len() * vs.len(), "one output point per grid node");
         if vs.is_empty() {
-            return out;
+            return;
         }
         let vbasis = basis_rows(&self.kv, vs);
         let rows = us.len().div_ceil(2 * rayon::current_num_threads()).max(1);
         out.par_chunks_mut(rows * vs.len())
             .zip(us.par_chunks(rows))
             .for_each(|(o, u)| self.grid_rows(u, &vbasis, o));
-        out
     }
 
     fn grid_rows(&self, us: &[f64], vbasis: &[(usize, [f64; BASIS_LEN])], out: &mut [[f64; D]]) {
@@ -182,9 +201,9 @@ impl<const D: usize> Surface<D> {
             }
             let dst = &mut out[a * vbasis.len()..(a + 1) * vbasis.len()];
             match self.kv.degree() {
-                1 => contract::<D, 1>(&row, vbasis, dst),
-                2 => contract::<D, 2>(&row, vbasis, dst),
-                3 => contract::<D, 3>(&row, vbasis, dst),
+                1 => contract::<D, 2>(&row, vbasis, dst),
+                2 => contract::<D, 3>(&row, vbasis, dst),
+                3 => contract::<D, 4>(&row, vbasis, dst),
                 q => {
                     for (o, (first, w)) in dst.iter_mut().zip(vbasis) {
                         let mut s = [0.0; D];
@@ -317,17 +336,21 @@ fn basis_rows(k: &Knots, params: &[f64]) -> Vec<(usize, [f64; BASIS_LEN])> {
         .collect()
 }
 
+/// `out[b] = Σ_s N_s(v_b) row[first_b + s]` for the `L = q + 1` basis values of each `v`.
 #[inline(always)]
-fn contract<const D: usize, const Q: usize>(
+fn contract<const D: usize, const L: usize>(
     row: &[[f64; D]],
     vbasis: &[(usize, [f64; BASIS_LEN])],
     out: &mut [[f64; D]],
 ) {
     for (o, (first, w)) in out.iter_mut().zip(vbasis) {
-        let src = &row[*first..*first + Q + 1];
+        let src: &[[f64; D]; L] = row[*first..*first + L].try_into().expect("L basis functions per span");
+        let w: &[f64; L] = w[..L].try_into().expect("L ≤ BASIS_LEN");
         let mut s = [0.0; D];
-        for b in 0..=Q {
-            axpy(&mut s, w[b], &src[b]);
+        for b in 0..L {
+            for k in 0..D {
+                s[k] += w[b] * src[b][k];
+            }
         }
         *o = s;
     }
