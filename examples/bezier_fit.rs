@@ -20,7 +20,12 @@ use plotters::prelude::*;
 
 const N: usize = 1000;
 const TOLERANCE: f64 = 1e-3;
-const CONTROL: [[f64; 3]; 4] = [[0.0, 0.0, 0.0], [0.25, 0.75, 0.25], [0.75, -0.25, 0.5], [1.0, 0.5, 0.0]];
+const CONTROL: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [0.25, 0.75, 0.25],
+    [0.75, -0.25, 0.5],
+    [1.0, 0.5, 0.0],
+];
 /// numpy `default_rng(12345).normal(scale=1e-4, size=(1000, 3))`, written by scripts/reference/bez3_noise.py.
 const NOISE: &[u8] = include_bytes!("../crates/bspline/tests/fixtures/bez3_noise_f64le.bin");
 
@@ -57,8 +62,17 @@ fn timed<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     (times[runs / 2], last.expect("runs > 0"))
 }
 
-fn row(variant: &'static str, method: &str, curve: &Curve<3>, truth: &[[f64; 3]], seconds: f64) -> Row {
-    let errors: Vec<f64> = truth.iter().map(|q| curve.closest_point(q).distance).collect();
+fn row(
+    variant: &'static str,
+    method: &str,
+    curve: &Curve<3>,
+    truth: &[[f64; 3]],
+    seconds: f64,
+) -> Row {
+    let errors: Vec<f64> = truth
+        .iter()
+        .map(|q| curve.closest_point(q).distance)
+        .collect();
     Row {
         variant,
         method: method.to_string(),
@@ -87,26 +101,44 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let truth: Vec<[f64; 3]> = (0..N).map(|i| bezier(i as f64 / (N - 1) as f64)).collect();
-    let noise: Vec<f64> = NOISE.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes"))).collect();
-    let noisy: Vec<[f64; 3]> =
-        truth.iter().enumerate().map(|(i, p)| std::array::from_fn(|k| p[k] + noise[3 * i + k])).collect();
+    let noise: Vec<f64> = NOISE
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+        .collect();
+    let noisy: Vec<[f64; 3]> = truth
+        .iter()
+        .enumerate()
+        .map(|(i, p)| std::array::from_fn(|k| p[k] + noise[3 * i + k]))
+        .collect();
 
     let mut rows = Vec::new();
     for (variant, input) in [("clean", &truth), ("noisy", &noisy)] {
-        for (name, method) in [("error-bounded, chord length", Parameterization::ChordLength), ("error-bounded, centripetal", Parameterization::Centripetal)] {
+        for (name, method) in [
+            ("error-bounded, chord length", Parameterization::ChordLength),
+            ("error-bounded, centripetal", Parameterization::Centripetal),
+        ] {
             let opts = ToleranceFit::new(TOLERANCE).parameterization(method);
             let (secs, fit) = timed(21, || fit_tolerance(input, &opts));
             rows.push(row(variant, name, &fit?.curve, &truth, secs));
         }
         let opts = LeastSquares::new(670);
         let (secs, fit) = timed(7, || least_squares(input, &opts));
-        rows.push(row(variant, "least squares at the paper's CR 33 %", &fit?, &truth, secs));
+        rows.push(row(
+            variant,
+            "least squares at the paper's CR 33 %",
+            &fit?,
+            &truth,
+            secs,
+        ));
         let (secs, fit) = timed(7, || interpolate(input, 3, Parameterization::ChordLength));
         rows.push(row(variant, "interpolation (CR 0)", &fit?, &truth, secs));
     }
 
     println!("BEZ3-1000: cubic Bézier, N = {N} samples, tolerance {TOLERANCE:e} (max closest-point error)");
-    println!("{:<6} {:<38} {:>6} {:>7} {:>10} {:>10} {:>10}", "data", "method", "n_ctrl", "CR", "mean err", "max err", "time ms");
+    println!(
+        "{:<6} {:<38} {:>6} {:>7} {:>10} {:>10} {:>10}",
+        "data", "method", "n_ctrl", "CR", "mean err", "max err", "time ms"
+    );
     for r in &rows {
         println!(
             "{:<6} {:<38} {:>6} {:>6.1}% {:>10.2e} {:>10.2e} {:>10.3}",
@@ -138,10 +170,16 @@ fn plot(rows: &[Row], path: &Path) -> Result<(), Box<dyn std::error::Error>> {
     {
         let root = BitMapBackend::new(&tmp, (900, 480)).into_drawing_area();
         root.fill(&WHITE)?;
-        let shown: Vec<&Row> = rows.iter().filter(|r| r.method.starts_with("error-bounded, chord")).collect();
+        let shown: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.method.starts_with("error-bounded, chord"))
+            .collect();
         let floor = 1e-9;
         let mut chart = ChartBuilder::on(&root)
-            .caption("BEZ3-1000: distance of each true sample to the fitted curve", ("sans-serif", 22))
+            .caption(
+                "BEZ3-1000: distance of each true sample to the fitted curve",
+                ("sans-serif", 22),
+            )
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(60)
@@ -153,17 +191,32 @@ fn plot(rows: &[Row], path: &Path) -> Result<(), Box<dyn std::error::Error>> {
             .y_label_formatter(&|y| format!("{y:.0e}"))
             .draw()?;
         chart
-            .draw_series(LineSeries::new([(0.0, TOLERANCE), (1.0, TOLERANCE)], RED.stroke_width(2)))?
+            .draw_series(LineSeries::new(
+                [(0.0, TOLERANCE), (1.0, TOLERANCE)],
+                RED.stroke_width(2),
+            ))?
             .label("tolerance 1 mm")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
         for (r, color) in shown.iter().zip([BLUE, GREEN]) {
-            let pts = r.errors.iter().enumerate().map(|(i, e)| (i as f64 / (N - 1) as f64, e.max(floor)));
+            let pts = r
+                .errors
+                .iter()
+                .enumerate()
+                .map(|(i, e)| (i as f64 / (N - 1) as f64, e.max(floor)));
             chart
                 .draw_series(LineSeries::new(pts, color.stroke_width(1)))?
-                .label(format!("{} samples: {} control points, mean {:.1e} m, max {:.1e} m", r.variant, r.n_ctrl, r.mean_error, r.max_error))
+                .label(format!(
+                    "{} samples: {} control points, mean {:.1e} m, max {:.1e} m",
+                    r.variant, r.n_ctrl, r.mean_error, r.max_error
+                ))
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], color));
         }
-        chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
         root.present()?;
     }
     std::fs::rename(&tmp, path)?;

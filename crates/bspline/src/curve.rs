@@ -51,7 +51,10 @@ impl<const D: usize> Curve<D> {
     pub fn new(knots: Knots, ctrl: Vec<[f64; D]>) -> Result<Self> {
         let expected = knots.num_control_points();
         if ctrl.len() != expected {
-            return Err(Error::ControlPointCount { expected, got: ctrl.len() });
+            return Err(Error::ControlPointCount {
+                expected,
+                got: ctrl.len(),
+            });
         }
         crate::error::check_finite("control points", &ctrl)?;
         let mut ctrl = ctrl;
@@ -168,7 +171,9 @@ impl<const D: usize> Curve<D> {
         use rayon::prelude::*;
         assert_eq!(params.len(), out.len(), "one output point per parameter");
         const CHUNK: usize = 16 * 1024;
-        out.par_chunks_mut(CHUNK).zip(params.par_chunks(CHUNK)).for_each(|(o, u)| self.points_into(u, o));
+        out.par_chunks_mut(CHUNK)
+            .zip(params.par_chunks(CHUNK))
+            .for_each(|(o, u)| self.points_into(u, o));
     }
 
     /// `C(u), C'(u), …, C^{(order)}(u)` (A3.2).
@@ -185,7 +190,8 @@ impl<const D: usize> Curve<D> {
         let nd = out.len() - 1;
         let mut ders = [[0.0; BASIS_LEN]; BASIS_LEN];
         let used = nd.min(p);
-        self.knots.basis_derivatives(span, u, used, &mut ders[..=used]);
+        self.knots
+            .basis_derivatives(span, u, used, &mut ders[..=used]);
         for (k, o) in out.iter_mut().enumerate() {
             *o = [0.0; D];
             if k <= used {
@@ -219,8 +225,10 @@ impl<const D: usize> Curve<D> {
     pub fn insert_knot(&self, u: f64, times: usize) -> Result<Self> {
         crate::error::check_finite_values("knot", &[u])?;
         let (a, b) = self.domain();
-        if !(u > a && u < b) && !(self.is_closed() && u == a) {
-            return Err(Error::InvalidArgument(format!("knot {u} is not inside the domain [{a}, {b}]")));
+        if !(u > a && u < b || self.is_closed() && u == a) {
+            return Err(Error::InvalidArgument(format!(
+                "knot {u} is not inside the domain [{a}, {b}]"
+            )));
         }
         let mut c = self.clone();
         for _ in 0..times {
@@ -231,13 +239,17 @@ impl<const D: usize> Curve<D> {
 
     /// Inserts every knot of `knots` once (refinement).
     pub fn refine(&self, knots: &[f64]) -> Result<Self> {
-        knots.iter().try_fold(self.clone(), |c, &u| c.insert_knot(u, 1))
+        knots
+            .iter()
+            .try_fold(self.clone(), |c, &u| c.insert_knot(u, 1))
     }
 
     fn insert_once(&self, u: f64) -> Result<Self> {
         let p = self.degree();
         if self.knots.multiplicity(u) >= p {
-            return Err(Error::InvalidArgument(format!("knot {u} already has multiplicity {p}")));
+            return Err(Error::InvalidArgument(format!(
+                "knot {u} already has multiplicity {p}"
+            )));
         }
         let t = self.knots.values();
         let k = self.knots.span(u);
@@ -263,7 +275,13 @@ impl<const D: usize> Curve<D> {
         let in_range = |i: usize| i + p > k && i <= k;
         let new_ctrl = (0..=n)
             .map(|j| {
-                let i = if in_range(j) { Some(j) } else if in_range(j + n + 1) { Some(j + n + 1) } else { None };
+                let i = if in_range(j) {
+                    Some(j)
+                } else if in_range(j + n + 1) {
+                    Some(j + n + 1)
+                } else {
+                    None
+                };
                 match i {
                     Some(i) => {
                         let alpha = (u - t[i]) / (t[i + p] - t[i]);
@@ -288,7 +306,13 @@ impl<const D: usize> Curve<D> {
     pub fn arc_length_between(&self, a: f64, b: f64) -> f64 {
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         let mut cuts = vec![a];
-        cuts.extend(self.knots.breaks().iter().copied().filter(|&t| t > a && t < b));
+        cuts.extend(
+            self.knots
+                .breaks()
+                .iter()
+                .copied()
+                .filter(|&t| t > a && t < b),
+        );
         cuts.push(b);
         let mut total = 0.0;
         let mut buf = [[0.0; D]; 2];
@@ -319,8 +343,20 @@ impl<const D: usize> Curve<D> {
         // Candidate brackets around local minima of the sampled distance; polish the best few.
         let mut cands: Vec<usize> = (0..m)
             .filter(|&i| {
-                let prev = if i > 0 { Some(dists[i - 1]) } else if closed { Some(dists[m - 1]) } else { None };
-                let next = if i + 1 < m { Some(dists[i + 1]) } else if closed { Some(dists[0]) } else { None };
+                let prev = if i > 0 {
+                    Some(dists[i - 1])
+                } else if closed {
+                    Some(dists[m - 1])
+                } else {
+                    None
+                };
+                let next = if i + 1 < m {
+                    Some(dists[i + 1])
+                } else if closed {
+                    Some(dists[0])
+                } else {
+                    None
+                };
                 prev.is_none_or(|d| dists[i] <= d) && next.is_none_or(|d| dists[i] <= d)
             })
             .collect();
@@ -328,10 +364,26 @@ impl<const D: usize> Curve<D> {
         cands.truncate(3);
         let (a, b) = self.domain();
         let period = b - a;
-        let mut best = Projection { parameter: samples[cands[0]], point: self.point(samples[cands[0]]), distance: dists[cands[0]] };
+        let mut best = Projection {
+            parameter: samples[cands[0]],
+            point: self.point(samples[cands[0]]),
+            distance: dists[cands[0]],
+        };
         for &i in &cands {
-            let lo = if i > 0 { samples[i - 1] } else if closed { samples[m - 1] - period } else { samples[0] };
-            let hi = if i + 1 < m { samples[i + 1] } else if closed { samples[0] + period } else { samples[m - 1] };
+            let lo = if i > 0 {
+                samples[i - 1]
+            } else if closed {
+                samples[m - 1] - period
+            } else {
+                samples[0]
+            };
+            let hi = if i + 1 < m {
+                samples[i + 1]
+            } else if closed {
+                samples[0] + period
+            } else {
+                samples[m - 1]
+            };
             let proj = self.project_in_bracket(q, samples[i], lo, hi);
             if proj.distance < best.distance {
                 best = proj;
@@ -354,7 +406,13 @@ impl<const D: usize> Curve<D> {
     }
 
     /// Safeguarded Newton for the foot point in `[lo, hi]` starting at `u0` (the bracket may cross a closed seam).
-    pub(crate) fn project_in_bracket(&self, q: &[f64; D], u0: f64, lo: f64, hi: f64) -> Projection<D> {
+    pub(crate) fn project_in_bracket(
+        &self,
+        q: &[f64; D],
+        u0: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Projection<D> {
         let mut u = u0;
         let (mut lo, mut hi) = (lo, hi);
         let mut d = [[0.0; D]; 3];
@@ -375,7 +433,11 @@ impl<const D: usize> Curve<D> {
                 lo = u;
             }
             let newton = if gp > 0.0 { u - g / gp } else { f64::NAN };
-            let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            let next = if newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
             let step = (next - u).abs();
             u = next;
             eval(u, &mut d);
@@ -387,14 +449,20 @@ impl<const D: usize> Curve<D> {
                 break;
             }
         }
-        Projection { parameter: self.knots.wrap(best.1), point: best.2, distance: best.0 }
+        Projection {
+            parameter: self.knots.wrap(best.1),
+            point: best.2,
+            distance: best.0,
+        }
     }
 
     /// A polyline whose chords stay within `tolerance` of the curve: each knot span is split recursively until the
     /// curve's midpoint and quarter points lie within `tolerance` of the chord.
     pub fn tessellate(&self, tolerance: f64) -> Result<Polyline<D>> {
-        if !(tolerance > 0.0) || !tolerance.is_finite() {
-            return Err(Error::InvalidArgument(format!("tolerance must be positive and finite, got {tolerance}")));
+        if !crate::fit::is_positive_finite(tolerance) {
+            return Err(Error::InvalidArgument(format!(
+                "tolerance must be positive and finite, got {tolerance}"
+            )));
         }
         let breaks = self.knots.breaks();
         let mut params = vec![breaks[0]];
@@ -405,7 +473,10 @@ impl<const D: usize> Curve<D> {
             params.pop();
         }
         let points = self.points(&params);
-        Ok(Polyline { parameters: params, points })
+        Ok(Polyline {
+            parameters: params,
+            points,
+        })
     }
 
     fn subdivide(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
@@ -425,7 +496,10 @@ impl<const D: usize> Curve<D> {
 
     /// The same curve with control points mapped by `f` (e.g. a rigid transform).
     pub fn map_points(&self, f: impl Fn([f64; D]) -> [f64; D]) -> Result<Self> {
-        Self::new(self.knots.clone(), self.control_points().iter().map(|&p| f(p)).collect())
+        Self::new(
+            self.knots.clone(),
+            self.control_points().iter().map(|&p| f(p)).collect(),
+        )
     }
 }
 
@@ -433,7 +507,11 @@ impl<const D: usize> Curve<D> {
 pub(crate) fn distance_to_segment<const D: usize>(q: &[f64; D], a: &[f64; D], b: &[f64; D]) -> f64 {
     let ab = sub(b, a);
     let len2 = dot(&ab, &ab);
-    let t = if len2 > 0.0 { (dot(&sub(q, a), &ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        (dot(&sub(q, a), &ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     dist(q, &add(a, &crate::point::scale(&ab, t)))
 }
 
@@ -441,13 +519,112 @@ pub(crate) fn distance_to_segment<const D: usize>(q: &[f64; D], a: &[f64; D], b:
 const GAUSS8: [(f64, f64); 8] = [
     (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
     (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (-0.525_532_409_916_329, 0.313_706_645_877_887_3),
+    (-0.183_434_642_495_649_8, 0.362_683_783_378_362),
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
+    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
     (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
 ];
+
+/// Control points of `C'` and `C''` on the same knot spans, so that one pass of de Boor's triangle gives the
+/// point and both derivatives (used where thousands of foot points are polished per fit).
+pub(crate) struct Hodograph<const D: usize> {
+    d1: Vec<[f64; D]>,
+    d2: Vec<[f64; D]>,
+}
+
+impl<const D: usize> Curve<D> {
+    pub(crate) fn hodograph(&self) -> Hodograph<D> {
+        let p = self.degree();
+        let t = self.knots.values();
+        let diff = |pts: &[[f64; D]], q: usize, shift: usize| -> Vec<[f64; D]> {
+            pts.windows(2)
+                .enumerate()
+                .map(|(i, w)| {
+                    let h = t[i + q + shift] - t[i + shift];
+                    if h > 0.0 {
+                        crate::point::scale(&sub(&w[1], &w[0]), q as f64 / h)
+                    } else {
+                        [0.0; D]
+                    }
+                })
+                .collect()
+        };
+        let d1 = diff(&self.ctrl, p, 1);
+        let d2 = if p >= 2 {
+            diff(&d1, p - 1, 2)
+        } else {
+            Vec::new()
+        };
+        Hodograph { d1, d2 }
+    }
+
+    /// `[C(u), C'(u), C''(u)]` on span `span` using precomputed derivative control points.
+    #[inline]
+    pub(crate) fn eval2(&self, h: &Hodograph<D>, span: usize, u: f64) -> [[f64; D]; 3] {
+        match self.degree() {
+            1 => self.eval2_fixed::<1, 2>(h, span, u),
+            2 => self.eval2_fixed::<2, 3>(h, span, u),
+            3 => self.eval2_fixed::<3, 4>(h, span, u),
+            4 => self.eval2_fixed::<4, 5>(h, span, u),
+            5 => self.eval2_fixed::<5, 6>(h, span, u),
+            _ => self.eval2_fixed::<{ crate::MAX_DEGREE }, BASIS_LEN>(h, span, u),
+        }
+    }
+
+    /// [`Curve::eval2`] for degree `P` known at compile time (the loops unroll, arrays have `L = P + 1`
+    /// entries); `P = MAX_DEGREE` stands for any degree above 5 and reads the actual degree at run time.
+    #[inline(always)]
+    fn eval2_fixed<const P: usize, const L: usize>(
+        &self,
+        h: &Hodograph<D>,
+        span: usize,
+        u: f64,
+    ) -> [[f64; D]; 3] {
+        let p = if P == crate::MAX_DEGREE {
+            self.degree()
+        } else {
+            P
+        };
+        let t = self.knots.values();
+        let mut n = [0.0; L];
+        let mut lower = [[0.0; L]; 2];
+        let mut left = [0.0; L];
+        let mut right = [0.0; L];
+        n[0] = 1.0;
+        for j in 1..=p {
+            if j + 1 == p {
+                lower[1] = n;
+            }
+            if j == p {
+                lower[0] = n;
+            }
+            left[j] = u - t[span + 1 - j];
+            right[j] = t[span + j] - u;
+            let mut saved = 0.0;
+            for r in 0..j {
+                let temp = n[r] / (right[r + 1] + left[j - r]);
+                n[r] = saved + right[r + 1] * temp;
+                saved = left[j - r] * temp;
+            }
+            n[j] = saved;
+        }
+        let mut out = [[0.0; D]; 3];
+        for j in 0..=p {
+            axpy(&mut out[0], n[j], &self.ctrl[span - p + j]);
+        }
+        for r in 0..p {
+            axpy(&mut out[1], lower[0][r], &h.d1[span - p + r]);
+        }
+        if p >= 2 {
+            for r in 0..p - 1 {
+                axpy(&mut out[2], lower[1][r], &h.d2[span - p + r]);
+            }
+        }
+        out
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -467,8 +644,14 @@ mod tests {
     #[test]
     fn rejects_wrong_control_point_count() {
         let k = Knots::clamped_uniform(5, 3).unwrap();
-        assert!(matches!(Curve::<2>::new(k.clone(), vec![[0.0; 2]; 4]), Err(Error::ControlPointCount { .. })));
-        assert!(matches!(Curve::<2>::new(k, vec![[f64::NAN; 2]; 5]), Err(Error::NonFinite { .. })));
+        assert!(matches!(
+            Curve::<2>::new(k.clone(), vec![[0.0; 2]; 4]),
+            Err(Error::ControlPointCount { .. })
+        ));
+        assert!(matches!(
+            Curve::<2>::new(k, vec![[f64::NAN; 2]; 5]),
+            Err(Error::NonFinite { .. })
+        ));
     }
 
     #[test]
@@ -479,15 +662,21 @@ mod tests {
         let left = c.derivatives(b - e, 2);
         let right = c.derivatives(a + e, 2);
         for k in 0..3 {
-            assert!(dist(&left[k], &right[k]) < 1e-5 * (1.0 + norm(&left[k])), "derivative {k} jumps at the seam");
+            assert!(
+                dist(&left[k], &right[k]) < 1e-5 * (1.0 + norm(&left[k])),
+                "derivative {k} jumps at the seam"
+            );
         }
         assert!(dist(&c.point(a), &c.point(b)) < 1e-14);
     }
 
     #[test]
     fn arc_length_of_a_line_and_a_circle() {
-        let line = Curve::new(Knots::clamped_uniform(4, 3).unwrap(), vec![[0., 0.], [1., 0.], [2., 0.], [3., 0.]])
-            .unwrap();
+        let line = Curve::new(
+            Knots::clamped_uniform(4, 3).unwrap(),
+            vec![[0., 0.], [1., 0.], [2., 0.], [3., 0.]],
+        )
+        .unwrap();
         assert!((line.arc_length() - 3.0).abs() < 1e-12);
         // A dense periodic interpolation of the unit circle has length close to 2π.
         let pts: Vec<[f64; 2]> = (0..200)
@@ -496,7 +685,8 @@ mod tests {
                 [a.cos(), a.sin()]
             })
             .collect();
-        let c = crate::fit::interpolate_closed(&pts, 3, crate::Parameterization::ChordLength).unwrap();
+        let c =
+            crate::fit::interpolate_closed(&pts, 3, crate::Parameterization::ChordLength).unwrap();
         assert!((c.arc_length() - std::f64::consts::TAU).abs() < 1e-7);
         assert!((c.curvature(0.3) - 1.0).abs() < 1e-4);
     }
@@ -507,7 +697,9 @@ mod tests {
         let target = c.point(0.999);
         let q = [target[0] * 1.05, target[1] * 1.05, target[2]];
         let proj = c.closest_point(&q);
-        let brute = (0..200_000).map(|i| dist(&c.point(i as f64 / 200_000.0), &q)).fold(f64::MAX, f64::min);
+        let brute = (0..200_000)
+            .map(|i| dist(&c.point(i as f64 / 200_000.0), &q))
+            .fold(f64::MAX, f64::min);
         assert!(proj.distance <= brute + 1e-12);
     }
 
@@ -517,7 +709,14 @@ mod tests {
         let poly = c.tessellate(1e-4).unwrap();
         let n = poly.points.len();
         for i in 0..n {
-            let (ua, ub) = (poly.parameters[i], if i + 1 < n { poly.parameters[i + 1] } else { 1.0 });
+            let (ua, ub) = (
+                poly.parameters[i],
+                if i + 1 < n {
+                    poly.parameters[i + 1]
+                } else {
+                    1.0
+                },
+            );
             for s in 1..10 {
                 let q = c.point(ua + (ub - ua) * s as f64 / 10.0);
                 let d = distance_to_segment(&q, &poly.points[i], &poly.points[(i + 1) % n]);
@@ -530,16 +729,18 @@ mod tests {
     fn open_curve() -> impl Strategy<Value = Curve<3>> {
         (1usize..5, 0usize..6).prop_flat_map(|(p, extra)| {
             let n = p + 1 + extra;
-            proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), n)
-                .prop_map(move |ctrl| Curve::new(Knots::clamped_uniform(n, p).unwrap(), ctrl).unwrap())
+            proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), n).prop_map(
+                move |ctrl| Curve::new(Knots::clamped_uniform(n, p).unwrap(), ctrl).unwrap(),
+            )
         })
     }
 
     fn closed_curve() -> impl Strategy<Value = Curve<3>> {
         (1usize..5, 0usize..6).prop_flat_map(|(p, extra)| {
             let n = p + 1 + extra;
-            proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), n)
-                .prop_map(move |ctrl| Curve::new(Knots::periodic_uniform(n, p).unwrap(), ctrl).unwrap())
+            proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), n).prop_map(
+                move |ctrl| Curve::new(Knots::periodic_uniform(n, p).unwrap(), ctrl).unwrap(),
+            )
         })
     }
 
@@ -579,91 +780,5 @@ mod tests {
             // Knots may sit inside [u-h, u+h] where C' is only continuous; the tolerance allows for that.
             prop_assert!(dist(&fd, &d[1]) < 1e-3 * (1.0 + norm(&d[1])));
         }
-    }
-}
-
-/// Control points of `C'` and `C''` on the same knot spans, so that one pass of de Boor's triangle gives the
-/// point and both derivatives (used where thousands of foot points are polished per fit).
-pub(crate) struct Hodograph<const D: usize> {
-    d1: Vec<[f64; D]>,
-    d2: Vec<[f64; D]>,
-}
-
-impl<const D: usize> Curve<D> {
-    pub(crate) fn hodograph(&self) -> Hodograph<D> {
-        let p = self.degree();
-        let t = self.knots.values();
-        let diff = |pts: &[[f64; D]], q: usize, shift: usize| -> Vec<[f64; D]> {
-            pts.windows(2)
-                .enumerate()
-                .map(|(i, w)| {
-                    let h = t[i + q + shift] - t[i + shift];
-                    if h > 0.0 {
-                        crate::point::scale(&sub(&w[1], &w[0]), q as f64 / h)
-                    } else {
-                        [0.0; D]
-                    }
-                })
-                .collect()
-        };
-        let d1 = diff(&self.ctrl, p, 1);
-        let d2 = if p >= 2 { diff(&d1, p - 1, 2) } else { Vec::new() };
-        Hodograph { d1, d2 }
-    }
-
-    /// `[C(u), C'(u), C''(u)]` on span `span` using precomputed derivative control points.
-    #[inline]
-    pub(crate) fn eval2(&self, h: &Hodograph<D>, span: usize, u: f64) -> [[f64; D]; 3] {
-        match self.degree() {
-            1 => self.eval2_fixed::<1, 2>(h, span, u),
-            2 => self.eval2_fixed::<2, 3>(h, span, u),
-            3 => self.eval2_fixed::<3, 4>(h, span, u),
-            4 => self.eval2_fixed::<4, 5>(h, span, u),
-            5 => self.eval2_fixed::<5, 6>(h, span, u),
-            _ => self.eval2_fixed::<{ crate::MAX_DEGREE }, BASIS_LEN>(h, span, u),
-        }
-    }
-
-    /// [`Curve::eval2`] for degree `P` known at compile time (the loops unroll, arrays have `L = P + 1`
-    /// entries); `P = MAX_DEGREE` stands for any degree above 5 and reads the actual degree at run time.
-    #[inline(always)]
-    fn eval2_fixed<const P: usize, const L: usize>(&self, h: &Hodograph<D>, span: usize, u: f64) -> [[f64; D]; 3] {
-        let p = if P == crate::MAX_DEGREE { self.degree() } else { P };
-        let t = self.knots.values();
-        let mut n = [0.0; L];
-        let mut lower = [[0.0; L]; 2];
-        let mut left = [0.0; L];
-        let mut right = [0.0; L];
-        n[0] = 1.0;
-        for j in 1..=p {
-            if j + 1 == p {
-                lower[1] = n;
-            }
-            if j == p {
-                lower[0] = n;
-            }
-            left[j] = u - t[span + 1 - j];
-            right[j] = t[span + j] - u;
-            let mut saved = 0.0;
-            for r in 0..j {
-                let temp = n[r] / (right[r + 1] + left[j - r]);
-                n[r] = saved + right[r + 1] * temp;
-                saved = left[j - r] * temp;
-            }
-            n[j] = saved;
-        }
-        let mut out = [[0.0; D]; 3];
-        for j in 0..=p {
-            axpy(&mut out[0], n[j], &self.ctrl[span - p + j]);
-        }
-        for r in 0..p {
-            axpy(&mut out[1], lower[0][r], &h.d1[span - p + r]);
-        }
-        if p >= 2 {
-            for r in 0..p - 1 {
-                axpy(&mut out[2], lower[1][r], &h.d2[span - p + r]);
-            }
-        }
-        out
     }
 }

@@ -23,10 +23,18 @@ pub enum Parameterization {
 /// to the first included; the points must not repeat the first one at the end).
 ///
 /// Fails on fewer than two points, NaN/Inf, or coinciding consecutive points under chord-based schemes.
-pub fn parameters<const D: usize>(points: &[[f64; D]], method: Parameterization, closed: bool) -> Result<Vec<f64>> {
+pub fn parameters<const D: usize>(
+    points: &[[f64; D]],
+    method: Parameterization,
+    closed: bool,
+) -> Result<Vec<f64>> {
     let m = points.len();
     if m < 2 {
-        return Err(Error::TooFewPoints { what: "parameterisation", need: 2, got: m });
+        return Err(Error::TooFewPoints {
+            what: "parameterisation",
+            need: 2,
+            got: m,
+        });
     }
     crate::error::check_finite("points", points)?;
     let segments = if closed { m } else { m - 1 };
@@ -68,11 +76,19 @@ pub fn parameters<const D: usize>(points: &[[f64; D]], method: Parameterization,
 /// assert_eq!(curve.num_control_points(), 5);
 /// # Ok::<(), manikin_bspline::Error>(())
 /// ```
-pub fn interpolate<const D: usize>(points: &[[f64; D]], degree: usize, method: Parameterization) -> Result<Curve<D>> {
+pub fn interpolate<const D: usize>(
+    points: &[[f64; D]],
+    degree: usize,
+    method: Parameterization,
+) -> Result<Curve<D>> {
     check_degree(degree)?;
     let m = points.len();
     if m < degree + 1 {
-        return Err(Error::TooFewPoints { what: "interpolation", need: degree + 1, got: m });
+        return Err(Error::TooFewPoints {
+            what: "interpolation",
+            need: degree + 1,
+            got: m,
+        });
     }
     let u = parameters(points, method, false)?;
     interpolate_with(points, &u, interpolation_knots(&u, degree, false)?)
@@ -88,7 +104,11 @@ pub fn interpolate_closed<const D: usize>(
     check_degree(degree)?;
     let m = points.len();
     if m < degree + 1 {
-        return Err(Error::TooFewPoints { what: "closed interpolation", need: degree + 1, got: m });
+        return Err(Error::TooFewPoints {
+            what: "closed interpolation",
+            need: degree + 1,
+            got: m,
+        });
     }
     let u = parameters(points, method, true)?;
     interpolate_with(points, &u, interpolation_knots(&u, degree, true)?)
@@ -99,12 +119,17 @@ pub fn interpolate_closed<const D: usize>(
 pub(crate) fn interpolation_knots(u: &[f64], p: usize, closed: bool) -> Result<Knots> {
     let m = u.len();
     if !closed {
-        let interior: Vec<f64> = (1..m - p).map(|j| u[j..j + p].iter().sum::<f64>() / p as f64).collect();
+        let interior: Vec<f64> = (1..m - p)
+            .map(|j| u[j..j + p].iter().sum::<f64>() / p as f64)
+            .collect();
         return Knots::clamped_with_interior(&interior, p);
     }
     let next = |i: usize| if i + 1 < m { u[i + 1] } else { 1.0 + u[0] };
-    let mut breaks: Vec<f64> =
-        if p % 2 == 1 { u.to_vec() } else { (0..m).map(|i| 0.5 * (u[i] + next(i))).collect() };
+    let mut breaks: Vec<f64> = if p % 2 == 1 {
+        u.to_vec()
+    } else {
+        (0..m).map(|i| 0.5 * (u[i] + next(i))).collect()
+    };
     breaks.push(breaks[0] + 1.0);
     Knots::periodic(&breaks, p)
 }
@@ -119,7 +144,11 @@ pub(crate) fn lsq_knots(u: &[f64], n: usize, p: usize, closed: bool) -> Result<K
 }
 
 /// The curve on `knots` through `points[i]` at `params[i]` (one point per control point).
-pub fn interpolate_with<const D: usize>(points: &[[f64; D]], params: &[f64], knots: Knots) -> Result<Curve<D>> {
+pub fn interpolate_with<const D: usize>(
+    points: &[[f64; D]],
+    params: &[f64],
+    knots: Knots,
+) -> Result<Curve<D>> {
     check_lengths(points.len(), params.len())?;
     crate::error::check_finite("points", points)?;
     crate::error::check_finite_values("parameters", params)?;
@@ -214,14 +243,24 @@ impl<const D: usize> LeastSquares<D> {
 /// assert_eq!(curve.num_control_points(), 12);
 /// # Ok::<(), manikin_bspline::Error>(())
 /// ```
-pub fn least_squares<const D: usize>(points: &[[f64; D]], opts: &LeastSquares<D>) -> Result<Curve<D>> {
+pub fn least_squares<const D: usize>(
+    points: &[[f64; D]],
+    opts: &LeastSquares<D>,
+) -> Result<Curve<D>> {
     check_degree(opts.degree)?;
     let (n, p, m) = (opts.control_points, opts.degree, points.len());
     if n < p + 1 {
-        return Err(Error::ControlPointCount { expected: p + 1, got: n });
+        return Err(Error::ControlPointCount {
+            expected: p + 1,
+            got: n,
+        });
     }
     if m < n {
-        return Err(Error::TooFewPoints { what: "least squares", need: n, got: m });
+        return Err(Error::TooFewPoints {
+            what: "least squares",
+            need: n,
+            got: m,
+        });
     }
     let u = parameters(points, opts.parameterization, opts.closed)?;
     let knots = lsq_knots(&u, n, p, opts.closed)?;
@@ -252,7 +291,9 @@ pub fn least_squares_with<const D: usize>(
             EndCondition::PointAndTangent(_) => 2,
         };
         if wants(&start) + wants(&end) > n {
-            return Err(Error::InvalidArgument(format!("end conditions fix more than the {n} control points")));
+            return Err(Error::InvalidArgument(format!(
+                "end conditions fix more than the {n} control points"
+            )));
         }
         // On clamped knots C(a) = P_0 and C'(a) = p (P_1 − P_0) / (t_{p+1} − t_1); likewise at the end.
         if start != EndCondition::Free {
@@ -306,15 +347,24 @@ pub(crate) fn closed_lsq_knots(u: &[f64], n: usize, p: usize) -> Result<Knots> {
     Knots::periodic(&breaks, p)
 }
 
+/// Whether `x` is a positive finite number (false for NaN).
+pub(crate) fn is_positive_finite(x: f64) -> bool {
+    x.is_finite() && x > 0.0
+}
+
 fn check_lengths(points: usize, params: usize) -> Result<()> {
     if points != params {
-        return Err(Error::InvalidArgument(format!("{points} points but {params} parameters")));
+        return Err(Error::InvalidArgument(format!(
+            "{points} points but {params} parameters"
+        )));
     }
     Ok(())
 }
 
 pub(crate) fn to_points<const D: usize>(flat: &[f64]) -> Vec<[f64; D]> {
-    flat.chunks_exact(D).map(|c| std::array::from_fn(|k| c[k])).collect()
+    flat.chunks_exact(D)
+        .map(|c| std::array::from_fn(|k| c[k]))
+        .collect()
 }
 
 /// One collocation row: the first basis index and the `p + 1` non-zero basis values.
@@ -343,7 +393,12 @@ fn distinct_firsts(rows: &[(usize, [f64; BASIS_LEN])]) -> Vec<usize> {
 
 /// Solves the square collocation system `N X = B` in place: `x` holds `B` (one row of `w` values per parameter)
 /// and receives `X` (one row per control point).
-pub(crate) fn solve_interpolation(knots: &Knots, params: &[f64], x: &mut [f64], w: usize) -> Result<()> {
+pub(crate) fn solve_interpolation(
+    knots: &Knots,
+    params: &[f64],
+    x: &mut [f64],
+    w: usize,
+) -> Result<()> {
     let n = knots.num_control_points();
     let p = knots.degree();
     let rows = collocation(knots, params);
@@ -352,7 +407,9 @@ pub(crate) fn solve_interpolation(knots: &Knots, params: &[f64], x: &mut [f64], 
     let periodic = knots.is_periodic();
     let shift = if periodic {
         let (first, vals) = &rows[0];
-        let jmax = (0..=p).max_by(|&a, &b| vals[a].total_cmp(&vals[b])).unwrap_or(0);
+        let jmax = (0..=p)
+            .max_by(|&a, &b| vals[a].total_cmp(&vals[b]))
+            .unwrap_or(0);
         knots.ctrl_index(first + jmax)
     } else {
         0
@@ -408,7 +465,10 @@ pub(crate) fn solve_least_squares(
         }
         let row = &data[r * w..(r + 1) * w];
         for a in 0..bs {
-            for (x, &d) in ntd[(first + a) * w..(first + a + 1) * w].iter_mut().zip(row) {
+            for (x, &d) in ntd[(first + a) * w..(first + a + 1) * w]
+                .iter_mut()
+                .zip(row)
+            {
                 *x += vals[a] * d;
             }
         }
@@ -432,7 +492,10 @@ pub(crate) fn solve_least_squares(
         let unknown = &unknown;
         (0..=p).flat_map(move |a| {
             (0..=p).filter_map(move |b| {
-                Some((unknown[knots.ctrl_index(first + a)]?, unknown[knots.ctrl_index(first + b)]?))
+                Some((
+                    unknown[knots.ctrl_index(first + a)]?,
+                    unknown[knots.ctrl_index(first + b)]?,
+                ))
             })
         })
     });
@@ -447,7 +510,9 @@ pub(crate) fn solve_least_squares(
     }
     for (first, block) in &blocks {
         for a in 0..bs {
-            let Some(ia) = unknown[knots.ctrl_index(first + a)] else { continue };
+            let Some(ia) = unknown[knots.ctrl_index(first + a)] else {
+                continue;
+            };
             for b in 0..bs {
                 let cb = knots.ctrl_index(first + b);
                 let g = block[a * bs + b];
@@ -455,7 +520,10 @@ pub(crate) fn solve_least_squares(
                     Some(ib) => ata.add(ia, ib, g),
                     // A held control point moves its contribution to the right-hand side.
                     None => {
-                        for (x, &h) in rhs[ia * w..(ia + 1) * w].iter_mut().zip(&held[cb * w..(cb + 1) * w]) {
+                        for (x, &h) in rhs[ia * w..(ia + 1) * w]
+                            .iter_mut()
+                            .zip(&held[cb * w..(cb + 1) * w])
+                        {
                             *x -= g * h;
                         }
                     }
@@ -552,6 +620,8 @@ pub struct FitReport<const D: usize> {
 /// The error-bounded fit: a curve with few control points whose distance to every input point is at most
 /// `opts.tolerance` (an L∞ bound on the geometric error, not an L2 budget).
 ///
+/// An open curve starts at the first point and ends at the last one.
+///
 /// It starts from a single polynomial piece (`p + 1` control points). For each knot vector it alternates foot-point
 /// projection (every parameter moves to its point's foot point, so the error measured is geometric) with
 /// tangent-distance least squares, until a pass gains less than 5 %. While the tolerance is not met it inserts
@@ -569,20 +639,33 @@ pub struct FitReport<const D: usize> {
 /// assert!(fit.control_points <= 6);
 /// # Ok::<(), manikin_bspline::Error>(())
 /// ```
-pub fn fit_tolerance<const D: usize>(points: &[[f64; D]], opts: &ToleranceFit) -> Result<FitReport<D>> {
+pub fn fit_tolerance<const D: usize>(
+    points: &[[f64; D]],
+    opts: &ToleranceFit,
+) -> Result<FitReport<D>> {
     check_degree(opts.degree)?;
-    if !(opts.tolerance > 0.0) || !opts.tolerance.is_finite() {
-        return Err(Error::InvalidArgument(format!("tolerance must be positive and finite, got {}", opts.tolerance)));
+    if !is_positive_finite(opts.tolerance) {
+        return Err(Error::InvalidArgument(format!(
+            "tolerance must be positive and finite, got {}",
+            opts.tolerance
+        )));
     }
     let p = opts.degree;
     let m = points.len();
     if m < p + 1 {
-        return Err(Error::TooFewPoints { what: "error-bounded fit", need: p + 1, got: m });
+        return Err(Error::TooFewPoints {
+            what: "error-bounded fit",
+            need: p + 1,
+            got: m,
+        });
     }
     let limit = opts.max_control_points.unwrap_or(m).min(m);
     let mut u = parameters(points, opts.parameterization, opts.closed)?;
-    let mut knots =
-        if opts.closed { closed_lsq_knots(&u, (p + 1).min(m), p)? } else { Knots::clamped_uniform(p + 1, p)? };
+    let mut knots = if opts.closed {
+        closed_lsq_knots(&u, (p + 1).min(m), p)?
+    } else {
+        Knots::clamped_uniform(p + 1, p)?
+    };
     let initial = u.clone();
     let data = points.as_flattened();
     let mut solves = 0;
@@ -590,8 +673,19 @@ pub fn fit_tolerance<const D: usize>(points: &[[f64; D]], opts: &ToleranceFit) -
     loop {
         // Corrected parameters can leave a span without data; then restart this knot vector from the initial
         // parameterisation.
+        let ends: Vec<(usize, Vec<f64>)> = if opts.closed {
+            Vec::new()
+        } else {
+            vec![
+                (0, points[0].to_vec()),
+                (knots.num_control_points() - 1, points[m - 1].to_vec()),
+            ]
+        };
         let lsq = |u: &[f64]| -> Result<Curve<D>> {
-            Curve::new(knots.clone(), to_points(&solve_least_squares(&knots, u, data, D, &[])?))
+            Curve::new(
+                knots.clone(),
+                to_points(&solve_least_squares(&knots, u, data, D, &ends)?),
+            )
         };
         let curve = match lsq(&u) {
             Err(Error::Singular(_)) => {
@@ -607,7 +701,9 @@ pub fn fit_tolerance<const D: usize>(points: &[[f64; D]], opts: &ToleranceFit) -
             if cur.max <= opts.tolerance {
                 break;
             }
-            let Ok(ctrl) = tangent_distance_fit(&knots, points, &cur, opts.closed) else { break };
+            let Ok(ctrl) = tangent_distance_fit(&knots, points, &cur, opts.closed) else {
+                break;
+            };
             let next = Curve::new(knots.clone(), ctrl)?;
             solves += 1;
             let foot = Footpoints::of(&next, points, &cur.params, opts.closed);
@@ -637,12 +733,20 @@ pub fn fit_tolerance<const D: usize>(points: &[[f64; D]], opts: &ToleranceFit) -
                 solves,
             });
         }
-        let next_knots = if n < limit { split_worst_span(&knots, &u, &cur.errors)? } else { None };
+        let next_knots = if n < limit {
+            split_worst_span(&knots, &u, &cur.errors)?
+        } else {
+            None
+        };
         match next_knots {
             Some(k) => knots = k,
             None => {
                 let (achieved, control_points) = best.expect("at least one fit was made");
-                return Err(Error::ToleranceNotReached { tolerance: opts.tolerance, achieved, control_points });
+                return Err(Error::ToleranceNotReached {
+                    tolerance: opts.tolerance,
+                    achieved,
+                    control_points,
+                });
             }
         }
     }
@@ -678,7 +782,7 @@ impl<const D: usize> Footpoints<D> {
             let mut t = start[i];
             span = knots.span_from(t, span);
             let mut e = curve.eval2(&h, span, t);
-            for _ in 0..if pinned { 0 } else { 4 } {
+            for _ in 0..if pinned { 0 } else { 3 } {
                 let r = sub(&e[0], q);
                 let g = dot(&e[1], &r);
                 let gp = dot(&e[2], &r) + dot(&e[1], &e[1]);
@@ -686,7 +790,11 @@ impl<const D: usize> Footpoints<D> {
                     break;
                 }
                 let step = g / gp;
-                let next = if closed { knots.wrap(t - step) } else { (t - step).clamp(a, b) };
+                let next = if closed {
+                    knots.wrap(t - step)
+                } else {
+                    (t - step).clamp(a, b)
+                };
                 span = knots.span_from(next, span);
                 let e_next = curve.eval2(&h, span, next);
                 // Newton may overshoot on a strongly curved piece: accept only steps that bring the point closer.
@@ -730,7 +838,9 @@ fn tangent_distance_fit<const D: usize>(
         let t = &foot.tangents[i];
         let pinned = !closed && (i == 0 || i == m - 1);
         let s = if pinned { 0.0 } else { 1.0 - ALPHA };
-        std::array::from_fn(|a| std::array::from_fn(|b| f64::from(u8::from(a == b)) - s * t[a] * t[b]))
+        std::array::from_fn(|a| {
+            std::array::from_fn(|b| f64::from(u8::from(a == b)) - s * t[a] * t[b])
+        })
     };
     let firsts = distinct_firsts(&rows);
     let pattern = firsts.iter().flat_map(|&first| {
@@ -748,14 +858,31 @@ fn tangent_distance_fit<const D: usize>(
     let bs = (p + 1) * D;
     let mut block = vec![0.0; bs * bs];
     let mut block_first = None;
-    let flush = |ata: &mut Matrix, block: &mut [f64], first: usize| {
+    // Open curves keep their end control points on the end data points; their columns move to the right-hand
+    // side and their rows become identities.
+    let held = |c: usize| -> Option<&[f64; D]> {
+        match c {
+            _ if closed => None,
+            0 => Some(&points[0]),
+            _ if c == n - 1 => Some(&points[m - 1]),
+            _ => None,
+        }
+    };
+    let flush = |ata: &mut Matrix, rhs: &mut [f64], block: &mut [f64], first: usize| {
         for a in 0..=p {
             let ia = knots.ctrl_index(first + a);
+            if held(ia).is_some() {
+                continue;
+            }
             for b in 0..=p {
                 let ib = knots.ctrl_index(first + b);
                 for k in 0..D {
                     for l in 0..D {
-                        ata.add(ia * D + k, ib * D + l, block[(a * D + k) * bs + b * D + l]);
+                        let g = block[(a * D + k) * bs + b * D + l];
+                        match held(ib) {
+                            Some(v) => rhs[ia * D + k] -= g * v[l],
+                            None => ata.add(ia * D + k, ib * D + l, g),
+                        }
                     }
                 }
             }
@@ -765,7 +892,7 @@ fn tangent_distance_fit<const D: usize>(
     for (i, (first, vals)) in rows.iter().enumerate() {
         if block_first != Some(*first) {
             if let Some(f) = block_first {
-                flush(&mut ata, &mut block, f);
+                flush(&mut ata, &mut rhs, &mut block, f);
             }
             block_first = Some(*first);
         }
@@ -788,7 +915,15 @@ fn tangent_distance_fit<const D: usize>(
         }
     }
     if let Some(f) = block_first {
-        flush(&mut ata, &mut block, f);
+        flush(&mut ata, &mut rhs, &mut block, f);
+    }
+    for c in [0, n - 1] {
+        if let Some(v) = held(c) {
+            for k in 0..D {
+                ata.add(c * D + k, c * D + k, 1.0);
+                rhs[c * D + k] = v[k];
+            }
+        }
     }
     ata.factor()?;
     ata.solve(&mut rhs, 1);
@@ -863,7 +998,11 @@ mod tests {
             .map(|i| {
                 let a = std::f64::consts::TAU * i as f64 / m as f64;
                 let r = 1.0 + 0.05 * (3.0 * a).cos();
-                [0.16 * r * a.cos(), 0.11 * r * a.sin(), 0.01 * (2.0 * a).sin()]
+                [
+                    0.16 * r * a.cos(),
+                    0.11 * r * a.sin(),
+                    0.01 * (2.0 * a).sin(),
+                ]
             })
             .collect()
     }
@@ -873,7 +1012,8 @@ mod tests {
         for closed in [false, true] {
             for p in 1..=5 {
                 let pts = if closed { ring(20) } else { wavy(20) };
-                let c = least_squares(&pts, &LeastSquares::new(12).degree(p).closed(closed)).unwrap();
+                let c =
+                    least_squares(&pts, &LeastSquares::new(12).degree(p).closed(closed)).unwrap();
                 let h = c.hodograph();
                 for i in 0..50 {
                     let u = i as f64 / 50.0;
@@ -881,7 +1021,10 @@ mod tests {
                     let fast = c.eval2(&h, span, u);
                     let slow = c.derivatives(u, 2);
                     for k in 0..3 {
-                        assert!(dist(&fast[k], &slow[k]) < 1e-9 * (1.0 + crate::point::norm(&slow[k])), "p={p} k={k}");
+                        assert!(
+                            dist(&fast[k], &slow[k]) < 1e-9 * (1.0 + crate::point::norm(&slow[k])),
+                            "p={p} k={k}"
+                        );
                     }
                 }
             }
@@ -895,7 +1038,10 @@ mod tests {
         let d1 = [1.0, -1.0, 0.5];
         let c = least_squares(
             &pts,
-            &LeastSquares::new(8).ends(EndCondition::PointAndTangent(d0), EndCondition::PointAndTangent(d1)),
+            &LeastSquares::new(8).ends(
+                EndCondition::PointAndTangent(d0),
+                EndCondition::PointAndTangent(d1),
+            ),
         )
         .unwrap();
         assert!(dist(&c.point(0.0), &pts[0]) < 1e-14);
@@ -907,17 +1053,27 @@ mod tests {
     #[test]
     fn bad_input_is_reported() {
         assert!(matches!(
-            interpolate(&[[0.0, 0.0], [0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], 3, Parameterization::ChordLength),
+            interpolate(
+                &[[0.0, 0.0], [0.0, 0.0], [1.0, 1.0], [2.0, 0.0]],
+                3,
+                Parameterization::ChordLength
+            ),
             Err(Error::DuplicatePoints { index: 0, next: 1 })
         ));
-        assert!(matches!(interpolate(&[[0.0], [1.0]], 3, Parameterization::Uniform), Err(Error::TooFewPoints { .. })));
+        assert!(matches!(
+            interpolate(&[[0.0], [1.0]], 3, Parameterization::Uniform),
+            Err(Error::TooFewPoints { .. })
+        ));
         assert!(matches!(
             fit_tolerance(&wavy(10), &ToleranceFit::new(f64::NAN)),
             Err(Error::InvalidArgument(_))
         ));
         let mut pts = wavy(10);
         pts[3][1] = f64::INFINITY;
-        assert!(matches!(least_squares(&pts, &LeastSquares::new(5)), Err(Error::NonFinite { index: 3, .. })));
+        assert!(matches!(
+            least_squares(&pts, &LeastSquares::new(5)),
+            Err(Error::NonFinite { index: 3, .. })
+        ));
         assert!(matches!(
             fit_tolerance(&wavy(30), &ToleranceFit::new(1e-9).max_control_points(6)),
             Err(Error::ToleranceNotReached { .. })
@@ -930,7 +1086,11 @@ mod tests {
         let fit = fit_tolerance(&pts, &ToleranceFit::new(1e-4).closed(true)).unwrap();
         assert!(fit.curve.is_closed());
         assert!(fit.max_error <= 1e-4);
-        assert!(fit.control_points < 40, "{} control points", fit.control_points);
+        assert!(
+            fit.control_points < 40,
+            "{} control points",
+            fit.control_points
+        );
         for q in pts.iter().step_by(37) {
             assert!(fit.curve.closest_point(q).distance <= 1e-4);
         }

@@ -35,7 +35,11 @@ impl Knots {
     /// ```
     pub fn new(values: Vec<f64>, degree: usize) -> Result<Self> {
         check_degree(degree)?;
-        let k = Self { values, degree, periodic: false };
+        let k = Self {
+            values,
+            degree,
+            periodic: false,
+        };
         k.validate()?;
         Ok(k)
     }
@@ -67,7 +71,9 @@ impl Knots {
         check_degree(degree)?;
         check_count(n_ctrl, degree + 1)?;
         let spans = (n_ctrl - degree) as f64;
-        let values = (0..n_ctrl + degree + 1).map(|i| (i as f64 - degree as f64) / spans).collect();
+        let values = (0..n_ctrl + degree + 1)
+            .map(|i| (i as f64 - degree as f64) / spans)
+            .collect();
         Self::new(values, degree)
     }
 
@@ -99,7 +105,11 @@ impl Knots {
         values.extend((0..p).map(|i| breaks[n - p + i] - period));
         values.extend_from_slice(breaks);
         values.extend((1..=p).map(|j| breaks[j] + period));
-        let k = Self { values, degree, periodic: true };
+        let k = Self {
+            values,
+            degree,
+            periodic: true,
+        };
         k.validate()?;
         Ok(k)
     }
@@ -116,7 +126,12 @@ impl Knots {
         }
         crate::error::check_finite_values("knots", t)?;
         if let Some(i) = t.windows(2).position(|w| w[1] < w[0]) {
-            return Err(Error::Knots(format!("knot {} ({}) is below knot {i} ({})", i + 1, t[i + 1], t[i])));
+            return Err(Error::Knots(format!(
+                "knot {} ({}) is below knot {i} ({})",
+                i + 1,
+                t[i + 1],
+                t[i]
+            )));
         }
         // Interior multiplicity above p would break the curve apart.
         let (lo, hi) = (p + 1, t.len() - p - 1);
@@ -127,10 +142,13 @@ impl Knots {
                 j += 1;
             }
             let mult = j - i + 1;
-            let at_end = i < lo && !self.periodic || j >= hi && !self.periodic;
+            let at_end = !self.periodic && (i < lo || j >= hi);
             let limit = if at_end { p + 1 } else { p };
             if mult > limit {
-                return Err(Error::Knots(format!("knot {} repeats {mult} times (at most {limit})", t[i])));
+                return Err(Error::Knots(format!(
+                    "knot {} repeats {mult} times (at most {limit})",
+                    t[i]
+                )));
             }
             i = j + 1;
         }
@@ -230,15 +248,13 @@ impl Knots {
         let t = &self.values;
         let n = self.num_basis();
         if hint >= self.degree && hint < n {
-            let mut k = hint;
-            for _ in 0..4 {
-                if u >= t[k] && u < t[k + 1] {
-                    return k;
-                }
-                if u < t[k] || k + 1 >= n {
+            for k in hint..(hint + 4).min(n) {
+                if u < t[k] {
                     break;
                 }
-                k += 1;
+                if u < t[k + 1] {
+                    return k;
+                }
             }
         }
         self.span(u)
@@ -274,7 +290,11 @@ impl Knots {
 
     /// [`Knots::basis`] for a degree `P` known at compile time (`L = P + 1`), so the recurrence unrolls.
     #[inline(always)]
-    pub(crate) fn basis_fixed<const P: usize, const L: usize>(&self, span: usize, u: f64) -> [f64; L] {
+    pub(crate) fn basis_fixed<const P: usize, const L: usize>(
+        &self,
+        span: usize,
+        u: f64,
+    ) -> [f64; L] {
         debug_assert_eq!(P, self.degree);
         let t = &self.values[span + 1 - P..=span + P];
         let mut n = [0.0; L];
@@ -335,7 +355,11 @@ impl Knots {
                     d = a[s2][0] * ndu[rk as usize][pk];
                 }
                 let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
-                let j2 = if (r as isize - 1) <= pk as isize { k - 1 } else { p - r };
+                let j2 = if (r as isize - 1) <= pk as isize {
+                    k - 1
+                } else {
+                    p - r
+                };
                 for j in j1..=j2 {
                     let idx = (rk + j as isize) as usize;
                     a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][idx];
@@ -381,14 +405,20 @@ impl Knots {
 
 pub(crate) fn check_degree(degree: usize) -> Result<()> {
     if degree == 0 || degree > MAX_DEGREE {
-        return Err(Error::Degree { degree, max: MAX_DEGREE });
+        return Err(Error::Degree {
+            degree,
+            max: MAX_DEGREE,
+        });
     }
     Ok(())
 }
 
 fn check_count(n_ctrl: usize, need: usize) -> Result<()> {
     if n_ctrl < need {
-        return Err(Error::ControlPointCount { expected: need, got: n_ctrl });
+        return Err(Error::ControlPointCount {
+            expected: need,
+            got: n_ctrl,
+        });
     }
     Ok(())
 }
@@ -400,13 +430,31 @@ mod tests {
 
     #[test]
     fn rejects_bad_vectors() {
-        assert!(matches!(Knots::new(vec![0., 0., 1., 0.5], 1), Err(Error::Knots(_))));
+        assert!(matches!(
+            Knots::new(vec![0., 0., 1., 0.5], 1),
+            Err(Error::Knots(_))
+        ));
         assert!(matches!(Knots::new(vec![0., 1.], 1), Err(Error::Knots(_))));
-        assert!(matches!(Knots::new(vec![0., 0., 0.5, 0.5, 0.5, 1., 1.], 2), Err(Error::Knots(_))));
-        assert!(matches!(Knots::new(vec![0., 0., f64::NAN, 1., 1.], 1), Err(Error::NonFinite { .. })));
-        assert!(matches!(Knots::new(vec![0., 0., 0., 0.], 1), Err(Error::Knots(_))));
-        assert!(matches!(Knots::clamped_uniform(3, 0), Err(Error::Degree { .. })));
-        assert!(matches!(Knots::clamped_uniform(3, 3), Err(Error::ControlPointCount { .. })));
+        assert!(matches!(
+            Knots::new(vec![0., 0., 0.5, 0.5, 0.5, 1., 1.], 2),
+            Err(Error::Knots(_))
+        ));
+        assert!(matches!(
+            Knots::new(vec![0., 0., f64::NAN, 1., 1.], 1),
+            Err(Error::NonFinite { .. })
+        ));
+        assert!(matches!(
+            Knots::new(vec![0., 0., 0., 0.], 1),
+            Err(Error::Knots(_))
+        ));
+        assert!(matches!(
+            Knots::clamped_uniform(3, 0),
+            Err(Error::Degree { .. })
+        ));
+        assert!(matches!(
+            Knots::clamped_uniform(3, 3),
+            Err(Error::ControlPointCount { .. })
+        ));
     }
 
     #[test]
@@ -420,7 +468,11 @@ mod tests {
         // NURBS Book Ex. 2.3: N_{2..4,2}(5/2) = 1/8, 6/8, 1/8.
         let mut n = [0.0; BASIS_LEN];
         k.basis(4, 2.5, &mut n);
-        assert!((n[0] - 0.125).abs() < 1e-15 && (n[1] - 0.75).abs() < 1e-15 && (n[2] - 0.125).abs() < 1e-15);
+        assert!(
+            (n[0] - 0.125).abs() < 1e-15
+                && (n[1] - 0.75).abs() < 1e-15
+                && (n[2] - 0.125).abs() < 1e-15
+        );
     }
 
     #[test]

@@ -33,6 +33,8 @@
 //! * `rayon` (default): parallel batch evaluation ([`Curve::par_points`], [`Surface::par_grid`]).
 
 #![warn(missing_docs)]
+// The numeric kernels index several arrays in step, as the textbook algorithms they follow do.
+#![allow(clippy::needless_range_loop)]
 
 mod curve;
 mod error;
@@ -46,8 +48,9 @@ mod surface;
 pub use curve::{Curve, Polyline, Projection};
 pub use error::{Error, Result};
 pub use fit::{
-    fit_tolerance, interpolate, interpolate_closed, interpolate_with, least_squares, least_squares_with, parameters,
-    EndCondition, FitReport, LeastSquares, Parameterization, ToleranceFit,
+    fit_tolerance, interpolate, interpolate_closed, interpolate_with, least_squares,
+    least_squares_with, parameters, EndCondition, FitReport, LeastSquares, Parameterization,
+    ToleranceFit,
 };
 pub use knots::Knots;
 pub use stitch::{boundary_loops, max_dihedral, stitch, Stitch, StitchOptions, Stitched};

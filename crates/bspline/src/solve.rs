@@ -28,10 +28,22 @@ impl Matrix {
     /// An all-zero matrix with the envelope bounds of [`Profile::with_bounds`]; a band layout when the envelope's
     /// widest row and column fit a band no larger than the profile.
     pub(crate) fn with_bounds(row_start: Vec<usize>, col_start: Vec<usize>) -> Self {
-        let kl = row_start.iter().enumerate().map(|(i, &r)| i - r).max().unwrap_or(0);
-        let ku = col_start.iter().enumerate().map(|(j, &c)| j - c).max().unwrap_or(0);
+        let kl = row_start
+            .iter()
+            .enumerate()
+            .map(|(i, &r)| i - r)
+            .max()
+            .unwrap_or(0);
+        let ku = col_start
+            .iter()
+            .enumerate()
+            .map(|(j, &c)| j - c)
+            .max()
+            .unwrap_or(0);
         let n = row_start.len();
-        let profile_len: usize = (0..n).map(|i| 2 * i + 1 - row_start[i] - col_start[i]).sum();
+        let profile_len: usize = (0..n)
+            .map(|i| 2 * i + 1 - row_start[i] - col_start[i])
+            .sum();
         if n * (kl + ku + 1) <= 2 * profile_len {
             Self::Banded(Banded::new(n, kl, ku))
         } else {
@@ -75,7 +87,12 @@ pub(crate) struct Banded {
 
 impl Banded {
     fn new(n: usize, kl: usize, ku: usize) -> Self {
-        Self { n, kl, ku, a: vec![0.0; n * (kl + ku + 1)] }
+        Self {
+            n,
+            kl,
+            ku,
+            a: vec![0.0; n * (kl + ku + 1)],
+        }
     }
 
     #[inline]
@@ -96,7 +113,8 @@ impl Banded {
         let width = self.kl + self.ku + 1;
         for k in 0..self.n {
             let pivot = self.a[self.idx(k, k)];
-            if !(pivot.abs() > tiny) {
+            // Also catches a NaN pivot.
+            if pivot.abs().partial_cmp(&tiny) != Some(std::cmp::Ordering::Greater) {
                 return Err(Error::Singular(k));
             }
             let jend = (k + self.ku).min(self.n - 1);
@@ -192,7 +210,15 @@ impl Profile {
         }
         l_off.push(lo);
         u_off.push(uo);
-        Self { n, row_start, col_start, l_off, u_off, l: vec![0.0; lo], u: vec![0.0; uo] }
+        Self {
+            n,
+            row_start,
+            col_start,
+            l_off,
+            u_off,
+            l: vec![0.0; lo],
+            u: vec![0.0; uo],
+        }
     }
 
     /// `A[i][j] += v`; `(i, j)` must lie in the envelope.
@@ -207,7 +233,11 @@ impl Profile {
 
     /// Doolittle LU in place (unit lower `L`). Fails on a pivot that is zero relative to the matrix scale.
     pub(crate) fn factor(&mut self) -> Result<()> {
-        let scale = self.u.iter().chain(&self.l).fold(0.0f64, |m, v| m.max(v.abs()));
+        let scale = self
+            .u
+            .iter()
+            .chain(&self.l)
+            .fold(0.0f64, |m, v| m.max(v.abs()));
         let tiny = scale * 1e-13;
         for j in 0..self.n {
             // Row j of L: L[j][i] = (A[j][i] − Σ_k L[j][k] U[k][i]) / U[i][i].
@@ -233,7 +263,7 @@ impl Profile {
                 self.u[self.u_off[j] + i - cj] -= s;
             }
             let d = self.u[self.u_off[j] + j - cj];
-            if !(d.abs() > tiny) {
+            if d.abs().partial_cmp(&tiny) != Some(std::cmp::Ordering::Greater) {
                 return Err(Error::Singular(j));
             }
         }
@@ -290,7 +320,19 @@ mod tests {
     fn banded_and_profile_layouts_agree() {
         let n: usize = 40;
         let entries: Vec<(usize, usize, f64)> = (0..n)
-            .flat_map(|i| (i.saturating_sub(2)..(i + 4).min(n)).map(move |j| (i, j, if i == j { 6.0 } else { 1.0 / (1 + i + j) as f64 })))
+            .flat_map(|i| {
+                (i.saturating_sub(2)..(i + 4).min(n)).map(move |j| {
+                    (
+                        i,
+                        j,
+                        if i == j {
+                            6.0
+                        } else {
+                            1.0 / (1 + i + j) as f64
+                        },
+                    )
+                })
+            })
             .collect();
         let mut banded = Matrix::with_pattern(n, entries.iter().map(|&(i, j, _)| (i, j)));
         assert!(matches!(banded, Matrix::Banded(_)));
@@ -316,7 +358,11 @@ mod tests {
         // And x solves the system.
         for i in 0..n {
             for c in 0..2 {
-                let ax: f64 = entries.iter().filter(|e| e.0 == i).map(|e| e.2 * x1[e.1 * 2 + c]).sum();
+                let ax: f64 = entries
+                    .iter()
+                    .filter(|e| e.0 == i)
+                    .map(|e| e.2 * x1[e.1 * 2 + c])
+                    .sum();
                 assert!((ax - rhs[i * 2 + c]).abs() < 1e-12);
             }
         }
@@ -326,16 +372,31 @@ mod tests {
     fn solves_a_cyclic_tridiagonal_system() {
         let n = 7;
         let entries: Vec<(usize, usize, f64)> = (0..n)
-            .flat_map(|i| [(i, (i + n - 1) % n, 1.0), (i, i, 4.0), (i, (i + 1) % n, 1.0)])
+            .flat_map(|i| {
+                [
+                    (i, (i + n - 1) % n, 1.0),
+                    (i, i, 4.0),
+                    (i, (i + 1) % n, 1.0),
+                ]
+            })
             .collect();
         let mut m = Matrix::with_pattern(n, entries.iter().map(|&(i, j, _)| (i, j)));
-        assert!(matches!(m, Matrix::Profile(_)), "a cyclic matrix takes the profile layout");
+        assert!(
+            matches!(m, Matrix::Profile(_)),
+            "a cyclic matrix takes the profile layout"
+        );
         for &(i, j, v) in &entries {
             m.add(i, j, v);
         }
         let x_true: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
         let mut b: Vec<f64> = (0..n)
-            .map(|i| entries.iter().filter(|e| e.0 == i).map(|e| e.2 * x_true[e.1]).sum())
+            .map(|i| {
+                entries
+                    .iter()
+                    .filter(|e| e.0 == i)
+                    .map(|e| e.2 * x_true[e.1])
+                    .sum()
+            })
             .collect();
         m.factor().unwrap();
         m.solve(&mut b, 1);

@@ -19,7 +19,9 @@ pub fn boundary_loops(triangles: &[[u32; 3]], num_vertices: usize) -> Result<Vec
     let mut edges: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 3);
     for (t, tri) in triangles.iter().enumerate() {
         if tri.iter().any(|&v| v as usize >= num_vertices) {
-            return Err(Error::Mesh(format!("triangle {t} has a vertex index beyond {num_vertices} vertices")));
+            return Err(Error::Mesh(format!(
+                "triangle {t} has a vertex index beyond {num_vertices} vertices"
+            )));
         }
         if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
             return Err(Error::Mesh(format!("triangle {t} repeats a vertex")));
@@ -39,7 +41,9 @@ pub fn boundary_loops(triangles: &[[u32; 3]], num_vertices: usize) -> Result<Vec
     let mut next: HashMap<u32, u32> = HashMap::new();
     for &(a, b) in edges.keys() {
         if !edges.contains_key(&(b, a)) && next.insert(a, b).is_some() {
-            return Err(Error::Mesh(format!("boundary vertex {a} is shared by two boundary loops")));
+            return Err(Error::Mesh(format!(
+                "boundary vertex {a} is shared by two boundary loops"
+            )));
         }
     }
     let mut starts: Vec<u32> = next.keys().copied().collect();
@@ -55,10 +59,14 @@ pub fn boundary_loops(triangles: &[[u32; 3]], num_vertices: usize) -> Result<Vec
         let mut v = next[&s];
         while v != s {
             if !seen.insert(v) {
-                return Err(Error::Mesh(format!("boundary through vertex {v} does not close")));
+                return Err(Error::Mesh(format!(
+                    "boundary through vertex {v} does not close"
+                )));
             }
             lp.push(v);
-            v = *next.get(&v).ok_or_else(|| Error::Mesh(format!("boundary stops at vertex {v}")))?;
+            v = *next
+                .get(&v)
+                .ok_or_else(|| Error::Mesh(format!("boundary stops at vertex {v}")))?;
         }
         loops.push(lp);
     }
@@ -90,7 +98,11 @@ pub struct StitchOptions {
 
 impl Default for StitchOptions {
     fn default() -> Self {
-        Self { rings: 4, ring_vertices: None, tangent_scale: 1.0 }
+        Self {
+            rings: 4,
+            ring_vertices: None,
+            tangent_scale: 1.0,
+        }
     }
 }
 
@@ -124,10 +136,19 @@ pub struct Stitched {
 /// boundary, is watertight.
 pub fn stitch(a: &Stitch, b: &Stitch, opts: &StitchOptions) -> Result<Stitched> {
     if !(opts.tangent_scale.is_finite() && opts.tangent_scale >= 0.0) {
-        return Err(Error::InvalidArgument(format!("tangent_scale {} must be finite and ≥ 0", opts.tangent_scale)));
+        return Err(Error::InvalidArgument(format!(
+            "tangent_scale {} must be finite and ≥ 0",
+            opts.tangent_scale
+        )));
     }
-    if opts.rings > 1024 || opts.ring_vertices.is_some_and(|n| !(3..=1 << 20).contains(&n)) {
-        return Err(Error::InvalidArgument("rings ≤ 1024 and 3 ≤ ring_vertices ≤ 2^20".into()));
+    if opts.rings > 1024
+        || opts
+            .ring_vertices
+            .is_some_and(|n| !(3..=1 << 20).contains(&n))
+    {
+        return Err(Error::InvalidArgument(
+            "rings ≤ 1024 and 3 ≤ ring_vertices ≤ 2^20".into(),
+        ));
     }
     let side_a = Side::new(a, "a")?;
     let side_b = Side::new(b, "b")?;
@@ -145,7 +166,8 @@ pub fn stitch(a: &Stitch, b: &Stitch, opts: &StitchOptions) -> Result<Stitched> 
     let mut positions: Vec<[f32; 3]> = Vec::with_capacity(first_new + ring_n * opts.rings);
     positions.extend_from_slice(a.positions);
     positions.extend_from_slice(b.positions);
-    let mut triangles: Vec<[u32; 3]> = Vec::with_capacity(a.triangles.len() + b.triangles.len() + 2 * ring_n * (opts.rings + 1));
+    let mut triangles: Vec<[u32; 3]> =
+        Vec::with_capacity(a.triangles.len() + b.triangles.len() + 2 * ring_n * (opts.rings + 1));
     triangles.extend_from_slice(a.triangles);
     triangles.extend(b.triangles.iter().map(|t| t.map(|v| v + base_b)));
     let first_bridge_triangle = triangles.len();
@@ -171,7 +193,10 @@ pub fn stitch(a: &Stitch, b: &Stitch, opts: &StitchOptions) -> Result<Stitched> 
         }
         rings.push(((start..start + ring_n as u32).collect(), s_ring.clone()));
     }
-    let shifted_b: Vec<f64> = params_b.iter().map(|&s| (s - offset).rem_euclid(1.0)).collect();
+    let shifted_b: Vec<f64> = params_b
+        .iter()
+        .map(|&s| (s - offset).rem_euclid(1.0))
+        .collect();
     rings.push((loop_b.iter().map(|&v| v + base_b).collect(), shifted_b));
     for pair in rings.windows(2) {
         zip_rings(&pair[0], &pair[1], &mut triangles);
@@ -200,18 +225,33 @@ impl<'a> Side<'a> {
     fn new(s: &Stitch<'a>, name: &str) -> Result<Self> {
         let nv = s.positions.len();
         if s.boundary.len() < 4 {
-            return Err(Error::TooFewPoints { what: "stitch boundary loop", need: 4, got: s.boundary.len() });
+            return Err(Error::TooFewPoints {
+                what: "stitch boundary loop",
+                need: 4,
+                got: s.boundary.len(),
+            });
         }
-        if let Some(i) = s.positions.iter().position(|p| p.iter().any(|c| !c.is_finite())) {
-            return Err(Error::NonFinite { what: "mesh positions", index: i });
+        if let Some(i) = s
+            .positions
+            .iter()
+            .position(|p| p.iter().any(|c| !c.is_finite()))
+        {
+            return Err(Error::NonFinite {
+                what: "mesh positions",
+                index: i,
+            });
         }
         if s.boundary.iter().any(|&v| v as usize >= nv) {
-            return Err(Error::Mesh(format!("side {name}: boundary index beyond {nv} vertices")));
+            return Err(Error::Mesh(format!(
+                "side {name}: boundary index beyond {nv} vertices"
+            )));
         }
         let mut directed: HashMap<(u32, u32), u32> = HashMap::new();
         for (t, tri) in s.triangles.iter().enumerate() {
             if tri.iter().any(|&v| v as usize >= nv) {
-                return Err(Error::Mesh(format!("side {name}: triangle {t} indexes beyond {nv} vertices")));
+                return Err(Error::Mesh(format!(
+                    "side {name}: triangle {t} indexes beyond {nv} vertices"
+                )));
             }
             for k in 0..3 {
                 directed.insert((tri[k], tri[(k + 1) % 3]), tri[(k + 2) % 3]);
@@ -219,8 +259,12 @@ impl<'a> Side<'a> {
         }
         let n = s.boundary.len();
         let edge = |i: usize| (s.boundary[i], s.boundary[(i + 1) % n]);
-        let forward = (0..n).all(|i| directed.contains_key(&edge(i)) && !directed.contains_key(&(edge(i).1, edge(i).0)));
-        let backward = (0..n).all(|i| directed.contains_key(&(edge(i).1, edge(i).0)) && !directed.contains_key(&edge(i)));
+        let forward = (0..n).all(|i| {
+            directed.contains_key(&edge(i)) && !directed.contains_key(&(edge(i).1, edge(i).0))
+        });
+        let backward = (0..n).all(|i| {
+            directed.contains_key(&(edge(i).1, edge(i).0)) && !directed.contains_key(&edge(i))
+        });
         let boundary: Vec<u32> = match (forward, backward) {
             (true, _) => s.boundary.to_vec(),
             (_, true) => s.boundary.iter().rev().copied().collect(),
@@ -236,7 +280,11 @@ impl<'a> Side<'a> {
                 (e, directed[&e])
             })
             .collect();
-        Ok(Self { positions: s.positions, boundary, opposite })
+        Ok(Self {
+            positions: s.positions,
+            boundary,
+            opposite,
+        })
     }
 
     fn pos(&self, v: u32) -> [f64; 3] {
@@ -269,7 +317,10 @@ impl<'a> Side<'a> {
             })
             .collect();
         if let Some(i) = tangents.iter().position(|t| norm(t) == 0.0) {
-            return Err(Error::Mesh(format!("boundary vertex {} has no surface direction (degenerate triangles)", order[i])));
+            return Err(Error::Mesh(format!(
+                "boundary vertex {} has no surface direction (degenerate triangles)",
+                order[i]
+            )));
         }
         let knots = interpolation_knots(&u, 3, true)?;
         let curve = interpolate_with(&pts, &u, knots.clone())?;
@@ -283,18 +334,28 @@ fn untwist(a: &Curve<3>, b: &Curve<3>) -> f64 {
     const N: usize = 128;
     let s: Vec<f64> = (0..N).map(|j| j as f64 / N as f64).collect();
     let pa = a.points(&s);
-    let centroid = |p: &[[f64; 3]]| scale(&p.iter().fold([0.0; 3], |acc, x| crate::point::add(&acc, x)), 1.0 / p.len() as f64);
+    let centroid = |p: &[[f64; 3]]| {
+        scale(
+            &p.iter().fold([0.0; 3], |acc, x| crate::point::add(&acc, x)),
+            1.0 / p.len() as f64,
+        )
+    };
     let ca = centroid(&pa);
     let cb = centroid(&b.points(&s));
     let cost = |phi: f64| -> f64 {
-        s.iter().zip(&pa).map(|(&t, p)| {
-            let q = sub(&b.point(t + phi), &cb);
-            let d = sub(&sub(p, &ca), &q);
-            dot(&d, &d)
-        })
-        .sum()
+        s.iter()
+            .zip(&pa)
+            .map(|(&t, p)| {
+                let q = sub(&b.point(t + phi), &cb);
+                let d = sub(&sub(p, &ca), &q);
+                dot(&d, &d)
+            })
+            .sum()
     };
-    let best = (0..N).map(|j| j as f64 / N as f64).min_by(|&x, &y| cost(x).total_cmp(&cost(y))).unwrap_or(0.0);
+    let best = (0..N)
+        .map(|j| j as f64 / N as f64)
+        .min_by(|&x, &y| cost(x).total_cmp(&cost(y)))
+        .unwrap_or(0.0);
     let (mut lo, mut hi) = (best - 1.0 / N as f64, best + 1.0 / N as f64);
     let g = 0.5 * (5f64.sqrt() - 1.0);
     for _ in 0..30 {
@@ -311,7 +372,12 @@ fn untwist(a: &Curve<3>, b: &Curve<3>) -> f64 {
 /// Cubic Hermite basis `(h₀₀, h₁₀, h₀₁, h₁₁)` at `w ∈ [0, 1]`.
 fn hermite(w: f64) -> (f64, f64, f64, f64) {
     let (w2, w3) = (w * w, w * w * w);
-    (2.0 * w3 - 3.0 * w2 + 1.0, w3 - 2.0 * w2 + w, -2.0 * w3 + 3.0 * w2, w3 - w2)
+    (
+        2.0 * w3 - 3.0 * w2 + 1.0,
+        w3 - 2.0 * w2 + w,
+        -2.0 * w3 + 3.0 * w2,
+        w3 - w2,
+    )
 }
 
 /// Triangulates the band between two closed rings (vertex ids with increasing cyclic parameters in `[0, 1)`),
@@ -319,13 +385,19 @@ fn hermite(w: f64) -> (f64, f64, f64, f64) {
 /// each upper-ring edge forwards, matching the orientation of the bridge.
 fn zip_rings(lower: &(Vec<u32>, Vec<f64>), upper: &(Vec<u32>, Vec<f64>), out: &mut Vec<[u32; 3]>) {
     let order = |params: &[f64]| {
-        let start = (0..params.len()).min_by(|&x, &y| params[x].total_cmp(&params[y])).unwrap_or(0);
+        let start = (0..params.len())
+            .min_by(|&x, &y| params[x].total_cmp(&params[y]))
+            .unwrap_or(0);
         let n = params.len();
         (0..=n)
             .map(|k| {
                 let i = (start + k) % n;
                 // Unwrap the cyclic parameters into an increasing sequence.
-                let lap = if k == n { 1.0 } else if params[i] < params[start] { 1.0 } else { 0.0 };
+                let lap = if k == n || params[i] < params[start] {
+                    1.0
+                } else {
+                    0.0
+                };
                 (i, params[i] + lap)
             })
             .collect::<Vec<_>>()
@@ -375,7 +447,15 @@ mod tests {
     use super::*;
 
     /// A capped tube along z from `z0` to `z1`, radius `r`, open at the `open_top` end (or bottom), `n` around.
-    pub(crate) fn open_tube(n: usize, rows: usize, r: f32, z0: f32, z1: f32, open_top: bool, twist: f32) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
+    pub(crate) fn open_tube(
+        n: usize,
+        rows: usize,
+        r: f32,
+        z0: f32,
+        z1: f32,
+        open_top: bool,
+        twist: f32,
+    ) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
         let mut pos = Vec::new();
         for k in 0..rows {
             let z = z0 + (z1 - z0) * k as f32 / (rows - 1) as f32;
@@ -427,12 +507,25 @@ mod tests {
         let la = boundary_loops(&ta, pa.len()).unwrap().remove(0);
         let lb = boundary_loops(&tb, pb.len()).unwrap().remove(0);
         let out = stitch(
-            &Stitch { positions: &pa, triangles: &ta, boundary: &la },
-            &Stitch { positions: &pb, triangles: &tb, boundary: &lb },
+            &Stitch {
+                positions: &pa,
+                triangles: &ta,
+                boundary: &la,
+            },
+            &Stitch {
+                positions: &pb,
+                triangles: &tb,
+                boundary: &lb,
+            },
             &StitchOptions::default(),
         )
         .unwrap();
-        assert!(boundary_loops(&out.triangles, out.positions.len()).unwrap().is_empty(), "not watertight");
+        assert!(
+            boundary_loops(&out.triangles, out.positions.len())
+                .unwrap()
+                .is_empty(),
+            "not watertight"
+        );
         // Both sides kept their vertices exactly: no gap at either seam.
         assert_eq!(&out.positions[..pa.len()], &pa[..]);
         assert_eq!(&out.positions[pa.len()..pa.len() + pb.len()], &pb[..]);
@@ -445,15 +538,36 @@ mod tests {
     fn bad_stitch_input_is_reported() {
         let (pa, ta) = open_tube(8, 3, 1.0, 0.0, 1.0, true, 0.0);
         let short = [0u32, 1, 2];
-        let s = Stitch { positions: &pa, triangles: &ta, boundary: &short };
-        assert!(matches!(stitch(&s, &s, &StitchOptions::default()), Err(Error::TooFewPoints { .. })));
+        let s = Stitch {
+            positions: &pa,
+            triangles: &ta,
+            boundary: &short,
+        };
+        assert!(matches!(
+            stitch(&s, &s, &StitchOptions::default()),
+            Err(Error::TooFewPoints { .. })
+        ));
         let not_boundary = [8u32, 9, 10, 11];
-        let s = Stitch { positions: &pa, triangles: &ta, boundary: &not_boundary };
-        assert!(matches!(stitch(&s, &s, &StitchOptions::default()), Err(Error::Mesh(_))));
+        let s = Stitch {
+            positions: &pa,
+            triangles: &ta,
+            boundary: &not_boundary,
+        };
+        assert!(matches!(
+            stitch(&s, &s, &StitchOptions::default()),
+            Err(Error::Mesh(_))
+        ));
         let mut bad = pa.clone();
         bad[0][0] = f32::NAN;
         let lp = boundary_loops(&ta, pa.len()).unwrap().remove(0);
-        let s = Stitch { positions: &bad, triangles: &ta, boundary: &lp };
-        assert!(matches!(stitch(&s, &s, &StitchOptions::default()), Err(Error::NonFinite { .. })));
+        let s = Stitch {
+            positions: &bad,
+            triangles: &ta,
+            boundary: &lp,
+        };
+        assert!(matches!(
+            stitch(&s, &s, &StitchOptions::default()),
+            Err(Error::NonFinite { .. })
+        ));
     }
 }

@@ -1,7 +1,9 @@
 //! Tensor-product B-spline surfaces `S(u, v) = Σ_i Σ_j N_i(u) M_j(v) P_ij` (the paper's Formula 7), open or
 //! closed in either direction (limbs and torso are cylinders: closed in one direction, with no seam).
 
-use crate::fit::{interpolation_knots, lsq_knots, solve_interpolation, solve_least_squares, to_points};
+use crate::fit::{
+    interpolation_knots, lsq_knots, solve_interpolation, solve_least_squares, to_points,
+};
 use crate::knots::{check_degree, BASIS_LEN};
 use crate::point::{axpy, cross, dist, normalize};
 use crate::{Error, Knots, Parameterization, Result};
@@ -74,12 +76,17 @@ impl<const D: usize> Surface<D> {
     pub fn new(ku: Knots, kv: Knots, ctrl: Vec<[f64; D]>) -> Result<Self> {
         let (nu, nv) = (ku.num_control_points(), kv.num_control_points());
         if ctrl.len() != nu * nv {
-            return Err(Error::ControlPointCount { expected: nu * nv, got: ctrl.len() });
+            return Err(Error::ControlPointCount {
+                expected: nu * nv,
+                got: ctrl.len(),
+            });
         }
         crate::error::check_finite("control points", &ctrl)?;
         let (bu, bv) = (ku.num_basis(), kv.num_basis());
         let full = (0..bu).flat_map(|i| (0..bv).map(move |j| (i, j)));
-        let ctrl = full.map(|(i, j)| ctrl[ku.ctrl_index(i) * nv + kv.ctrl_index(j)]).collect();
+        let ctrl = full
+            .map(|(i, j)| ctrl[ku.ctrl_index(i) * nv + kv.ctrl_index(j)])
+            .collect();
         Ok(Self { ku, kv, ctrl })
     }
 
@@ -102,7 +109,9 @@ impl<const D: usize> Surface<D> {
     pub fn control_points(&self) -> Vec<[f64; D]> {
         let (nu, nv) = self.grid_size();
         let bv = self.kv.num_basis();
-        (0..nu).flat_map(|i| (0..nv).map(move |j| self.ctrl[i * bv + j])).collect()
+        (0..nu)
+            .flat_map(|i| (0..nv).map(move |j| self.ctrl[i * bv + j]))
+            .collect()
     }
 
     #[inline]
@@ -151,7 +160,11 @@ impl<const D: usize> Surface<D> {
     /// # Panics
     /// If `out` has the wrong length.
     pub fn grid_into(&self, us: &[f64], vs: &[f64], out: &mut [[f64; D]]) {
-        assert_eq!(out.len(), us.len() * vs.len(), "one output point per grid node");
+        assert_eq!(
+            out.len(),
+            us.len() * vs.len(),
+            "one output point per grid node"
+        );
         let vbasis = basis_rows(&self.kv, vs);
         self.grid_rows(us, &vbasis, out);
     }
@@ -171,7 +184,11 @@ impl<const D: usize> Surface<D> {
     #[cfg(feature = "rayon")]
     pub fn par_grid_into(&self, us: &[f64], vs: &[f64], out: &mut [[f64; D]]) {
         use rayon::prelude::*;
-        assert_eq!(out.len(), us.len() * vs.len(), "one output point per grid node");
+        assert_eq!(
+            out.len(),
+            us.len() * vs.len(),
+            "one output point per grid node"
+        );
         if vs.is_empty() {
             return;
         }
@@ -233,28 +250,60 @@ impl<const D: usize> Surface<D> {
     /// assert!(((on[0] * on[0] + on[1] * on[1]).sqrt() - 1.0).abs() < 1e-3);
     /// # Ok::<(), manikin_bspline::Error>(())
     /// ```
-    pub fn fit_grid(points: &[[f64; D]], rows: usize, cols: usize, opts: &SurfaceFit) -> Result<Self> {
+    pub fn fit_grid(
+        points: &[[f64; D]],
+        rows: usize,
+        cols: usize,
+        opts: &SurfaceFit,
+    ) -> Result<Self> {
         check_degree(opts.degree_u)?;
         check_degree(opts.degree_v)?;
         if rows.checked_mul(cols) != Some(points.len()) {
-            return Err(Error::InvalidArgument(format!("{} points do not form a {rows}×{cols} grid", points.len())));
+            return Err(Error::InvalidArgument(format!(
+                "{} points do not form a {rows}×{cols} grid",
+                points.len()
+            )));
         }
         let (p, q) = (opts.degree_u, opts.degree_v);
         if rows < p + 1 || cols < q + 1 {
-            return Err(Error::TooFewPoints { what: "surface fit grid side", need: p.max(q) + 1, got: rows.min(cols) });
+            return Err(Error::TooFewPoints {
+                what: "surface fit grid side",
+                need: p.max(q) + 1,
+                got: rows.min(cols),
+            });
         }
         crate::error::check_finite("points", points)?;
-        let us = grid_parameters(points, rows, cols, true, opts.closed_u, opts.parameterization)?;
-        let vs = grid_parameters(points, rows, cols, false, opts.closed_v, opts.parameterization)?;
+        let us = grid_parameters(
+            points,
+            rows,
+            cols,
+            true,
+            opts.closed_u,
+            opts.parameterization,
+        )?;
+        let vs = grid_parameters(
+            points,
+            rows,
+            cols,
+            false,
+            opts.closed_v,
+            opts.parameterization,
+        )?;
         let (ku, kv) = match opts.control_points {
-            None => (interpolation_knots(&us, p, opts.closed_u)?, interpolation_knots(&vs, q, opts.closed_v)?),
+            None => (
+                interpolation_knots(&us, p, opts.closed_u)?,
+                interpolation_knots(&vs, q, opts.closed_v)?,
+            ),
             Some((nu, nv)) => {
                 if nu < p + 1 || nv < q + 1 || nu > rows || nv > cols {
                     return Err(Error::InvalidArgument(format!(
                         "{nu}×{nv} control points do not fit a {rows}×{cols} grid with degrees {p}, {q}"
                     )));
                 }
-                (lsq_knots(&us, nu, p, opts.closed_u)?, lsq_knots(&vs, nv, q, opts.closed_v)?)
+                (
+                    lsq_knots(&us, nu, p, opts.closed_u)?,
+                    lsq_knots(&vs, nv, q, opts.closed_v)?,
+                )
             }
         };
         let solve = |k: &Knots, params: &[f64], mut data: Vec<f64>, w: usize| {
@@ -269,15 +318,17 @@ impl<const D: usize> Surface<D> {
         let mut data = vec![0.0; cols * rows * D];
         for k in 0..rows {
             for l in 0..cols {
-                data[(l * rows + k) * D..(l * rows + k + 1) * D].copy_from_slice(&points[k * cols + l]);
+                data[(l * rows + k) * D..(l * rows + k + 1) * D]
+                    .copy_from_slice(&points[k * cols + l]);
             }
         }
         let r = solve(&kv, &vs, data, rows * D)?; // nv × rows × D: r[j][k]
-        // Pass 2 along u: data[k][j] = R[j][k].
+                                                  // Pass 2 along u: data[k][j] = R[j][k].
         let mut data = vec![0.0; rows * nv * D];
         for j in 0..nv {
             for k in 0..rows {
-                data[(k * nv + j) * D..(k * nv + j + 1) * D].copy_from_slice(&r[(j * rows + k) * D..(j * rows + k + 1) * D]);
+                data[(k * nv + j) * D..(k * nv + j + 1) * D]
+                    .copy_from_slice(&r[(j * rows + k) * D..(j * rows + k + 1) * D]);
             }
         }
         let ctrl = solve(&ku, &us, data, nv * D)?; // nu × nv × D
@@ -297,12 +348,16 @@ impl Surface<3> {
     /// so a surface closed in `u` gives a tube without a seam, and one closed in both a torus (watertight).
     pub fn tessellate(&self, res_u: usize, res_v: usize) -> Result<TriMesh> {
         if res_u == 0 || res_v == 0 || res_u.saturating_mul(res_v) > 1 << 26 {
-            return Err(Error::InvalidArgument(format!("tessellation resolution {res_u}×{res_v} is out of range")));
+            return Err(Error::InvalidArgument(format!(
+                "tessellation resolution {res_u}×{res_v} is out of range"
+            )));
         }
         let axis = |k: &Knots, res: usize| {
             let (a, b) = k.domain();
             let count = if k.is_periodic() { res } else { res + 1 };
-            (0..count).map(|i| a + (b - a) * i as f64 / res as f64).collect::<Vec<_>>()
+            (0..count)
+                .map(|i| a + (b - a) * i as f64 / res as f64)
+                .collect::<Vec<_>>()
         };
         let (us, vs) = (axis(&self.ku, res_u), axis(&self.kv, res_v));
         let positions = self.grid(&us, &vs);
@@ -316,7 +371,10 @@ impl Surface<3> {
                 triangles.push([a, c, d]);
             }
         }
-        Ok(TriMesh { positions, triangles })
+        Ok(TriMesh {
+            positions,
+            triangles,
+        })
     }
 }
 
@@ -344,7 +402,9 @@ fn contract<const D: usize, const L: usize>(
     out: &mut [[f64; D]],
 ) {
     for (o, (first, w)) in out.iter_mut().zip(vbasis) {
-        let src: &[[f64; D]; L] = row[*first..*first + L].try_into().expect("L basis functions per span");
+        let src: &[[f64; D]; L] = row[*first..*first + L]
+            .try_into()
+            .expect("L basis functions per span");
         let w: &[f64; L] = w[..L].try_into().expect("L ≤ BASIS_LEN");
         let mut s = [0.0; D];
         for b in 0..L {
@@ -367,7 +427,13 @@ fn grid_parameters<const D: usize>(
     method: Parameterization,
 ) -> Result<Vec<f64>> {
     let (len, lines) = if along_u { (rows, cols) } else { (cols, rows) };
-    let at = |line: usize, i: usize| if along_u { &points[i * cols + line] } else { &points[line * cols + i] };
+    let at = |line: usize, i: usize| {
+        if along_u {
+            &points[i * cols + line]
+        } else {
+            &points[line * cols + i]
+        }
+    };
     let mut sum = vec![0.0; len];
     let mut used = 0;
     let mut line_pts = Vec::with_capacity(len);
@@ -403,8 +469,13 @@ mod tests {
                 (0..cols).map(move |l| {
                     let th = std::f64::consts::TAU * k as f64 / rows as f64;
                     let v = l as f64 / (cols - 1) as f64;
-                    let r = 0.15 + 0.03 * (std::f64::consts::TAU * v).sin() + 0.01 * (3.0 * th).cos();
-                    [r * th.cos() * (1.0 + 0.3 * v), 0.7 * r * th.sin(), 0.6 * v + 0.02 * (4.0 * th).sin() * v]
+                    let r =
+                        0.15 + 0.03 * (std::f64::consts::TAU * v).sin() + 0.01 * (3.0 * th).cos();
+                    [
+                        r * th.cos() * (1.0 + 0.3 * v),
+                        0.7 * r * th.sin(),
+                        0.6 * v + 0.02 * (4.0 * th).sin() * v,
+                    ]
                 })
             })
             .collect()
@@ -415,10 +486,29 @@ mod tests {
         for closed_u in [false, true] {
             let (rows, cols) = (30, 20);
             let pts = torso(rows, cols);
-            let opts = SurfaceFit { closed_u, ..Default::default() };
+            let opts = SurfaceFit {
+                closed_u,
+                ..Default::default()
+            };
             let s = Surface::fit_grid(&pts, rows, cols, &opts).unwrap();
-            let us = grid_parameters(&pts, rows, cols, true, closed_u, Parameterization::ChordLength).unwrap();
-            let vs = grid_parameters(&pts, rows, cols, false, false, Parameterization::ChordLength).unwrap();
+            let us = grid_parameters(
+                &pts,
+                rows,
+                cols,
+                true,
+                closed_u,
+                Parameterization::ChordLength,
+            )
+            .unwrap();
+            let vs = grid_parameters(
+                &pts,
+                rows,
+                cols,
+                false,
+                false,
+                Parameterization::ChordLength,
+            )
+            .unwrap();
             let g = s.grid(&us, &vs);
             for (a, b) in g.iter().zip(&pts) {
                 assert!(dist(a, b) < 1e-12, "closed_u={closed_u}: {}", dist(a, b));
@@ -429,8 +519,16 @@ mod tests {
     #[test]
     fn closed_surface_has_no_seam() {
         let (rows, cols) = (40, 12);
-        let s = Surface::fit_grid(&torso(rows, cols), rows, cols, &SurfaceFit { closed_u: true, ..Default::default() })
-            .unwrap();
+        let s = Surface::fit_grid(
+            &torso(rows, cols),
+            rows,
+            cols,
+            &SurfaceFit {
+                closed_u: true,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         for v in [0.1, 0.5, 0.9] {
             let a = s.derivatives(1.0 - 1e-10, v);
             let b = s.derivatives(1e-10, v);
@@ -450,7 +548,11 @@ mod tests {
     fn least_squares_surface_approximates_and_grid_equals_points() {
         let (rows, cols) = (60, 50);
         let pts = torso(rows, cols);
-        let opts = SurfaceFit { closed_u: true, control_points: Some((20, 12)), ..Default::default() };
+        let opts = SurfaceFit {
+            closed_u: true,
+            control_points: Some((20, 12)),
+            ..Default::default()
+        };
         let s = Surface::fit_grid(&pts, rows, cols, &opts).unwrap();
         assert_eq!(s.grid_size(), (20, 12));
         let us: Vec<f64> = (0..17).map(|i| i as f64 / 16.0).collect();
@@ -462,10 +564,23 @@ mod tests {
             }
         }
         // Every grid point lies close to the fitted surface.
-        let u = grid_parameters(&pts, rows, cols, true, true, Parameterization::ChordLength).unwrap();
-        let v = grid_parameters(&pts, rows, cols, false, false, Parameterization::ChordLength).unwrap();
+        let u =
+            grid_parameters(&pts, rows, cols, true, true, Parameterization::ChordLength).unwrap();
+        let v = grid_parameters(
+            &pts,
+            rows,
+            cols,
+            false,
+            false,
+            Parameterization::ChordLength,
+        )
+        .unwrap();
         let fit = s.grid(&u, &v);
-        let max = fit.iter().zip(&pts).map(|(a, b)| dist(a, b)).fold(0.0, f64::max);
+        let max = fit
+            .iter()
+            .zip(&pts)
+            .map(|(a, b)| dist(a, b))
+            .fold(0.0, f64::max);
         assert!(max < 2e-3, "max deviation {max}");
     }
 
@@ -473,9 +588,19 @@ mod tests {
     fn bad_grids_are_rejected() {
         let pts = torso(10, 10);
         assert!(Surface::fit_grid(&pts, 10, 9, &SurfaceFit::default()).is_err());
-        let opts = SurfaceFit { control_points: Some((20, 4)), ..Default::default() };
-        assert!(matches!(Surface::fit_grid(&pts, 10, 10, &opts), Err(Error::InvalidArgument(_))));
-        assert!(Surface::<3>::new(Knots::clamped_uniform(2, 1).unwrap(), Knots::clamped_uniform(2, 1).unwrap(), vec![])
-            .is_err());
+        let opts = SurfaceFit {
+            control_points: Some((20, 4)),
+            ..Default::default()
+        };
+        assert!(matches!(
+            Surface::fit_grid(&pts, 10, 10, &opts),
+            Err(Error::InvalidArgument(_))
+        ));
+        assert!(Surface::<3>::new(
+            Knots::clamped_uniform(2, 1).unwrap(),
+            Knots::clamped_uniform(2, 1).unwrap(),
+            vec![]
+        )
+        .is_err());
     }
 }
