@@ -13,32 +13,7 @@ import numpy as np
 import scipy
 from scipy.interpolate import BSpline, insert, make_interp_spline, make_lsq_spline
 
-
-def chord_params(pts, closed=False):
-    seg = np.linalg.norm(np.diff(np.vstack([pts, pts[:1]]) if closed else pts, axis=0), axis=1)
-    u = np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
-    if closed:
-        return u[:-1]
-    u[-1] = 1.0  # exactly, as the Rust side sets it
-    return u
-
-
-def averaging_knots(u, p):
-    m = len(u)
-    interior = [u[j:j + p].sum() / p for j in range(1, m - p)]
-    return np.concatenate([np.zeros(p + 1), interior, np.ones(p + 1)])
-
-
-def lsq_knots(u, n, p):
-    m = len(u)
-    d = m / (n - p)
-    interior = []
-    for j in range(1, n - p):
-        x = j * d
-        i = min(max(int(np.floor(x)), 1), m - 1)
-        a = x - i
-        interior.append((1 - a) * u[i - 1] + a * u[i])
-    return np.concatenate([np.zeros(p + 1), interior, np.ones(p + 1)])
+from bspline_common import averaging_knots, chord_params, grid_params, lsq_knots
 
 
 def wavy(m, rng, noise=0.0):
@@ -102,8 +77,8 @@ v = np.linspace(0, 1, cols)
 TH, V = np.meshgrid(th, v, indexing="ij")
 R = 0.15 + 0.03 * np.sin(2 * np.pi * V) + 0.01 * np.cos(3 * TH)
 grid = np.stack([R * np.cos(TH) * (1 + 0.3 * V), 0.7 * R * np.sin(TH), 0.6 * V + 0.02 * np.sin(4 * TH) * V], axis=-1)
-us = np.mean([chord_params(grid[:, l]) for l in range(cols)], axis=0)
-vs = np.mean([chord_params(grid[k, :]) for k in range(rows)], axis=0)
+us = grid_params(grid, 0)
+vs = grid_params(grid, 1)
 su = make_interp_spline(vs, grid, k=3, t=averaging_knots(vs, 3), axis=1)
 pu = make_interp_spline(us, np.moveaxis(su.c, 0, 1), k=3, t=averaging_knots(us, 3), axis=0)
 cases["surface_interpolate"] = {

@@ -762,6 +762,20 @@ mod tests {
         }
 
         #[test]
+        fn closed_curves_are_smooth_across_the_seam(c in closed_curve()) {
+            let (a, b) = c.domain();
+            let e = 1e-7;
+            let p = c.degree();
+            // C^{p−1}: all derivatives below the degree agree on both sides of the seam (up to O(e) drift).
+            let left = c.derivatives(b - e, p - 1);
+            let right = c.derivatives(a + e, p - 1);
+            for k in 0..p {
+                prop_assert!(dist(&left[k], &right[k]) < 1e-3 * (1.0 + norm(&left[k])), "derivative {} jumps", k);
+            }
+            prop_assert!(dist(&c.point(a), &c.point(b)) < 1e-13);
+        }
+
+        #[test]
         fn batch_evaluation_equals_single(c in open_curve(), mut us in proptest::collection::vec(0.0f64..=1.0, 1..50)) {
             let unsorted = c.points(&us);
             us.sort_by(f64::total_cmp);

@@ -1,7 +1,7 @@
 //! Fitting curves to ordered points: parameterisation, interpolation, least squares (open and closed, with end
 //! constraints) and the error-bounded fit.
 
-use crate::knots::{check_degree, BASIS_LEN};
+use crate::knots::check_degree;
 use crate::point::{dist, dot, sub};
 use crate::solve::Matrix;
 use crate::{Curve, Error, Knots, Result};
@@ -367,28 +367,47 @@ pub(crate) fn to_points<const D: usize>(flat: &[f64]) -> Vec<[f64; D]> {
         .collect()
 }
 
-/// One collocation row: the first basis index and the `p + 1` non-zero basis values.
-fn collocation(knots: &Knots, params: &[f64]) -> Vec<(usize, [f64; BASIS_LEN])> {
-    let p = knots.degree();
-    let mut span = p;
-    params
-        .iter()
-        .map(|&u| {
-            let u = knots.wrap(u);
-            span = knots.span_from(u, span);
-            let mut n = [0.0; BASIS_LEN];
-            knots.basis(span, u, &mut n);
-            (span - p, n)
-        })
-        .collect()
+/// The collocation matrix `N_j(u_i)` by rows: each row's first non-zero basis index and its `p + 1` values.
+struct Collocation {
+    order: usize,
+    first: Vec<usize>,
+    values: Vec<f64>,
 }
 
-/// The distinct first basis indices of collocation rows: rows that share one have the same sparsity pattern.
-fn distinct_firsts(rows: &[(usize, [f64; BASIS_LEN])]) -> Vec<usize> {
-    let mut f: Vec<usize> = rows.iter().map(|r| r.0).collect();
-    f.sort_unstable();
-    f.dedup();
-    f
+impl Collocation {
+    fn new(knots: &Knots, params: &[f64]) -> Self {
+        let p = knots.degree();
+        let mut span = p;
+        let mut first = Vec::with_capacity(params.len());
+        let mut values = vec![0.0; params.len() * (p + 1)];
+        for (&u, row) in params.iter().zip(values.chunks_exact_mut(p + 1)) {
+            let u = knots.wrap(u);
+            span = knots.span_from(u, span);
+            knots.basis(span, u, row);
+            first.push(span - p);
+        }
+        Self {
+            order: p + 1,
+            first,
+            values,
+        }
+    }
+
+    /// `(first basis index, basis values)` of every row.
+    fn rows(&self) -> impl Iterator<Item = (usize, &[f64])> {
+        self.first
+            .iter()
+            .copied()
+            .zip(self.values.chunks_exact(self.order))
+    }
+
+    /// The distinct first basis indices: rows that share one have the same sparsity pattern.
+    fn distinct_firsts(&self) -> Vec<usize> {
+        let mut f = self.first.clone();
+        f.sort_unstable();
+        f.dedup();
+        f
+    }
 }
 
 /// Solves the square collocation system `N X = B` in place: `x` holds `B` (one row of `w` values per parameter)
@@ -401,12 +420,12 @@ pub(crate) fn solve_interpolation(
 ) -> Result<()> {
     let n = knots.num_control_points();
     let p = knots.degree();
-    let rows = collocation(knots, params);
+    let rows = Collocation::new(knots, params);
     // A periodic collocation matrix is cyclically banded but its largest entries sit off the diagonal; rotating
     // the unknowns puts each row's largest entry on the diagonal so the unpivoted LU is stable.
     let periodic = knots.is_periodic();
     let shift = if periodic {
-        let (first, vals) = &rows[0];
+        let (first, vals) = rows.rows().next().expect("one row per control point");
         let jmax = (0..=p)
             .max_by(|&a, &b| vals[a].total_cmp(&vals[b]))
             .unwrap_or(0);
@@ -417,14 +436,14 @@ pub(crate) fn solve_interpolation(
     let col = |i: usize| if periodic { (i % n + n - shift) % n } else { i };
     let mut row_start: Vec<usize> = (0..n).collect();
     let mut col_start = row_start.clone();
-    for (r, (first, _)) in rows.iter().enumerate() {
+    for (r, (first, _)) in rows.rows().enumerate() {
         for j in 0..=p {
             crate::solve::widen(&mut row_start, &mut col_start, r, col(first + j));
         }
     }
     let mut a = Matrix::with_bounds(row_start, col_start);
-    for (r, (first, vals)) in rows.iter().enumerate() {
-        for (j, &v) in vals[..=p].iter().enumerate() {
+    for (r, (first, vals)) in rows.rows().enumerate() {
+        for (j, &v) in vals.iter().enumerate() {
             if v != 0.0 {
                 a.add(r, col(first + j), v);
             }
@@ -437,6 +456,40 @@ pub(crate) fn solve_interpolation(
     Ok(())
 }
 
+/// `NᵀN` as dense `(p+1)²` blocks, one per run of rows with the same first basis index, and `Nᵀ data` in basis
+/// order. `L > 0` and `W > 0` fix the block order and the data width at compile time (0: read them at run time).
+#[inline(always)]
+fn normal_blocks<const L: usize, const W: usize>(
+    rows: &Collocation,
+    data: &[f64],
+    num_basis: usize,
+    w: usize,
+) -> (Vec<(usize, Vec<f64>)>, Vec<f64>) {
+    let bs = if L > 0 { L } else { rows.order };
+    let w = if W > 0 { W } else { w };
+    let mut blocks: Vec<(usize, Vec<f64>)> = Vec::new();
+    let mut ntd = vec![0.0; num_basis * w];
+    for ((first, vals), row) in rows.rows().zip(data.chunks_exact(w)) {
+        if blocks.last().is_none_or(|b| b.0 != first) {
+            blocks.push((first, vec![0.0; bs * bs]));
+        }
+        let block = &mut blocks.last_mut().expect("just pushed").1[..bs * bs];
+        let vals = &vals[..bs];
+        for a in 0..bs {
+            for b in 0..bs {
+                block[a * bs + b] += vals[a] * vals[b];
+            }
+        }
+        let dst = &mut ntd[first * w..(first + bs) * w];
+        for (a, chunk) in dst.chunks_exact_mut(w).enumerate() {
+            for (x, &d) in chunk.iter_mut().zip(row) {
+                *x += vals[a] * d;
+            }
+        }
+    }
+    (blocks, ntd)
+}
+
 /// Solves the normal equations `NᵀN X = Nᵀ data` with some control points held at given values.
 pub(crate) fn solve_least_squares(
     knots: &Knots,
@@ -447,32 +500,15 @@ pub(crate) fn solve_least_squares(
 ) -> Result<Vec<f64>> {
     let n = knots.num_control_points();
     let p = knots.degree();
-    let rows = collocation(knots, params);
+    let rows = Collocation::new(knots, params);
     // Rows sharing their first basis index add into one dense (p+1)² block of NᵀN, and their data into Nᵀ data
     // in basis order; the sparse matrix then sees one update per block instead of one per data point.
     let bs = p + 1;
-    let mut blocks: Vec<(usize, Vec<f64>)> = Vec::new();
-    let mut ntd = vec![0.0; knots.num_basis() * w];
-    for (r, (first, vals)) in rows.iter().enumerate() {
-        if blocks.last().is_none_or(|b| b.0 != *first) {
-            blocks.push((*first, vec![0.0; bs * bs]));
-        }
-        let block = &mut blocks.last_mut().expect("just pushed").1;
-        for a in 0..bs {
-            for b in 0..bs {
-                block[a * bs + b] += vals[a] * vals[b];
-            }
-        }
-        let row = &data[r * w..(r + 1) * w];
-        for a in 0..bs {
-            for (x, &d) in ntd[(first + a) * w..(first + a + 1) * w]
-                .iter_mut()
-                .zip(row)
-            {
-                *x += vals[a] * d;
-            }
-        }
-    }
+    let (blocks, ntd) = match (bs, w) {
+        (4, 3) => normal_blocks::<4, 3>(&rows, data, knots.num_basis(), w),
+        (4, _) => normal_blocks::<4, 0>(&rows, data, knots.num_basis(), w),
+        _ => normal_blocks::<0, 0>(&rows, data, knots.num_basis(), w),
+    };
     // Unknown index of each control point, or None when it is held.
     let mut unknown: Vec<Option<usize>> = vec![Some(0); n];
     for (i, _) in fixed {
@@ -832,7 +868,7 @@ fn tangent_distance_fit<const D: usize>(
     const ALPHA: f64 = 3e-3;
     let n = knots.num_control_points();
     let p = knots.degree();
-    let rows = collocation(knots, &foot.params);
+    let rows = Collocation::new(knots, &foot.params);
     let m = points.len();
     let weight = |i: usize| -> [[f64; D]; D] {
         let t = &foot.tangents[i];
@@ -842,7 +878,7 @@ fn tangent_distance_fit<const D: usize>(
             std::array::from_fn(|b| f64::from(u8::from(a == b)) - s * t[a] * t[b])
         })
     };
-    let firsts = distinct_firsts(&rows);
+    let firsts = rows.distinct_firsts();
     let pattern = firsts.iter().flat_map(|&first| {
         (0..=p).flat_map(move |a| {
             (0..=p).flat_map(move |b| {
@@ -889,12 +925,12 @@ fn tangent_distance_fit<const D: usize>(
         }
         block.fill(0.0);
     };
-    for (i, (first, vals)) in rows.iter().enumerate() {
-        if block_first != Some(*first) {
+    for (i, (first, vals)) in rows.rows().enumerate() {
+        if block_first != Some(first) {
             if let Some(f) = block_first {
                 flush(&mut ata, &mut rhs, &mut block, f);
             }
-            block_first = Some(*first);
+            block_first = Some(first);
         }
         let w = weight(i);
         let wq: [f64; D] = std::array::from_fn(|k| dot(&w[k], &points[i]));

@@ -531,7 +531,41 @@ mod tests {
         assert_eq!(&out.positions[pa.len()..pa.len() + pb.len()], &pb[..]);
         // The bridge bends smoothly: no fold between neighbouring triangles.
         let worst = max_dihedral(&out.positions, &out.triangles, out.bridge_triangles.clone());
-        assert!(worst < 0.6, "max dihedral {worst}");
+        // The tubes' own walls, away from their caps.
+        let own = max_dihedral(&pa, &ta, 48..240).max(max_dihedral(&pb, &tb, 0..102));
+        assert!(
+            worst <= own,
+            "the bridge folds ({worst} rad) more than the tubes themselves ({own} rad)"
+        );
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(32))]
+
+        #[test]
+        fn any_two_tubes_stitch_watertight(
+            na in 6usize..40,
+            nb in 6usize..40,
+            twist in 0.0f32..6.3,
+            gap in 0.005f32..0.2,
+            rb in 0.02f32..0.08,
+            rings in 0usize..6,
+        ) {
+            let (pa, ta) = open_tube(na, 4, 0.05, -0.3, 0.0, true, 0.0);
+            let (pb, tb) = open_tube(nb, 4, rb, gap, gap + 0.2, false, twist);
+            let la = boundary_loops(&ta, pa.len()).unwrap().remove(0);
+            let lb = boundary_loops(&tb, pb.len()).unwrap().remove(0);
+            let out = stitch(
+                &Stitch { positions: &pa, triangles: &ta, boundary: &la },
+                &Stitch { positions: &pb, triangles: &tb, boundary: &lb },
+                &StitchOptions { rings, ..Default::default() },
+            )
+            .unwrap();
+            proptest::prop_assert!(boundary_loops(&out.triangles, out.positions.len()).unwrap().is_empty());
+            // The seam has no position gap: the bridge's end rings are the original boundary vertices.
+            proptest::prop_assert_eq!(&out.positions[..pa.len()], &pa[..]);
+            proptest::prop_assert!(out.positions.iter().all(|p| p.iter().all(|c| c.is_finite())));
+        }
     }
 
     #[test]

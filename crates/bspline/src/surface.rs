@@ -417,7 +417,7 @@ fn contract<const D: usize, const L: usize>(
 }
 
 /// Averaged parameters of a point grid along rows (`along_u`) or columns (NURBS Book A9.3); lines of zero length
-/// (e.g. collapsed at a pole) are skipped.
+/// (e.g. collapsed at a pole) are skipped. Fails if two averaged parameters coincide.
 fn grid_parameters<const D: usize>(
     points: &[[f64; D]],
     rows: usize,
@@ -434,29 +434,74 @@ fn grid_parameters<const D: usize>(
             &points[line * cols + i]
         }
     };
-    let mut sum = vec![0.0; len];
-    let mut used = 0;
-    let mut line_pts = Vec::with_capacity(len);
-    for line in 0..lines {
-        line_pts.clear();
-        line_pts.extend((0..len).map(|i| *at(line, i)));
-        let segments = if closed { len } else { len - 1 };
-        if (0..segments).all(|i| dist(&line_pts[i], &line_pts[(i + 1) % len]) <= 0.0) {
-            continue;
-        }
-        if let Ok(u) = crate::fit::parameters(&line_pts, method, closed) {
-            for (s, x) in sum.iter_mut().zip(&u) {
-                *s += x;
+    let segments = if closed { len } else { len - 1 };
+    let chord = |a: &[f64; D], b: &[f64; D]| match method {
+        Parameterization::Uniform => 1.0,
+        Parameterization::ChordLength => dist(a, b),
+        Parameterization::Centripetal => dist(a, b).sqrt(),
+    };
+    // seg[s * lines + line]: the chord of segment s on that line, computed in memory order.
+    let mut seg = vec![0.0; segments * lines];
+    if along_u {
+        for s in 0..segments {
+            let next = (s + 1) % len;
+            for line in 0..lines {
+                seg[s * lines + line] = chord(at(line, s), at(line, next));
             }
-            used += 1;
+        }
+    } else {
+        for line in 0..lines {
+            for s in 0..segments {
+                seg[s * lines + line] = chord(at(line, s), at(line, (s + 1) % len));
+            }
         }
     }
-    if used == 0 {
-        // Every line degenerate or with repeated points: fall back to uniform parameters.
-        let segments = if closed { len } else { len - 1 };
-        return Ok((0..len).map(|i| i as f64 / segments as f64).collect());
+    let mut total = vec![0.0; lines];
+    for row in seg.chunks_exact(lines) {
+        for (t, &x) in total.iter_mut().zip(row) {
+            *t += x;
+        }
     }
-    Ok(sum.into_iter().map(|s| s / used as f64).collect())
+    let used: Vec<usize> = (0..lines).filter(|&l| total[l] > 0.0).collect();
+    let mut u = vec![0.0; len];
+    if used.is_empty() {
+        // Every line degenerate: uniform parameters.
+        for (i, x) in u.iter_mut().enumerate() {
+            *x = i as f64 / segments as f64;
+        }
+        return Ok(u);
+    }
+    // Skipped lines get weight 0; the others 1 / (line length · lines used).
+    let weight: Vec<f64> = total
+        .iter()
+        .map(|&t| {
+            if t > 0.0 {
+                1.0 / (t * used.len() as f64)
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let mut acc = vec![0.0; lines];
+    for i in 1..len {
+        let row = &seg[(i - 1) * lines..i * lines];
+        let mut sum = 0.0;
+        for ((a, &x), &w) in acc.iter_mut().zip(row).zip(&weight) {
+            *a += x;
+            sum += *a * w;
+        }
+        u[i] = sum;
+    }
+    if !closed {
+        u[len - 1] = 1.0;
+    }
+    if let Some(i) = u.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(Error::DuplicatePoints {
+            index: i,
+            next: i + 1,
+        });
+    }
+    Ok(u)
 }
 
 #[cfg(test)]
