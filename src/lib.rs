@@ -1,1 +1,34 @@
+//! # manikin
+//!
+//! One front photo of a person in, a textured, rigged, animated 3D human out: a SMPL-X body posed from
+//! parameters or fitted to keypoints, parts of the mesh replaced and stitched with smooth B-spline blends, the
+//! unseen back predicted by a conditional GAN, and motion retargeted onto the skeleton and exported as glTF.
+//!
+//! This crate is the facade: it re-exports the member crates, each usable on its own.
+//!
+//! | module | crate | what it does |
+//! |---|---|---|
+//! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
+//!
+//! The body model, file formats, back-texture GAN, animation and the end-to-end pipeline join as their crates
+//! land (see `ARCHITECTURE.md`).
+//!
+//! # Example: fit a trajectory to 1 mm with as few control points as possible
+//! ```
+//! use manikin::bspline::{fit_tolerance, ToleranceFit};
+//! let pts: Vec<[f64; 3]> = (0..200)
+//!     .map(|i| { let t = i as f64 / 199.0; [t, (3.0 * t).sin() * 0.3, 0.1 * t * t] })
+//!     .collect();
+//! let fit = fit_tolerance(&pts, &ToleranceFit::new(1e-3))?;
+//! assert!(fit.max_error <= 1e-3);
+//! # Ok::<(), manikin::bspline::Error>(())
+//! ```
+//!
+//! # Features
+//! * `bspline` (default): the [`bspline`] module.
+//! * `rayon` (default): multi-threaded batch paths in the member crates.
+
+#![warn(missing_docs)]
+
+#[cfg(feature = "bspline")]
 pub use manikin_bspline as bspline;

@@ -72,7 +72,9 @@ def main():
     surf_axis = np.linspace(0, 1, 1000)
     slsq = torso(200, 200)
     sint = torso(100, 100)
-    for name, a in [("eval_ctrl", eval_ctrl), ("eval_params", eval_params), ("lsq_points", lsq_points),
+    bez_truth = bezier(1000, 0.0, 0)
+    bez_noisy = bez_truth + np.random.default_rng(12345).normal(scale=1e-4, size=(1000, 3))
+    for name, a in [("bez_truth", bez_truth), ("bez_clean", bez_truth), ("bez_noisy", bez_noisy), ("eval_ctrl", eval_ctrl), ("eval_params", eval_params), ("lsq_points", lsq_points),
                     ("interp_points", interp_points), ("surf_ctrl", surf_ctrl), ("surf_axis", surf_axis),
                     ("slsq_points", slsq), ("sint_points", sint)]:
         save(name, a)
@@ -146,14 +148,47 @@ def main():
     d = float(np.abs(load("sint") - ref.reshape(-1, 3)).max())
     row("surface interpolation 100x100", t, "surface_interp_100x100", d, "two passes")
 
+    # (g) BEZ3-1000 at 1 mm: scipy's smallest make_lsq_spline (chord length, eq. 9.69 knots) meeting the
+    # tolerance, found by increasing n_ctrl; errors are distances from the noise-free samples to a dense
+    # polyline of the fit (200,001 vertices).
+    from scipy.spatial import cKDTree
+
+    def e_geo(spl):
+        poly = spl(np.linspace(0, 1, 200_001))
+        d, i = cKDTree(poly).query(bez_truth)
+        return d
+
+    rust_bez = json.loads((work / "rust_bez3.json").read_text())
+    bez_rows = []
+    for variant, pts in [("clean", bez_truth), ("noisy", bez_noisy)]:
+        t0 = time.perf_counter()
+        u = chord_params(pts)
+        for n in range(4, 1000):
+            spl = make_lsq_spline(u, pts, lsq_knots(u, n, 3), k=3, method="norm-eq")
+            d = e_geo(spl)
+            if d.max() <= 1e-3:
+                break
+        search = time.perf_counter() - t0
+        t_fit, _ = timed(21, lambda: make_lsq_spline(u, pts, lsq_knots(u, n, 3), k=3, method="norm-eq"))
+        r = rust_bez[f"bez3_{variant}"]
+        bez_rows.append({"variant": variant, "scipy_n_ctrl": n, "scipy_mean": float(d.mean()), "scipy_max": float(d.max()),
+                         "scipy_fit_ms": 1e3 * t_fit, "scipy_search_s": search, "rust_n_ctrl": r["n_ctrl"],
+                         "rust_mean": r["mean"], "rust_max": r["max"], "rust_ms_with_search": 1e3 * r["seconds"]})
+
     print(f"scipy {scipy.__version__}, numpy {np.__version__}, one BLAS thread; medians; ratio = scipy / Rust")
     print("Rust timings include parameterisation and knots; scipy gets them precomputed.")
     print(f"{'operation':<48} {'scipy ms':>9} {'Rust ms':>9} {'ratio':>7} {'max |diff|':>11}")
     for r in rows:
         print(f"{r['operation']:<48} {r['scipy_ms']:>9.3f} {r['rust_ms']:>9.3f} {r['ratio']:>6.2f}x {r['max_abs_diff']:>11.1e}")
+    print()
+    print("BEZ3-1000, max error <= 1e-3: scipy smallest make_lsq_spline vs manikin fit_tolerance")
+    print(f"{'data':<6} {'scipy n':>7} {'mean':>9} {'max':>9} {'fit ms':>7} {'search s':>8} | {'ours n':>6} {'mean':>9} {'max':>9} {'ms (search incl.)':>17}")
+    for b in bez_rows:
+        print(f"{b['variant']:<6} {b['scipy_n_ctrl']:>7} {b['scipy_mean']:>9.2e} {b['scipy_max']:>9.2e} {b['scipy_fit_ms']:>7.3f} "
+              f"{b['scipy_search_s']:>8.3f} | {b['rust_n_ctrl']:>6} {b['rust_mean']:>9.2e} {b['rust_max']:>9.2e} {b['rust_ms_with_search']:>17.3f}")
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps({"scipy": scipy.__version__, "rows": rows}, indent=2))
+        Path(args.json).write_text(json.dumps({"scipy": scipy.__version__, "rows": rows, "bez3": bez_rows}, indent=2))
 
 
 if __name__ == "__main__":

@@ -10,7 +10,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use manikin_bspline::{
-    interpolate, least_squares, Curve, Knots, LeastSquares, Parameterization, Surface, SurfaceFit,
+    fit_tolerance, interpolate, least_squares, Curve, Knots, LeastSquares, Parameterization,
+    Surface, SurfaceFit, ToleranceFit,
 };
 
 fn read(dir: &Path, name: &str) -> Vec<f64> {
@@ -111,6 +112,31 @@ fn main() {
     });
     timings.push(("surface_interp_100x100", t));
     write(&dir, "sint", &fit.control_points());
+
+    // (g) BEZ3-1000: the error-bounded fit at 1 mm, the search included; errors against the noise-free samples.
+    let truth = points(&read(&dir, "bez_truth"));
+    let mut bez = Vec::new();
+    for variant in ["clean", "noisy"] {
+        let pts = points(&read(&dir, &format!("bez_{variant}")));
+        let (t, fit) = timed(21, || {
+            fit_tolerance(&pts, &ToleranceFit::new(1e-3)).unwrap()
+        });
+        let e: Vec<f64> = truth
+            .iter()
+            .map(|q| fit.curve.closest_point(q).distance)
+            .collect();
+        let mean = e.iter().sum::<f64>() / e.len() as f64;
+        let max = e.iter().copied().fold(0.0, f64::max);
+        bez.push(format!(
+            "  \"bez3_{variant}\": {{\"n_ctrl\": {}, \"mean\": {mean:e}, \"max\": {max:e}, \"seconds\": {t:e}}}",
+            fit.control_points
+        ));
+    }
+    std::fs::write(
+        dir.join("rust_bez3.json"),
+        format!("{{\n{}\n}}\n", bez.join(",\n")),
+    )
+    .expect("writable");
 
     let json: Vec<String> = timings
         .iter()

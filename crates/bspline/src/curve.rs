@@ -142,15 +142,105 @@ impl<const D: usize> Curve<D> {
 
     /// [`Curve::points`] into a caller's buffer of the same length.
     ///
+    /// Large batches first convert every knot span to a polynomial (power basis), so a point then costs one
+    /// span lookup and a Horner scheme instead of de Boor's divisions.
+    ///
     /// # Panics
     /// If `out.len() != params.len()`.
     pub fn points_into(&self, params: &[f64], out: &mut [[f64; D]]) {
         assert_eq!(params.len(), out.len(), "one output point per parameter");
+        let table = self.span_polynomials_for(params.len());
+        self.points_with(params, out, table.as_ref());
+    }
+
+    /// The span polynomials when a batch of `count` points is large enough to repay building them.
+    fn span_polynomials_for(&self, count: usize) -> Option<SpanPolynomials<D>> {
+        let spans = self.knots.num_basis() - self.degree();
+        (self.degree() <= 5 && count >= 8 * spans).then(|| self.span_polynomials())
+    }
+
+    fn points_with(
+        &self,
+        params: &[f64],
+        out: &mut [[f64; D]],
+        table: Option<&SpanPolynomials<D>>,
+    ) {
         let mut span = self.degree();
+        let Some(table) = table else {
+            for (o, &u) in out.iter_mut().zip(params) {
+                let u = self.knots.wrap(u);
+                span = self.knots.span_from(u, span);
+                *o = self.point_on_span(span, u);
+            }
+            return;
+        };
+        match table.order {
+            2 => self.horner::<2>(table, params, out),
+            3 => self.horner::<3>(table, params, out),
+            4 => self.horner::<4>(table, params, out),
+            5 => self.horner::<5>(table, params, out),
+            _ => self.horner::<6>(table, params, out),
+        }
+    }
+
+    #[inline(always)]
+    fn horner<const L: usize>(
+        &self,
+        table: &SpanPolynomials<D>,
+        params: &[f64],
+        out: &mut [[f64; D]],
+    ) {
+        let p = self.degree();
+        let t = self.knots.values();
+        let mut span = p;
         for (o, &u) in out.iter_mut().zip(params) {
             let u = self.knots.wrap(u);
             span = self.knots.span_from(u, span);
-            *o = self.point_on_span(span, u);
+            let i = span - p;
+            let s = (u - t[span]) * table.inv_h[i];
+            let c: &[[f64; D]; L] = table.coef[i * L..(i + 1) * L]
+                .try_into()
+                .expect("L coefficients a span");
+            let mut acc = c[L - 1];
+            for j in (0..L - 1).rev() {
+                for k in 0..D {
+                    acc[k] = acc[k] * s + c[j][k];
+                }
+            }
+            *o = acc;
+        }
+    }
+
+    /// Power-basis coefficients of every span `k`: `C(u) = Σ_j c_j s^j`, `s = (u − t_k) / (t_{k+1} − t_k)`,
+    /// from the derivatives at the span's start (`c_j = C^{(j)}(t_k) h^j / j!`).
+    fn span_polynomials(&self) -> SpanPolynomials<D> {
+        let p = self.degree();
+        let t = self.knots.values();
+        let spans = self.knots.num_basis() - p;
+        let mut coef = Vec::with_capacity(spans * (p + 1));
+        let mut inv_h = Vec::with_capacity(spans);
+        let mut ders = vec![[0.0; D]; p + 1];
+        for span in p..p + spans {
+            let h = t[span + 1] - t[span];
+            if h > 0.0 {
+                self.derivatives_on_span(span, t[span], &mut ders);
+                let mut scale = 1.0;
+                for (j, d) in ders.iter().enumerate() {
+                    if j > 0 {
+                        scale *= h / j as f64;
+                    }
+                    coef.push(crate::point::scale(d, scale));
+                }
+                inv_h.push(1.0 / h);
+            } else {
+                coef.extend(std::iter::repeat_n([0.0; D], p + 1));
+                inv_h.push(0.0);
+            }
+        }
+        SpanPolynomials {
+            coef,
+            inv_h,
+            order: p + 1,
         }
     }
 
@@ -171,9 +261,10 @@ impl<const D: usize> Curve<D> {
         use rayon::prelude::*;
         assert_eq!(params.len(), out.len(), "one output point per parameter");
         const CHUNK: usize = 16 * 1024;
+        let table = self.span_polynomials_for(params.len());
         out.par_chunks_mut(CHUNK)
             .zip(params.par_chunks(CHUNK))
-            .for_each(|(o, u)| self.points_into(u, o));
+            .for_each(|(o, u)| self.points_with(u, o, table.as_ref()));
     }
 
     /// `C(u), C'(u), …, C^{(order)}(u)` (A3.2).
@@ -527,6 +618,15 @@ const GAUSS8: [(f64, f64); 8] = [
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
 ];
 
+/// Every knot span of a curve as a polynomial in the span's local parameter (see [`Curve::points_into`]).
+struct SpanPolynomials<const D: usize> {
+    /// `order` coefficients per span, lowest power first.
+    coef: Vec<[f64; D]>,
+    /// `1 / (t_{k+1} − t_k)` per span (0 for empty spans, which are never evaluated).
+    inv_h: Vec<f64>,
+    order: usize,
+}
+
 /// Control points of `C'` and `C''` on the same knot spans, so that one pass of de Boor's triangle gives the
 /// point and both derivatives (used where thousands of foot points are polished per fit).
 pub(crate) struct Hodograph<const D: usize> {
@@ -776,14 +876,19 @@ mod tests {
         }
 
         #[test]
-        fn batch_evaluation_equals_single(c in open_curve(), mut us in proptest::collection::vec(0.0f64..=1.0, 1..50)) {
-            let unsorted = c.points(&us);
-            us.sort_by(f64::total_cmp);
-            let sorted = c.points(&us);
-            for (p, &u) in sorted.iter().zip(&us) {
-                prop_assert!(dist(p, &c.point(u)) < 1e-15);
+        fn batch_evaluation_equals_single(
+            c in prop_oneof![open_curve(), closed_curve()],
+            us in proptest::collection::vec(-0.2f64..=1.2, 1..300),
+        ) {
+            // Small batches run de Boor per point, large ones the span polynomials (Horner): both must agree
+            // with single-point evaluation up to rounding, in any parameter order.
+            let batch = c.points(&us);
+            let mut sorted = us.clone();
+            sorted.sort_by(f64::total_cmp);
+            let batch_sorted = c.points(&sorted);
+            for (p, &u) in batch.iter().zip(&us).chain(batch_sorted.iter().zip(&sorted)) {
+                prop_assert!(dist(p, &c.point(u)) < 1e-13);
             }
-            prop_assert_eq!(unsorted.len(), sorted.len());
         }
 
         #[test]

@@ -703,6 +703,7 @@ pub fn fit_tolerance<const D: usize>(
         Knots::clamped_uniform(p + 1, p)?
     };
     let initial = u.clone();
+    let sagitta = chord_sagitta(points, opts.closed);
     let data = points.as_flattened();
     let mut solves = 0;
     let mut best: Option<(f64, usize)> = None;
@@ -723,18 +724,31 @@ pub fn fit_tolerance<const D: usize>(
                 to_points(&solve_least_squares(&knots, u, data, D, &ends)?),
             )
         };
-        let curve = match lsq(&u) {
+        let (mut cur, mut cur_curve) = match lsq(&u) {
+            Ok(curve) => (
+                Footpoints::of(&curve, points, &u, opts.closed, &sagitta),
+                curve,
+            ),
             Err(Error::Singular(_)) => {
                 u.clone_from(&initial);
-                lsq(&u)?
+                let curve = lsq(&u)?;
+                (
+                    Footpoints::of(&curve, points, &u, opts.closed, &sagitta),
+                    curve,
+                )
             }
-            other => other?,
+            Err(e) => return Err(e),
         };
         solves += 1;
-        let mut cur = Footpoints::of(&curve, points, &u, opts.closed);
-        let mut cur_curve = curve;
+        if cur.strays > opts.tolerance && u != initial {
+            // The carried parameters opened a gap the new knots cannot close: start again from the initial ones.
+            u.clone_from(&initial);
+            cur_curve = lsq(&u)?;
+            cur = Footpoints::of(&cur_curve, points, &u, opts.closed, &sagitta);
+            solves += 1;
+        }
         for _ in 0..opts.max_corrections {
-            if cur.max <= opts.tolerance {
+            if cur.worst <= opts.tolerance {
                 break;
             }
             let Ok(ctrl) = tangent_distance_fit(&knots, points, &cur, opts.closed) else {
@@ -742,9 +756,10 @@ pub fn fit_tolerance<const D: usize>(
             };
             let next = Curve::new(knots.clone(), ctrl)?;
             solves += 1;
-            let foot = Footpoints::of(&next, points, &cur.params, opts.closed);
+            let foot = Footpoints::of(&next, points, &cur.params, opts.closed, &sagitta);
             let gain = cur.sse - foot.sse;
-            if gain <= 0.0 {
+            // A step must lower the squared error without letting the curve stray further between the points.
+            if gain <= 0.0 || foot.strays > cur.strays.max(opts.tolerance) {
                 break;
             }
             (cur, cur_curve) = (foot, next);
@@ -755,10 +770,10 @@ pub fn fit_tolerance<const D: usize>(
         }
         u.clone_from(&cur.params);
         let n = knots.num_control_points();
-        if best.is_none_or(|(e, _)| cur.max < e) {
-            best = Some((cur.max, n));
+        if best.is_none_or(|(e, _)| cur.worst < e) {
+            best = Some((cur.worst, n));
         }
-        if cur.max <= opts.tolerance {
+        if cur.worst <= opts.tolerance {
             let mean = cur.errors.iter().sum::<f64>() / m as f64;
             return Ok(FitReport {
                 curve: cur_curve,
@@ -769,8 +784,14 @@ pub fn fit_tolerance<const D: usize>(
                 solves,
             });
         }
+        let worst: Vec<f64> = cur
+            .errors
+            .iter()
+            .zip(&cur.gaps)
+            .map(|(e, g)| e.max(*g))
+            .collect();
         let next_knots = if n < limit {
-            split_worst_span(&knots, &u, &cur.errors)?
+            split_worst_span(&knots, &u, &worst)?
         } else {
             None
         };
@@ -788,19 +809,34 @@ pub fn fit_tolerance<const D: usize>(
     }
 }
 
-/// Every point's foot point on a curve: its parameter, its distance and the unit tangent there.
+/// Every point's foot point on a curve: its parameter, its distance and the unit tangent there; and how far the
+/// curve strays between consecutive points.
 struct Footpoints<const D: usize> {
     params: Vec<f64>,
     errors: Vec<f64>,
     tangents: Vec<[f64; D]>,
+    /// How far the curve's midpoint between the foot points of `i` and `i + 1` lies from their chord, beyond the
+    /// chord's own sagitta (0 when within).
+    gaps: Vec<f64>,
+    /// How much further the curve strays between two points than at them (largest over all pairs).
+    strays: f64,
+    /// Largest foot-point distance.
     max: f64,
+    /// Largest of `max` and the gaps: what the tolerance bounds.
+    worst: f64,
     sse: f64,
 }
 
 impl<const D: usize> Footpoints<D> {
     /// Moves every parameter from `start` to its point's foot point on `curve` (a few Newton steps; open curves
     /// keep their end parameters at the ends).
-    fn of(curve: &Curve<D>, points: &[[f64; D]], start: &[f64], closed: bool) -> Self {
+    fn of(
+        curve: &Curve<D>,
+        points: &[[f64; D]],
+        start: &[f64],
+        closed: bool,
+        sagitta: &[f64],
+    ) -> Self {
         let h = curve.hodograph();
         let knots = curve.knots();
         let (a, b) = knots.domain();
@@ -809,7 +845,10 @@ impl<const D: usize> Footpoints<D> {
             params: Vec::with_capacity(m),
             errors: Vec::with_capacity(m),
             tangents: Vec::with_capacity(m),
+            gaps: vec![0.0; m],
+            strays: 0.0,
             max: 0.0,
+            worst: 0.0,
             sse: 0.0,
         };
         let mut span = knots.degree();
@@ -842,14 +881,127 @@ impl<const D: usize> Footpoints<D> {
                     break;
                 }
             }
-            let d = dist(&e[0], q);
             out.params.push(t);
-            out.errors.push(d);
+            out.errors.push(0.0);
             out.tangents.push(crate::point::normalize(&e[1]));
+        }
+        // The points are ordered along the curve, so their parameters must be too: a point whose foot point
+        // jumped past its neighbours' would tie the curve into a loop. Restore the order (isotonic regression),
+        // then measure the distances at the final parameters.
+        let before = out.params.clone();
+        make_monotone(&mut out.params, closed.then_some((a, b - a)));
+        let mut span = knots.degree();
+        for (i, q) in points.iter().enumerate() {
+            let t = out.params[i];
+            span = knots.span_from(t, span);
+            let e = curve.eval2(&h, span, t);
+            if t != before[i] {
+                out.tangents[i] = crate::point::normalize(&e[1]);
+            }
+            let d = dist(&e[0], q);
+            out.errors[i] = d;
             out.max = out.max.max(d);
             out.sse += d * d;
         }
+        // Between consecutive points the curve must follow their chord: without this, corrected parameters can
+        // open a gap in which the curve swings away from the data.
+        let pairs = if closed { m } else { m - 1 };
+        let mean_step = (b - a) / pairs as f64;
+        for i in 0..pairs {
+            let j = (i + 1) % m;
+            let (ui, mut uj) = (out.params[i], out.params[j]);
+            if uj < ui {
+                uj += b - a;
+            }
+            // Wide gaps get more probes: that is where a curve can swing out.
+            let probes = 1 + ((3.0 * (uj - ui) / mean_step) as usize).min(7);
+            let dev = (1..=probes)
+                .map(|k| {
+                    let c =
+                        curve.point(knots.wrap(ui + (uj - ui) * k as f64 / (probes + 1) as f64));
+                    crate::curve::distance_to_segment(&c, &points[i], &points[j])
+                })
+                .fold(0.0, f64::max);
+            out.gaps[i] = (dev - sagitta[i]).max(0.0);
+            out.strays = out
+                .strays
+                .max(out.gaps[i] - out.errors[i].max(out.errors[j]));
+        }
+        out.worst = out.gaps.iter().fold(out.max, |w, &g| w.max(g));
         out
+    }
+}
+
+/// For each pair of consecutive points, twice the sagitta of a circle through them with the curvature the
+/// data show there (Menger curvature of neighbouring triples): how far a smooth curve through both may
+/// honestly bulge from their chord.
+fn chord_sagitta<const D: usize>(points: &[[f64; D]], closed: bool) -> Vec<f64> {
+    let m = points.len();
+    let menger = |a: &[f64; D], b: &[f64; D], c: &[f64; D]| {
+        let (ab, bc, ca) = (dist(a, b), dist(b, c), dist(c, a));
+        let (u, v) = (sub(b, a), sub(c, a));
+        let area2 = (dot(&u, &u) * dot(&v, &v) - dot(&u, &v).powi(2))
+            .max(0.0)
+            .sqrt();
+        if ab * bc * ca > 0.0 {
+            2.0 * area2 / (ab * bc * ca)
+        } else {
+            0.0
+        }
+    };
+    let curvature: Vec<f64> = (0..m)
+        .map(|i| match (i, closed) {
+            (0, false) | (_, false) if i == 0 || i == m - 1 => 0.0,
+            _ => menger(&points[(i + m - 1) % m], &points[i], &points[(i + 1) % m]),
+        })
+        .collect();
+    (0..m)
+        .map(|i| {
+            let j = (i + 1) % m;
+            let k = curvature[i].max(curvature[j]);
+            let c = dist(&points[i], &points[j]);
+            2.0 * c * c * k / 8.0
+        })
+        .collect()
+}
+
+/// Makes `u` non-decreasing with the least squared change (pool adjacent violators). Closed curves
+/// (`Some((start, period))`) are unwrapped into one increasing run first and wrapped back after.
+fn make_monotone(u: &mut [f64], closed: Option<(f64, f64)>) {
+    if let Some((_, period)) = closed {
+        for i in 1..u.len() {
+            while u[i] < u[i - 1] - 0.5 * period {
+                u[i] += period;
+            }
+            while u[i] > u[i - 1] + 0.5 * period {
+                u[i] -= period;
+            }
+        }
+    }
+    // (sum, count) of each pooled block.
+    let mut blocks: Vec<(f64, usize)> = Vec::with_capacity(u.len());
+    for &x in u.iter() {
+        blocks.push((x, 1));
+        while blocks.len() >= 2 {
+            let (s1, c1) = blocks[blocks.len() - 1];
+            let (s0, c0) = blocks[blocks.len() - 2];
+            if s0 / c0 as f64 <= s1 / c1 as f64 {
+                break;
+            }
+            blocks.pop();
+            *blocks.last_mut().expect("two blocks") = (s0 + s1, c0 + c1);
+        }
+    }
+    let mut i = 0;
+    for (s, c) in blocks {
+        let mean = s / c as f64;
+        u[i..i + c].fill(mean);
+        i += c;
+    }
+    if let Some((start, period)) = closed {
+        for x in u.iter_mut() {
+            *x = start + (*x - start).rem_euclid(period);
+        }
     }
 }
 
@@ -987,7 +1139,10 @@ fn split_worst_span(knots: &Knots, u: &[f64], errors: &[f64]) -> Result<Option<K
             .filter(|(&t, _)| t > lo && t < hi)
             .map(|(&t, &e)| (t, e * e))
             .collect();
-        if inside.len() < 2 {
+        // Both new spans keep at least two data points: spans with fewer let the curve swing freely between
+        // the data.
+        const MIN_SIDE: usize = 2;
+        if inside.len() < 2 * MIN_SIDE {
             continue;
         }
         inside.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -998,8 +1153,7 @@ fn split_worst_span(knots: &Knots, u: &[f64], errors: &[f64]) -> Result<Option<K
             acc += inside[k].1;
             k += 1;
         }
-        // Between two data parameters, so both new spans keep data.
-        let k = k.clamp(1, inside.len() - 1);
+        let k = k.clamp(MIN_SIDE, inside.len() - MIN_SIDE);
         let knot = 0.5 * (inside[k - 1].0 + inside[k].0);
         if knot <= lo || knot >= hi {
             continue;
@@ -1189,6 +1343,12 @@ mod tests {
             prop_assert!(fit.max_error <= tol);
             for q in pts.iter().step_by(7) {
                 prop_assert!(fit.curve.closest_point(q).distance <= tol * (1.0 + 1e-9));
+            }
+            // Nor does the curve wander off between the points: all of it stays near the data polyline.
+            for i in 0..=600 {
+                let c = fit.curve.point(i as f64 / 600.0);
+                let d = pts.windows(2).map(|w| crate::curve::distance_to_segment(&c, &w[0], &w[1])).fold(f64::MAX, f64::min);
+                prop_assert!(d <= 2.0 * tol, "curve point {} is {:e} from the data", i, d);
             }
         }
     }
