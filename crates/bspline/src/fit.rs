@@ -747,9 +747,14 @@ pub fn fit_tolerance<const D: usize>(
             cur = Footpoints::of(&cur_curve, points, &u, opts.closed, &sagitta);
             solves += 1;
         }
+        // Once within the tolerance, one more pass tightens the fit cheaply (passes converge fast there).
+        let mut polish = 1;
         for _ in 0..opts.max_corrections {
             if cur.worst <= opts.tolerance {
-                break;
+                if polish == 0 {
+                    break;
+                }
+                polish -= 1;
             }
             let Ok(ctrl) = tangent_distance_fit(&knots, points, &cur, opts.closed) else {
                 break;
@@ -882,7 +887,7 @@ impl<const D: usize> Footpoints<D> {
                 }
             }
             out.params.push(t);
-            out.errors.push(0.0);
+            out.errors.push(dist(&e[0], q));
             out.tangents.push(crate::point::normalize(&e[1]));
         }
         // The points are ordered along the curve, so their parameters must be too: a point whose foot point
@@ -893,13 +898,13 @@ impl<const D: usize> Footpoints<D> {
         let mut span = knots.degree();
         for (i, q) in points.iter().enumerate() {
             let t = out.params[i];
-            span = knots.span_from(t, span);
-            let e = curve.eval2(&h, span, t);
             if t != before[i] {
+                span = knots.span_from(t, span);
+                let e = curve.eval2(&h, span, t);
                 out.tangents[i] = crate::point::normalize(&e[1]);
+                out.errors[i] = dist(&e[0], q);
             }
-            let d = dist(&e[0], q);
-            out.errors[i] = d;
+            let d = out.errors[i];
             out.max = out.max.max(d);
             out.sse += d * d;
         }
@@ -914,14 +919,21 @@ impl<const D: usize> Footpoints<D> {
                 uj += b - a;
             }
             // Wide gaps get more probes: that is where a curve can swing out.
-            let probes = 1 + ((3.0 * (uj - ui) / mean_step) as usize).min(7);
-            let dev = (1..=probes)
-                .map(|k| {
-                    let c =
-                        curve.point(knots.wrap(ui + (uj - ui) * k as f64 / (probes + 1) as f64));
-                    crate::curve::distance_to_segment(&c, &points[i], &points[j])
-                })
-                .fold(0.0, f64::max);
+            let wide = (uj - ui) / mean_step;
+            let probes = if wide <= 2.0 {
+                1
+            } else {
+                1 + (wide as usize).min(7)
+            };
+            let mut dev = 0.0f64;
+            for k in 1..=probes {
+                let t = knots.wrap(ui + (uj - ui) * k as f64 / (probes + 1) as f64);
+                span = knots.span_from(t, span);
+                let c = curve.eval2(&h, span, t)[0];
+                dev = dev.max(crate::curve::distance_to_segment(
+                    &c, &points[i], &points[j],
+                ));
+            }
             out.gaps[i] = (dev - sagitta[i]).max(0.0);
             out.strays = out
                 .strays
@@ -1268,6 +1280,32 @@ mod tests {
             fit_tolerance(&wavy(30), &ToleranceFit::new(1e-9).max_control_points(6)),
             Err(Error::ToleranceNotReached { .. })
         ));
+    }
+
+    #[test]
+    fn closed_least_squares_with_one_control_point_per_point_interpolates() {
+        let pts = ring(40);
+        let lsq = least_squares(&pts, &LeastSquares::new(40).closed(true)).unwrap();
+        let interp = interpolate_closed(&pts, 3, Parameterization::ChordLength).unwrap();
+        for (a, b) in lsq.control_points().iter().zip(interp.control_points()) {
+            assert!(dist(a, b) < 1e-12);
+        }
+        // With fewer control points it is a least-squares minimum: nudging a control point raises the error.
+        let fit = least_squares(&pts, &LeastSquares::new(12).closed(true)).unwrap();
+        let u = parameters(&pts, Parameterization::ChordLength, true).unwrap();
+        let sse = |c: &Curve<3>| {
+            pts.iter()
+                .zip(&u)
+                .map(|(q, &t)| dist(&c.point(t), q).powi(2))
+                .sum::<f64>()
+        };
+        let base = sse(&fit);
+        for i in [0, 5, 11] {
+            let mut ctrl = fit.control_points().to_vec();
+            ctrl[i][1] += 1e-4;
+            let moved = Curve::new(fit.knots().clone(), ctrl).unwrap();
+            assert!(sse(&moved) > base);
+        }
     }
 
     #[test]

@@ -630,6 +630,41 @@ mod tests {
     }
 
     #[test]
+    fn a_torus_closed_both_ways_tessellates_watertight() {
+        let (rows, cols) = (24, 16);
+        let pts: Vec<[f64; 3]> = (0..rows)
+            .flat_map(|k| {
+                (0..cols).map(move |l| {
+                    let (a, b) = (
+                        std::f64::consts::TAU * k as f64 / rows as f64,
+                        std::f64::consts::TAU * l as f64 / cols as f64,
+                    );
+                    [
+                        (1.0 + 0.3 * b.cos()) * a.cos(),
+                        (1.0 + 0.3 * b.cos()) * a.sin(),
+                        0.3 * b.sin(),
+                    ]
+                })
+            })
+            .collect();
+        let opts = SurfaceFit {
+            closed_u: true,
+            closed_v: true,
+            ..Default::default()
+        };
+        let s = Surface::fit_grid(&pts, rows, cols, &opts).unwrap();
+        let mesh = s.tessellate(40, 20).unwrap();
+        assert!(crate::boundary_loops(&mesh.triangles, mesh.positions.len())
+            .unwrap()
+            .is_empty());
+        // On the torus: distance from the core circle is the tube radius.
+        for p in &mesh.positions {
+            let r = (p[0] * p[0] + p[1] * p[1]).sqrt();
+            assert!((((r - 1.0).powi(2) + p[2] * p[2]).sqrt() - 0.3).abs() < 2e-3);
+        }
+    }
+
+    #[test]
     fn bad_grids_are_rejected() {
         let pts = torso(10, 10);
         assert!(Surface::fit_grid(&pts, 10, 9, &SurfaceFit::default()).is_err());
