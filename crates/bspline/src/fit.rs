@@ -368,14 +368,14 @@ pub(crate) fn to_points<const D: usize>(flat: &[f64]) -> Vec<[f64; D]> {
 }
 
 /// The collocation matrix `N_j(u_i)` by rows: each row's first non-zero basis index and its `p + 1` values.
-struct Collocation {
-    order: usize,
-    first: Vec<usize>,
-    values: Vec<f64>,
+pub(crate) struct Collocation {
+    pub(crate) order: usize,
+    pub(crate) first: Vec<usize>,
+    pub(crate) values: Vec<f64>,
 }
 
 impl Collocation {
-    fn new(knots: &Knots, params: &[f64]) -> Self {
+    pub(crate) fn new(knots: &Knots, params: &[f64]) -> Self {
         let p = knots.degree();
         let mut span = p;
         let mut first = Vec::with_capacity(params.len());

@@ -3,6 +3,7 @@
 
 use crate::fit::{
     interpolation_knots, lsq_knots, solve_interpolation, solve_least_squares, to_points,
+    Collocation,
 };
 use crate::knots::{check_degree, BASIS_LEN};
 use crate::point::{axpy, cross, dist, normalize};
@@ -165,8 +166,7 @@ impl<const D: usize> Surface<D> {
             us.len() * vs.len(),
             "one output point per grid node"
         );
-        let vbasis = basis_rows(&self.kv, vs);
-        self.grid_rows(us, &vbasis, out);
+        self.grid_rows(us, &Collocation::new(&self.kv, vs), out);
     }
 
     /// [`Surface::grid`] with `u` rows split over the rayon thread pool.
@@ -192,14 +192,14 @@ impl<const D: usize> Surface<D> {
         if vs.is_empty() {
             return;
         }
-        let vbasis = basis_rows(&self.kv, vs);
+        let vbasis = Collocation::new(&self.kv, vs);
         let rows = us.len().div_ceil(2 * rayon::current_num_threads()).max(1);
         out.par_chunks_mut(rows * vs.len())
             .zip(us.par_chunks(rows))
             .for_each(|(o, u)| self.grid_rows(u, &vbasis, o));
     }
 
-    fn grid_rows(&self, us: &[f64], vbasis: &[(usize, [f64; BASIS_LEN])], out: &mut [[f64; D]]) {
+    fn grid_rows(&self, us: &[f64], vbasis: &Collocation, out: &mut [[f64; D]]) {
         let p = self.ku.degree();
         let bv = self.kv.num_basis();
         let mut row = vec![[0.0; D]; bv];
@@ -216,20 +216,13 @@ impl<const D: usize> Surface<D> {
                     axpy(acc, w, c);
                 }
             }
-            let dst = &mut out[a * vbasis.len()..(a + 1) * vbasis.len()];
-            match self.kv.degree() {
-                1 => contract::<D, 2>(&row, vbasis, dst),
-                2 => contract::<D, 3>(&row, vbasis, dst),
-                3 => contract::<D, 4>(&row, vbasis, dst),
-                q => {
-                    for (o, (first, w)) in dst.iter_mut().zip(vbasis) {
-                        let mut s = [0.0; D];
-                        for b in 0..=q {
-                            axpy(&mut s, w[b], &row[first + b]);
-                        }
-                        *o = s;
-                    }
-                }
+            let nv = vbasis.first.len();
+            let dst = &mut out[a * nv..(a + 1) * nv];
+            match vbasis.order {
+                2 => contract::<D, 2>(&row, vbasis, dst),
+                3 => contract::<D, 3>(&row, vbasis, dst),
+                4 => contract::<D, 4>(&row, vbasis, dst),
+                _ => contract::<D, 0>(&row, vbasis, dst),
             }
         }
     }
@@ -378,41 +371,51 @@ impl Surface<3> {
     }
 }
 
-/// Spans and basis values for each parameter (used by grid evaluation).
-fn basis_rows(k: &Knots, params: &[f64]) -> Vec<(usize, [f64; BASIS_LEN])> {
-    let p = k.degree();
-    let mut span = p;
-    params
-        .iter()
-        .map(|&t| {
-            let t = k.wrap(t);
-            span = k.span_from(t, span);
-            let mut n = [0.0; BASIS_LEN];
-            k.basis(span, t, &mut n);
-            (span - p, n)
-        })
-        .collect()
-}
-
-/// `out[b] = Σ_s N_s(v_b) row[first_b + s]` for the `L = q + 1` basis values of each `v`.
+/// `out[b] = Σ_s N_s(v_b) row[first_b + s]` over the `L` basis values of each `v` (`L = 0`: the order read at
+/// run time). Consecutive parameters on one knot span share their `L` row points, which stay in registers.
 #[inline(always)]
 fn contract<const D: usize, const L: usize>(
     row: &[[f64; D]],
-    vbasis: &[(usize, [f64; BASIS_LEN])],
+    vbasis: &Collocation,
     out: &mut [[f64; D]],
 ) {
-    for (o, (first, w)) in out.iter_mut().zip(vbasis) {
-        let src: &[[f64; D]; L] = row[*first..*first + L]
-            .try_into()
-            .expect("L basis functions per span");
-        let w: &[f64; L] = w[..L].try_into().expect("L ≤ BASIS_LEN");
-        let mut s = [0.0; D];
-        for b in 0..L {
-            for k in 0..D {
-                s[k] += w[b] * src[b][k];
+    if L == 0 {
+        let order = vbasis.order;
+        for ((o, &first), w) in out
+            .iter_mut()
+            .zip(&vbasis.first)
+            .zip(vbasis.values.chunks_exact(order))
+        {
+            let mut s = [0.0; D];
+            for (b, &wb) in w.iter().enumerate() {
+                axpy(&mut s, wb, &row[first + b]);
             }
+            *o = s;
         }
-        *o = s;
+        return;
+    }
+    let n = vbasis.first.len();
+    let mut b0 = 0;
+    while b0 < n {
+        let first = vbasis.first[b0];
+        let mut b1 = b0 + 1;
+        while b1 < n && vbasis.first[b1] == first {
+            b1 += 1;
+        }
+        let src: [[f64; D]; L] = row[first..first + L]
+            .try_into()
+            .expect("L row points per span");
+        let weights = &vbasis.values[b0 * L..b1 * L];
+        for (o, w) in out[b0..b1].iter_mut().zip(weights.chunks_exact(L)) {
+            let mut s = [0.0; D];
+            for b in 0..L {
+                for k in 0..D {
+                    s[k] += w[b] * src[b][k];
+                }
+            }
+            *o = s;
+        }
+        b0 = b1;
     }
 }
 
