@@ -6,7 +6,7 @@ use crate::fit::{
     Collocation,
 };
 use crate::knots::{check_degree, BASIS_LEN};
-use crate::point::{axpy, cross, dist, normalize};
+use crate::point::{axpy, cross, normalize};
 use crate::{Error, Knots, Parameterization, Result};
 
 /// A tensor-product B-spline surface with points in `D` dimensions.
@@ -438,26 +438,31 @@ fn grid_parameters<const D: usize>(
         }
     };
     let segments = if closed { len } else { len - 1 };
-    let chord = |a: &[f64; D], b: &[f64; D]| match method {
-        Parameterization::Uniform => 1.0,
-        Parameterization::ChordLength => dist(a, b),
-        Parameterization::Centripetal => dist(a, b).sqrt(),
+    let sq = |a: &[f64; D], b: &[f64; D]| {
+        let d = crate::point::sub(a, b);
+        crate::point::dot(&d, &d)
     };
-    // seg[s * lines + line]: the chord of segment s on that line, computed in memory order.
+    // seg[s * lines + line]: the squared chord of segment s on that line, in memory order; the roots follow in
+    // one pass the compiler vectorises.
     let mut seg = vec![0.0; segments * lines];
     if along_u {
         for s in 0..segments {
             let next = (s + 1) % len;
             for line in 0..lines {
-                seg[s * lines + line] = chord(at(line, s), at(line, next));
+                seg[s * lines + line] = sq(at(line, s), at(line, next));
             }
         }
     } else {
         for line in 0..lines {
             for s in 0..segments {
-                seg[s * lines + line] = chord(at(line, s), at(line, (s + 1) % len));
+                seg[s * lines + line] = sq(at(line, s), at(line, (s + 1) % len));
             }
         }
+    }
+    match method {
+        Parameterization::Uniform => seg.iter_mut().for_each(|x| *x = 1.0),
+        Parameterization::ChordLength => seg.iter_mut().for_each(|x| *x = x.sqrt()),
+        Parameterization::Centripetal => seg.iter_mut().for_each(|x| *x = x.sqrt().sqrt()),
     }
     let mut total = vec![0.0; lines];
     for row in seg.chunks_exact(lines) {
@@ -510,6 +515,7 @@ fn grid_parameters<const D: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::point::dist;
 
     fn torso(rows: usize, cols: usize) -> Vec<[f64; 3]> {
         (0..rows)
