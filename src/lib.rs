@@ -32,3 +32,8 @@
 
 #[cfg(feature = "bspline")]
 pub use manikin_bspline as bspline;
+
+/// The README's library example, compiled and run as a doctest so it stays true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
