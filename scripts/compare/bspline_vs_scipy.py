@@ -76,7 +76,9 @@ def main():
     bez_noisy = bez_truth + np.random.default_rng(12345).normal(scale=1e-4, size=(1000, 3))
     for name, a in [("bez_truth", bez_truth), ("bez_clean", bez_truth), ("bez_noisy", bez_noisy), ("eval_ctrl", eval_ctrl), ("eval_params", eval_params), ("lsq_points", lsq_points),
                     ("interp_points", interp_points), ("surf_ctrl", surf_ctrl), ("surf_axis", surf_axis),
-                    ("slsq_points", slsq), ("sint_points", sint)]:
+                    ("slsq_points", slsq), ("sint_points", sint), ("lsq_u", chord_params(lsq_points)),
+                    ("lsq_knots", lsq_knots(chord_params(lsq_points), 100, 3)),
+                    ("slsq_us", grid_params(slsq, 0)), ("slsq_vs", grid_params(slsq, 1))]:
         save(name, a)
 
     subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "manikin-bspline", "--example", "compare_scipy", "--",
@@ -105,6 +107,8 @@ def main():
     d = float(np.abs(load("lsq") - ref.c).max())
     row("least squares 10k -> 100 ctrl (scipy norm-eq)", t_ne, "least_squares_10k_100", d)
     row("  same vs scipy QR (its default)", t_qr, "least_squares_10k_100", d)
+    row("  same, both given parameters and knots", t_ne, "least_squares_10k_100_given",
+        float(np.abs(load("lsq_given") - ref.c).max()))
 
     # (c) interpolation with the same (averaging) knots.
     u = chord_params(interp_points)
@@ -144,6 +148,8 @@ def main():
     t, ref = timed(21, surf_fit(slsq, 30))
     d = float(np.abs(load("slsq") - ref.reshape(-1, 3)).max())
     row("surface least squares 200x200 -> 30x30", t, "surface_lsq_200x200_30x30", d, "two passes, norm-eq")
+    row("  same, both given the parameters", t, "surface_lsq_200x200_30x30_given",
+        float(np.abs(load("slsq_given") - ref.reshape(-1, 3)).max()))
     t, ref = timed(21, surf_fit(sint))
     d = float(np.abs(load("sint") - ref.reshape(-1, 3)).max())
     row("surface interpolation 100x100", t, "surface_interp_100x100", d, "two passes")

@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use manikin_bspline::{
-    fit_tolerance, interpolate, least_squares, Curve, Knots, LeastSquares, Parameterization,
-    Surface, SurfaceFit, ToleranceFit,
+    fit_tolerance, interpolate, least_squares, least_squares_with, Curve, EndCondition, Knots,
+    LeastSquares, Parameterization, Surface, SurfaceFit, ToleranceFit,
 };
 
 fn read(dir: &Path, name: &str) -> Vec<f64> {
@@ -73,6 +73,22 @@ fn main() {
     timings.push(("least_squares_10k_100", t));
     write(&dir, "lsq", c.control_points());
 
+    // Same, with the parameters and knots given (as scipy gets them).
+    let u = read(&dir, "lsq_u");
+    let knots = Knots::new(read(&dir, "lsq_knots"), 3).unwrap();
+    let (t, c) = timed(21, || {
+        least_squares_with(
+            &pts,
+            &u,
+            knots.clone(),
+            EndCondition::Free,
+            EndCondition::Free,
+        )
+        .unwrap()
+    });
+    timings.push(("least_squares_10k_100_given", t));
+    write(&dir, "lsq_given", c.control_points());
+
     // (c) Interpolation through 10,000 points.
     let pts = points(&read(&dir, "interp_points"));
     let (t, c) = timed(21, || {
@@ -106,6 +122,12 @@ fn main() {
     let (t, fit) = timed(21, || Surface::fit_grid(&dense, 200, 200, &opts).unwrap());
     timings.push(("surface_lsq_200x200_30x30", t));
     write(&dir, "slsq", &fit.control_points());
+    let (us, vs) = (read(&dir, "slsq_us"), read(&dir, "slsq_vs"));
+    let (t, fit) = timed(21, || {
+        Surface::fit_grid_with(&dense, 200, 200, &us, &vs, &opts).unwrap()
+    });
+    timings.push(("surface_lsq_200x200_30x30_given", t));
+    write(&dir, "slsq_given", &fit.control_points());
     let grid100 = points(&read(&dir, "sint_points"));
     let (t, fit) = timed(21, || {
         Surface::fit_grid(&grid100, 100, 100, &SurfaceFit::default()).unwrap()

@@ -166,7 +166,9 @@ impl<const D: usize> Surface<D> {
             us.len() * vs.len(),
             "one output point per grid node"
         );
-        self.grid_rows(us, &Collocation::new(&self.kv, vs), out);
+        let vbasis = Collocation::new(&self.kv, vs);
+        let vpoly = SpanPower::new(&self.kv, vs);
+        self.grid_rows(us, &vbasis, vpoly.as_ref(), out);
     }
 
     /// [`Surface::grid`] with `u` rows split over the rayon thread pool.
@@ -193,13 +195,20 @@ impl<const D: usize> Surface<D> {
             return;
         }
         let vbasis = Collocation::new(&self.kv, vs);
+        let vpoly = SpanPower::new(&self.kv, vs);
         let rows = us.len().div_ceil(2 * rayon::current_num_threads()).max(1);
         out.par_chunks_mut(rows * vs.len())
             .zip(us.par_chunks(rows))
-            .for_each(|(o, u)| self.grid_rows(u, &vbasis, o));
+            .for_each(|(o, u)| self.grid_rows(u, &vbasis, vpoly.as_ref(), o));
     }
 
-    fn grid_rows(&self, us: &[f64], vbasis: &Collocation, out: &mut [[f64; D]]) {
+    fn grid_rows(
+        &self,
+        us: &[f64],
+        vbasis: &Collocation,
+        vpoly: Option<&SpanPower>,
+        out: &mut [[f64; D]],
+    ) {
         let p = self.ku.degree();
         let bv = self.kv.num_basis();
         let mut row = vec![[0.0; D]; bv];
@@ -218,10 +227,11 @@ impl<const D: usize> Surface<D> {
             }
             let nv = vbasis.first.len();
             let dst = &mut out[a * nv..(a + 1) * nv];
-            match vbasis.order {
-                2 => contract::<D, 2>(&row, vbasis, dst),
-                3 => contract::<D, 3>(&row, vbasis, dst),
-                4 => contract::<D, 4>(&row, vbasis, dst),
+            match (vbasis.order, vpoly) {
+                (4, Some(vp)) => vp.eval::<D, 4>(&row, dst),
+                (2, _) => contract::<D, 2>(&row, vbasis, dst),
+                (3, _) => contract::<D, 3>(&row, vbasis, dst),
+                (4, _) => contract::<D, 4>(&row, vbasis, dst),
                 _ => contract::<D, 0>(&row, vbasis, dst),
             }
         }
@@ -249,23 +259,7 @@ impl<const D: usize> Surface<D> {
         cols: usize,
         opts: &SurfaceFit,
     ) -> Result<Self> {
-        check_degree(opts.degree_u)?;
-        check_degree(opts.degree_v)?;
-        if rows.checked_mul(cols) != Some(points.len()) {
-            return Err(Error::InvalidArgument(format!(
-                "{} points do not form a {rows}×{cols} grid",
-                points.len()
-            )));
-        }
-        let (p, q) = (opts.degree_u, opts.degree_v);
-        if rows < p + 1 || cols < q + 1 {
-            return Err(Error::TooFewPoints {
-                what: "surface fit grid side",
-                need: p.max(q) + 1,
-                got: rows.min(cols),
-            });
-        }
-        crate::error::check_finite("points", points)?;
+        check_grid(points, rows, cols, opts)?;
         let us = grid_parameters(
             points,
             rows,
@@ -282,6 +276,36 @@ impl<const D: usize> Surface<D> {
             opts.closed_v,
             opts.parameterization,
         )?;
+        Self::fit_grid_with(points, rows, cols, &us, &vs, opts)
+    }
+
+    /// [`Surface::fit_grid`] with given parameters: `us` (one per grid row, increasing, in `[0, 1]`, or `[0, 1)`
+    /// when closed in `u`) and `vs` (one per column). `opts.parameterization` is not used.
+    pub fn fit_grid_with(
+        points: &[[f64; D]],
+        rows: usize,
+        cols: usize,
+        us: &[f64],
+        vs: &[f64],
+        opts: &SurfaceFit,
+    ) -> Result<Self> {
+        check_grid(points, rows, cols, opts)?;
+        for (what, t, n, closed) in [
+            ("u", us, rows, opts.closed_u),
+            ("v", vs, cols, opts.closed_v),
+        ] {
+            let ok = t.len() == n
+                && t.iter()
+                    .all(|x| x.is_finite() && *x >= 0.0 && (*x < 1.0 || !closed && *x <= 1.0))
+                && t.windows(2).all(|w| w[1] > w[0]);
+            if !ok {
+                return Err(Error::InvalidArgument(format!(
+                    "{what} parameters must be {n} increasing values in [0, 1{}",
+                    if closed { ")" } else { "]" }
+                )));
+            }
+        }
+        let (p, q) = (opts.degree_u, opts.degree_v);
         let (ku, kv) = match opts.control_points {
             None => (
                 interpolation_knots(&us, p, opts.closed_u)?,
@@ -419,6 +443,113 @@ fn contract<const D: usize, const L: usize>(
     }
 }
 
+/// Checks the degrees, that `points` forms a `rows × cols` grid, that each side has enough points, and that
+/// every coordinate is finite.
+fn check_grid<const D: usize>(
+    points: &[[f64; D]],
+    rows: usize,
+    cols: usize,
+    opts: &SurfaceFit,
+) -> Result<()> {
+    check_degree(opts.degree_u)?;
+    check_degree(opts.degree_v)?;
+    if rows.checked_mul(cols) != Some(points.len()) {
+        return Err(Error::InvalidArgument(format!(
+            "{} points do not form a {rows}×{cols} grid",
+            points.len()
+        )));
+    }
+    let (p, q) = (opts.degree_u, opts.degree_v);
+    if rows < p + 1 || cols < q + 1 {
+        return Err(Error::TooFewPoints {
+            what: "surface fit grid side",
+            need: p.max(q) + 1,
+            got: rows.min(cols),
+        });
+    }
+    crate::error::check_finite("points", points)
+}
+
+/// Grid evaluation along `v` through the power basis of each knot span (cubic `v` only): per span a 4×4 matrix
+/// turns the span's four row points into polynomial coefficients once per `u` row, then each `v` costs a
+/// Horner scheme in its local parameter instead of four basis weights.
+struct SpanPower {
+    /// `(first basis index, start, end, span number)` of each run of parameters on one span.
+    runs: Vec<(usize, usize, usize, usize)>,
+    /// Local parameter `(v − t_k) / (t_{k+1} − t_k)` of every `v`.
+    local: Vec<f64>,
+    /// Per span: `coef_j = Σ_b m[j][b] P_{first + b}`.
+    mats: Vec<[[f64; 4]; 4]>,
+}
+
+impl SpanPower {
+    /// `None` unless the degree is 3 and there are enough parameters per span to repay the conversion.
+    fn new(k: &Knots, params: &[f64]) -> Option<Self> {
+        let q = k.degree();
+        let spans = k.num_basis() - q;
+        if q != 3 || params.len() < 4 * spans {
+            return None;
+        }
+        let t = k.values();
+        let mut mats = Vec::with_capacity(spans);
+        let mut ders = [[0.0; BASIS_LEN]; 4];
+        for span in q..q + spans {
+            let h = t[span + 1] - t[span];
+            let mut m = [[0.0; 4]; 4];
+            if h > 0.0 {
+                k.basis_derivatives(span, t[span], 3, &mut ders);
+                let mut scale = 1.0;
+                for j in 0..4 {
+                    if j > 0 {
+                        scale *= h / j as f64;
+                    }
+                    for b in 0..4 {
+                        m[j][b] = ders[j][b] * scale;
+                    }
+                }
+            }
+            mats.push(m);
+        }
+        let mut runs: Vec<(usize, usize, usize, usize)> = Vec::new();
+        let mut local = Vec::with_capacity(params.len());
+        let mut span = q;
+        for (b, &v) in params.iter().enumerate() {
+            let v = k.wrap(v);
+            span = k.span_from(v, span);
+            local.push((v - t[span]) / (t[span + 1] - t[span]));
+            match runs.last_mut() {
+                Some(r) if r.3 == span - q => r.2 = b + 1,
+                _ => runs.push((span - q, b, b + 1, span - q)),
+            }
+        }
+        Some(Self { runs, local, mats })
+    }
+
+    #[inline(always)]
+    fn eval<const D: usize, const L: usize>(&self, row: &[[f64; D]], out: &mut [[f64; D]]) {
+        for &(first, b0, b1, k) in &self.runs {
+            let m = &self.mats[k];
+            let src = &row[first..first + L];
+            let c: [[f64; D]; L] = std::array::from_fn(|j| {
+                let mut acc = [0.0; D];
+                for b in 0..L {
+                    axpy(&mut acc, m[j][b], &src[b]);
+                }
+                acc
+            });
+            for (o, &s) in out[b0..b1].iter_mut().zip(&self.local[b0..b1]) {
+                let mut acc = c[L - 1];
+                for j in (0..L - 1).rev() {
+                    for d in 0..D {
+                        acc[d] = acc[d] * s + c[j][d];
+                    }
+                }
+                *o = acc;
+            }
+        }
+    }
+}
+
 /// Averaged parameters of a point grid along rows (`along_u`) or columns (NURBS Book A9.3); lines of zero length
 /// (e.g. collapsed at a pole) are skipped. Fails if two averaged parameters coincide.
 fn grid_parameters<const D: usize>(
@@ -455,7 +586,8 @@ fn grid_parameters<const D: usize>(
     } else {
         for line in 0..lines {
             for s in 0..segments {
-                seg[s * lines + line] = sq(at(line, s), at(line, (s + 1) % len));
+                let next = if s + 1 == len { 0 } else { s + 1 };
+                seg[s * lines + line] = sq(at(line, s), at(line, next));
             }
         }
     }
@@ -670,6 +802,45 @@ mod tests {
         for p in &mesh.positions {
             let r = (p[0] * p[0] + p[1] * p[1]).sqrt();
             assert!((((r - 1.0).powi(2) + p[2] * p[2]).sqrt() - 0.3).abs() < 2e-3);
+        }
+    }
+
+    #[test]
+    fn large_grids_match_pointwise_evaluation() {
+        // Enough v parameters per span for the power-basis path, open and closed in v.
+        for closed_v in [false, true] {
+            let (rows, cols) = (30, 24);
+            let pts: Vec<[f64; 3]> = (0..rows)
+                .flat_map(|k| {
+                    (0..cols).map(move |l| {
+                        let (a, b) = (
+                            k as f64 / rows as f64,
+                            std::f64::consts::TAU * l as f64 / cols as f64,
+                        );
+                        [a, b.cos() * (1.0 + a), b.sin() + 0.1 * (5.0 * a).sin()]
+                    })
+                })
+                .collect();
+            let opts = SurfaceFit {
+                closed_v,
+                control_points: Some((12, 10)),
+                ..Default::default()
+            };
+            let s = Surface::fit_grid(&pts, rows, cols, &opts).unwrap();
+            let us: Vec<f64> = (0..7).map(|i| i as f64 / 6.0).collect();
+            let vs: Vec<f64> = (0..500).map(|i| -0.1 + 1.2 * i as f64 / 499.0).collect();
+            let g = s.grid(&us, &vs);
+            let par = s.par_grid(&us, &vs);
+            for (a, &u) in us.iter().enumerate() {
+                for (b, &v) in vs.iter().enumerate() {
+                    let p = s.point(u, v);
+                    assert!(
+                        dist(&g[a * vs.len() + b], &p) < 1e-12,
+                        "closed_v={closed_v} u={u} v={v}"
+                    );
+                    assert!(dist(&par[a * vs.len() + b], &p) < 1e-12);
+                }
+            }
         }
     }
 
