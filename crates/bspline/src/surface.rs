@@ -308,8 +308,8 @@ impl<const D: usize> Surface<D> {
         let (p, q) = (opts.degree_u, opts.degree_v);
         let (ku, kv) = match opts.control_points {
             None => (
-                interpolation_knots(&us, p, opts.closed_u)?,
-                interpolation_knots(&vs, q, opts.closed_v)?,
+                interpolation_knots(us, p, opts.closed_u)?,
+                interpolation_knots(vs, q, opts.closed_v)?,
             ),
             Some((nu, nv)) => {
                 if nu < p + 1 || nv < q + 1 || nu > rows || nv > cols {
@@ -318,8 +318,8 @@ impl<const D: usize> Surface<D> {
                     )));
                 }
                 (
-                    lsq_knots(&us, nu, p, opts.closed_u)?,
-                    lsq_knots(&vs, nv, q, opts.closed_v)?,
+                    lsq_knots(us, nu, p, opts.closed_u)?,
+                    lsq_knots(vs, nv, q, opts.closed_v)?,
                 )
             }
         };
@@ -339,8 +339,8 @@ impl<const D: usize> Surface<D> {
                     .copy_from_slice(&points[k * cols + l]);
             }
         }
-        let r = solve(&kv, &vs, data, rows * D)?; // nv × rows × D: r[j][k]
-                                                  // Pass 2 along u: data[k][j] = R[j][k].
+        let r = solve(&kv, vs, data, rows * D)?; // nv × rows × D: r[j][k]
+                                                 // Pass 2 along u: data[k][j] = R[j][k].
         let mut data = vec![0.0; rows * nv * D];
         for j in 0..nv {
             for k in 0..rows {
@@ -348,7 +348,7 @@ impl<const D: usize> Surface<D> {
                     .copy_from_slice(&r[(j * rows + k) * D..(j * rows + k + 1) * D]);
             }
         }
-        let ctrl = solve(&ku, &us, data, nv * D)?; // nu × nv × D
+        let ctrl = solve(&ku, us, data, nv * D)?; // nu × nv × D
         debug_assert_eq!(ctrl.len(), nu * nv * D);
         Self::new(ku, kv, to_points(&ctrl))
     }
