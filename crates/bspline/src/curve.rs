@@ -124,7 +124,7 @@ impl<const D: usize> Curve<D> {
     /// De Boor's basis with the degree known at compile time (`L = P + 1`), so the loops unroll.
     #[inline(always)]
     fn point_fixed<const P: usize, const L: usize>(&self, span: usize, u: f64) -> [f64; D] {
-        let n = self.knots.basis_fixed::<P, L>(span, u);
+        let n = self.knots.basis_levels::<P, L>(span, u)[0];
         let base = &self.ctrl[span - P..=span];
         let mut c = [0.0; D];
         for j in 0..=P {
@@ -687,39 +687,18 @@ impl<const D: usize> Curve<D> {
         } else {
             P
         };
-        let t = self.knots.values();
-        let mut n = [0.0; L];
-        let mut lower = [[0.0; L]; 2];
-        let mut left = [0.0; L];
-        let mut right = [0.0; L];
-        n[0] = 1.0;
-        for j in 1..=p {
-            if j + 1 == p {
-                lower[1] = n;
-            }
-            if j == p {
-                lower[0] = n;
-            }
-            left[j] = u - t[span + 1 - j];
-            right[j] = t[span + j] - u;
-            let mut saved = 0.0;
-            for r in 0..j {
-                let temp = n[r] / (right[r + 1] + left[j - r]);
-                n[r] = saved + right[r + 1] * temp;
-                saved = left[j - r] * temp;
-            }
-            n[j] = saved;
-        }
+        // C' is a degree p−1 spline on the derivative control points, C'' one of degree p−2.
+        let [n, n1, n2] = self.knots.basis_levels::<P, L>(span, u);
         let mut out = [[0.0; D]; 3];
         for j in 0..=p {
             axpy(&mut out[0], n[j], &self.ctrl[span - p + j]);
         }
         for r in 0..p {
-            axpy(&mut out[1], lower[0][r], &h.d1[span - p + r]);
+            axpy(&mut out[1], n1[r], &h.d1[span - p + r]);
         }
         if p >= 2 {
             for r in 0..p - 1 {
-                axpy(&mut out[2], lower[1][r], &h.d2[span - p + r]);
+                axpy(&mut out[2], n2[r], &h.d2[span - p + r]);
             }
         }
         out

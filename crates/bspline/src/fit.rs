@@ -81,17 +81,7 @@ pub fn interpolate<const D: usize>(
     degree: usize,
     method: Parameterization,
 ) -> Result<Curve<D>> {
-    check_degree(degree)?;
-    let m = points.len();
-    if m < degree + 1 {
-        return Err(Error::TooFewPoints {
-            what: "interpolation",
-            need: degree + 1,
-            got: m,
-        });
-    }
-    let u = parameters(points, method, false)?;
-    interpolate_with(points, &u, interpolation_knots(&u, degree, false)?)
+    interpolate_through(points, degree, method, false)
 }
 
 /// The closed curve through all points (periodic interpolation; the points must not repeat the first one). Odd
@@ -101,17 +91,26 @@ pub fn interpolate_closed<const D: usize>(
     degree: usize,
     method: Parameterization,
 ) -> Result<Curve<D>> {
+    interpolate_through(points, degree, method, true)
+}
+
+fn interpolate_through<const D: usize>(
+    points: &[[f64; D]],
+    degree: usize,
+    method: Parameterization,
+    closed: bool,
+) -> Result<Curve<D>> {
     check_degree(degree)?;
     let m = points.len();
     if m < degree + 1 {
         return Err(Error::TooFewPoints {
-            what: "closed interpolation",
+            what: "interpolation",
             need: degree + 1,
             got: m,
         });
     }
-    let u = parameters(points, method, true)?;
-    interpolate_with(points, &u, interpolation_knots(&u, degree, true)?)
+    let u = parameters(points, method, closed)?;
+    interpolate_with(points, &u, interpolation_knots(&u, degree, closed)?)
 }
 
 /// Knots for interpolating at the parameters `u`: averages of `p` consecutive parameters (open, NURBS Book

@@ -265,45 +265,40 @@ impl Knots {
     pub fn basis(&self, span: usize, u: f64, out: &mut [f64]) {
         let p = self.degree;
         match p {
-            1 => out[..2].copy_from_slice(&self.basis_fixed::<1, 2>(span, u)),
-            2 => out[..3].copy_from_slice(&self.basis_fixed::<2, 3>(span, u)),
-            3 => out[..4].copy_from_slice(&self.basis_fixed::<3, 4>(span, u)),
-            _ => {
-                let t = &self.values;
-                let mut left = [0.0; BASIS_LEN];
-                let mut right = [0.0; BASIS_LEN];
-                out[0] = 1.0;
-                for j in 1..=p {
-                    left[j] = u - t[span + 1 - j];
-                    right[j] = t[span + j] - u;
-                    let mut saved = 0.0;
-                    for r in 0..j {
-                        let temp = out[r] / (right[r + 1] + left[j - r]);
-                        out[r] = saved + right[r + 1] * temp;
-                        saved = left[j - r] * temp;
-                    }
-                    out[j] = saved;
-                }
-            }
+            1 => out[..2].copy_from_slice(&self.basis_levels::<1, 2>(span, u)[0]),
+            2 => out[..3].copy_from_slice(&self.basis_levels::<2, 3>(span, u)[0]),
+            3 => out[..4].copy_from_slice(&self.basis_levels::<3, 4>(span, u)[0]),
+            _ => out[..=p]
+                .copy_from_slice(&self.basis_levels::<MAX_DEGREE, BASIS_LEN>(span, u)[0][..=p]),
         }
     }
 
-    /// [`Knots::basis`] for a degree `P` known at compile time (`L = P + 1`), so the recurrence unrolls.
+    /// De Boor's triangle (A2.2) on span `k`: the non-zero basis functions of degree `p`, `p − 1` and `p − 2`
+    /// (`[0]`, `[1]`, `[2]`; the lower degrees give a curve's derivatives). `P` is the degree known at compile
+    /// time so the loops unroll, with `L = P + 1`; `P = MAX_DEGREE` reads the degree at run time.
     #[inline(always)]
-    pub(crate) fn basis_fixed<const P: usize, const L: usize>(
+    pub(crate) fn basis_levels<const P: usize, const L: usize>(
         &self,
         span: usize,
         u: f64,
-    ) -> [f64; L] {
-        debug_assert_eq!(P, self.degree);
-        let t = &self.values[span + 1 - P..=span + P];
+    ) -> [[f64; L]; 3] {
+        let p = if P == MAX_DEGREE { self.degree } else { P };
+        debug_assert_eq!(p, self.degree);
+        let t = &self.values;
+        let mut levels = [[0.0; L]; 3];
         let mut n = [0.0; L];
         let mut left = [0.0; L];
         let mut right = [0.0; L];
         n[0] = 1.0;
-        for j in 1..=P {
-            left[j] = u - t[P - j];
-            right[j] = t[P - 1 + j] - u;
+        for j in 1..=p {
+            if j + 1 == p {
+                levels[2] = n;
+            }
+            if j == p {
+                levels[1] = n;
+            }
+            left[j] = u - t[span + 1 - j];
+            right[j] = t[span + j] - u;
             let mut saved = 0.0;
             for r in 0..j {
                 let temp = n[r] / (right[r + 1] + left[j - r]);
@@ -312,7 +307,8 @@ impl Knots {
             }
             n[j] = saved;
         }
-        n
+        levels[0] = n;
+        levels
     }
 
     /// Basis functions and their derivatives up to `nd` on span `k` (A2.3): `ders[d][j]` is the `d`-th derivative
