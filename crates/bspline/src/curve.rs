@@ -124,7 +124,7 @@ impl<const D: usize> Curve<D> {
     /// De Boor's basis with the degree known at compile time (`L = P + 1`), so the loops unroll.
     #[inline(always)]
     fn point_fixed<const P: usize, const L: usize>(&self, span: usize, u: f64) -> [f64; D] {
-        let n = self.knots.basis_levels::<P, L>(span, u)[0];
+        let n = self.knots.basis_levels::<P, L, false>(span, u)[0];
         let base = &self.ctrl[span - P..=span];
         let mut c = [0.0; D];
         for j in 0..=P {
@@ -688,7 +688,7 @@ impl<const D: usize> Curve<D> {
             P
         };
         // C' is a degree p−1 spline on the derivative control points, C'' one of degree p−2.
-        let [n, n1, n2] = self.knots.basis_levels::<P, L>(span, u);
+        let [n, n1, n2] = self.knots.basis_levels::<P, L, true>(span, u);
         let mut out = [[0.0; D]; 3];
         for j in 0..=p {
             axpy(&mut out[0], n[j], &self.ctrl[span - p + j]);

@@ -265,19 +265,21 @@ impl Knots {
     pub fn basis(&self, span: usize, u: f64, out: &mut [f64]) {
         let p = self.degree;
         match p {
-            1 => out[..2].copy_from_slice(&self.basis_levels::<1, 2>(span, u)[0]),
-            2 => out[..3].copy_from_slice(&self.basis_levels::<2, 3>(span, u)[0]),
-            3 => out[..4].copy_from_slice(&self.basis_levels::<3, 4>(span, u)[0]),
-            _ => out[..=p]
-                .copy_from_slice(&self.basis_levels::<MAX_DEGREE, BASIS_LEN>(span, u)[0][..=p]),
+            1 => out[..2].copy_from_slice(&self.basis_levels::<1, 2, false>(span, u)[0]),
+            2 => out[..3].copy_from_slice(&self.basis_levels::<2, 3, false>(span, u)[0]),
+            3 => out[..4].copy_from_slice(&self.basis_levels::<3, 4, false>(span, u)[0]),
+            _ => out[..=p].copy_from_slice(
+                &self.basis_levels::<MAX_DEGREE, BASIS_LEN, false>(span, u)[0][..=p],
+            ),
         }
     }
 
     /// De Boor's triangle (A2.2) on span `k`: the non-zero basis functions of degree `p`, `p − 1` and `p − 2`
-    /// (`[0]`, `[1]`, `[2]`; the lower degrees give a curve's derivatives). `P` is the degree known at compile
-    /// time so the loops unroll, with `L = P + 1`; `P = MAX_DEGREE` reads the degree at run time.
+    /// (`[0]`, `[1]`, `[2]`; the lower degrees, kept only when `LOWER`, give a curve's derivatives). `P` is the
+    /// degree known at compile time so the loops unroll, with `L = P + 1`; `P = MAX_DEGREE` reads the degree at
+    /// run time.
     #[inline(always)]
-    pub(crate) fn basis_levels<const P: usize, const L: usize>(
+    pub(crate) fn basis_levels<const P: usize, const L: usize, const LOWER: bool>(
         &self,
         span: usize,
         u: f64,
@@ -291,10 +293,10 @@ impl Knots {
         let mut right = [0.0; L];
         n[0] = 1.0;
         for j in 1..=p {
-            if j + 1 == p {
+            if LOWER && j + 1 == p {
                 levels[2] = n;
             }
-            if j == p {
+            if LOWER && j == p {
                 levels[1] = n;
             }
             left[j] = u - t[span + 1 - j];
