@@ -9,9 +9,10 @@
 //! | module | crate | what it does |
 //! |---|---|---|
 //! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
+//! | [`io`] | `manikin-io` | npz, glTF 2.0/GLB (skinned, morphs, textures, animation), BVH, OBJ, PNG/EXR, OpenPose JSON |
 //!
-//! The body model, file formats, back-texture GAN, animation and the end-to-end pipeline join as their crates
-//! land (see `ARCHITECTURE.md`).
+//! The body model, back-texture GAN, animation and the end-to-end pipeline join as their crates land (see
+//! `ARCHITECTURE.md`).
 //!
 //! # Example: fit a trajectory to 1 mm with as few control points as possible
 //! ```
@@ -26,12 +27,15 @@
 //!
 //! # Features
 //! * `bspline` (default): the [`bspline`] module.
+//! * `io` (default): the [`io`] module.
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
 
 #![warn(missing_docs)]
 
 #[cfg(feature = "bspline")]
 pub use manikin_bspline as bspline;
+#[cfg(feature = "io")]
+pub use manikin_io as io;
 
 /// The README's library example, compiled and run as a doctest so it stays true.
 #[cfg(doctest)]

@@ -19,13 +19,14 @@
 mod atomic;
 pub mod bvh;
 mod error;
+pub mod gltf;
 pub mod image;
 mod mesh;
 pub mod npz;
 pub mod obj;
 pub mod openpose;
 
-pub use ::image::{Rgba32FImage, RgbaImage};
+pub use ::image::{Rgba, Rgba32FImage, RgbaImage};
 pub use atomic::{write_atomic, write_atomic_with};
 pub use error::{Error, Result};
 pub use mesh::Mesh;

@@ -1,0 +1,61 @@
+//! Writes GLB test models and what real clients must find in them, for `tests/clients/check.mjs`:
+//! a small bending bar (three bones, a morph target, a texture, LINEAR/STEP/CUBICSPLINE channels) and a
+//! SMPL-X-sized stress model (55 joints, 10,475 vertices, 20 morph targets, 1,000 frames). Both are synthetic.
+//!
+//! ```text
+//! cargo run --release -p manikin-io --example client_models -- out/clients
+//! node tests/clients/check.mjs out/clients/bar.glb out/clients/bar.json out/clients/stress.glb out/clients/stress.json
+//! ```
+
+use std::path::PathBuf;
+
+use manikin_io::gltf::glb_bytes;
+use manikin_io::write_atomic;
+
+mod models;
+use models::{bar, stress};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let dir: PathBuf = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "out/clients".into())
+        .into();
+    for (name, model, bones) in [
+        ("bar", bar(), ["mid", "tip"]),
+        ("stress", stress(), ["j27", "j54"]),
+    ] {
+        let bytes = glb_bytes(&model)?;
+        write_atomic(dir.join(format!("{name}.glb")), &bytes)?;
+        let clip = &model.clips[0];
+        let mut samples = Vec::new();
+        for t in [0.0, 0.37, 0.5, 1.25, clip.duration() * 0.9] {
+            let pose = model.pose(clip, t);
+            for b in bones {
+                let j = model
+                    .skeleton
+                    .iter()
+                    .position(|x| x.name == b)
+                    .expect("bone exists");
+                let p = pose[j].w_axis.truncate();
+                samples.push(serde_json::json!({ "animation": clip.name, "time": t, "bone": b, "world_position": [p.x, p.y, p.z] }));
+            }
+        }
+        let expected = serde_json::json!({
+            "bones": model.skeleton.len(),
+            "morph_targets": model.morphs.iter().map(|m| m.name.clone()).collect::<Vec<_>>(),
+            "animations": model.clips.iter().map(|c| serde_json::json!({ "name": c.name, "duration": c.duration() })).collect::<Vec<_>>(),
+            "texture": model.texture.as_ref().map(|t| [t.width(), t.height()]),
+            "samples": samples,
+        });
+        write_atomic(
+            dir.join(format!("{name}.json")),
+            serde_json::to_string_pretty(&expected)?.as_bytes(),
+        )?;
+        println!(
+            "wrote {} ({} bytes) and its expectations",
+            dir.join(format!("{name}.glb")).display(),
+            bytes.len()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,87 @@
+// Checks GLB files with real clients: the Khronos glTF validator (0 errors, 0 warnings) and three.js's
+// GLTFLoader in node (counts of bones, morph targets and animations, clip durations, a texture, and bone world
+// positions sampled at given times against the values our own code computed).
+//
+//   node tests/clients/check.mjs FILE.glb EXPECTED.json [FILE.glb EXPECTED.json ...]
+//
+// EXPECTED.json: {"bones": n, "morph_targets": [names], "animations": [{"name", "duration"}],
+//                 "texture": [w, h] | null, "samples": [{"animation", "time", "bone", "world_position": [x,y,z]}]}
+import fs from 'node:fs';
+import validator from 'gltf-validator';
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+
+// three.js decodes embedded images through createImageBitmap; node has none. The checks need only the size,
+// which a PNG states in its IHDR chunk.
+globalThis.self = globalThis;
+globalThis.createImageBitmap = async (blob) => {
+  const b = new DataView(await blob.arrayBuffer());
+  return { width: b.getUint32(16), height: b.getUint32(20), close() {} };
+};
+
+function fail(msg) {
+  console.error(`FAIL ${msg}`);
+  process.exitCode = 1;
+}
+
+async function check(file, expectedFile) {
+  const bytes = new Uint8Array(fs.readFileSync(file));
+  const expected = JSON.parse(fs.readFileSync(expectedFile, 'utf8'));
+  const report = await validator.validateBytes(bytes, { maxIssues: 0, writeTimestamp: false });
+  const { numErrors, numWarnings, numInfos, numHints } = report.issues;
+  console.log(`${file}: validator errors ${numErrors}, warnings ${numWarnings}, infos ${numInfos}, hints ${numHints}`);
+  for (const m of report.issues.messages.filter((m) => m.severity <= 2)) {
+    console.log(`  ${["error", "warning", "info"][m.severity]} ${m.code} at ${m.pointer}: ${m.message}`);
+  }
+  if (numErrors !== 0 || numWarnings !== 0) fail(`${file}: validator reports ${numErrors} errors, ${numWarnings} warnings`);
+
+  const gltf = await new Promise((resolve, reject) =>
+    new GLTFLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', resolve, reject));
+  const bones = [];
+  let skinned = null;
+  gltf.scene.traverse((o) => {
+    if (o.isBone) bones.push(o);
+    if (o.isSkinnedMesh || (o.isMesh && !skinned)) skinned = o;
+  });
+  const morphs = skinned && skinned.morphTargetDictionary ? Object.keys(skinned.morphTargetDictionary) : [];
+  const clips = gltf.animations.map((a) => ({ name: a.name, duration: a.duration, tracks: a.tracks.length }));
+  const map = skinned && skinned.material && skinned.material.map;
+  const texture = map && map.image ? [map.image.width, map.image.height] : null;
+  console.log(`  three.js: ${bones.length} bones, morph targets [${morphs.join(', ')}], animations ${JSON.stringify(clips)}, texture ${JSON.stringify(texture)}`);
+
+  if (bones.length !== expected.bones) fail(`${file}: ${bones.length} bones, expected ${expected.bones}`);
+  if (JSON.stringify(morphs) !== JSON.stringify(expected.morph_targets)) fail(`${file}: morph targets ${morphs}, expected ${expected.morph_targets}`);
+  if (clips.length !== expected.animations.length) fail(`${file}: ${clips.length} animations, expected ${expected.animations.length}`);
+  for (const e of expected.animations) {
+    const c = clips.find((c) => c.name === e.name);
+    if (!c) fail(`${file}: no animation ${e.name}`);
+    else if (Math.abs(c.duration - e.duration) > 1e-4) fail(`${file}: ${e.name} lasts ${c.duration}, expected ${e.duration}`);
+  }
+  if (JSON.stringify(texture) !== JSON.stringify(expected.texture ?? null)) fail(`${file}: texture ${texture}, expected ${expected.texture}`);
+
+  let worst = 0;
+  for (const s of expected.samples ?? []) {
+    const mixer = new THREE.AnimationMixer(gltf.scene);
+    const clip = gltf.animations.find((a) => a.name === s.animation);
+    mixer.clipAction(clip).play();
+    mixer.setTime(s.time);
+    gltf.scene.updateMatrixWorld(true);
+    const bone = bones.find((b) => b.name === s.bone);
+    if (!bone) { fail(`${file}: no bone ${s.bone}`); continue; }
+    const p = bone.getWorldPosition(new THREE.Vector3());
+    const d = Math.hypot(p.x - s.world_position[0], p.y - s.world_position[1], p.z - s.world_position[2]);
+    worst = Math.max(worst, d);
+    if (d > 1e-4) fail(`${file}: ${s.bone} at t=${s.time} is at (${p.x}, ${p.y}, ${p.z}), expected ${s.world_position} (off by ${d})`);
+    mixer.stopAllAction();
+  }
+  if ((expected.samples ?? []).length) console.log(`  bone positions: ${expected.samples.length} samples, largest difference ${worst.toExponential(2)} m`);
+}
+
+const args = process.argv.slice(2);
+if (args.length === 0 || args.length % 2) {
+  console.error('usage: node check.mjs FILE.glb EXPECTED.json [...]');
+  process.exit(2);
+}
+for (let i = 0; i < args.length; i += 2) await check(args[i], args[i + 1]);
+if (process.exitCode) console.error('client checks FAILED');
+else console.log(`client checks passed for ${args.length / 2} file(s)`);
