@@ -861,6 +861,7 @@ pub fn read_glb(bytes: &[u8]) -> Result<Model> {
         .blob
         .as_deref()
         .ok_or_else(|| format_error("glTF", "no binary chunk"))?;
+    check_ranges(&doc, blob)?;
     let buffers = |b: gltf::Buffer| match b.source() {
         gltf::buffer::Source::Bin => Some(blob),
         gltf::buffer::Source::Uri(_) => None,
@@ -1058,6 +1059,47 @@ pub fn read_glb(bytes: &[u8]) -> Result<Model> {
     };
     model.validate()?;
     Ok(model)
+}
+
+/// Checks that every buffer view lies inside the binary chunk and every accessor inside its view, so the
+/// readers below never slice out of range.
+fn check_ranges(doc: &gltf::Gltf, blob: &[u8]) -> Result<()> {
+    for view in doc.views() {
+        let end = view.offset().checked_add(view.length());
+        if end.is_none_or(|e| e > blob.len())
+            || !matches!(view.buffer().source(), gltf::buffer::Source::Bin)
+        {
+            return Err(format_error(
+                "glTF",
+                format!("buffer view {} lies outside the binary chunk", view.index()),
+            ));
+        }
+    }
+    for a in doc.accessors() {
+        let Some(view) = a.view() else {
+            return Err(format_error(
+                "glTF",
+                format!("accessor {} has no buffer view", a.index()),
+            ));
+        };
+        let elem = a.size();
+        let stride = view.stride().unwrap_or(elem);
+        let need = a
+            .count()
+            .checked_sub(1)
+            .map(|c| c.checked_mul(stride).and_then(|x| x.checked_add(elem)));
+        let end = match need {
+            None => Some(a.offset()),
+            Some(n) => n.and_then(|n| n.checked_add(a.offset())),
+        };
+        if end.is_none_or(|e| e > view.length()) || stride < elem {
+            return Err(format_error(
+                "glTF",
+                format!("accessor {} runs past its buffer view", a.index()),
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
