@@ -3,10 +3,12 @@
 // positions sampled at given times against the values our own code computed).
 //
 //   node tests/clients/check.mjs FILE.glb EXPECTED.json [FILE.glb EXPECTED.json ...]
+//   node tests/clients/check.mjs --validate FILE.gltf [...]     (validator only; .bin/.png read beside it)
 //
 // EXPECTED.json: {"bones": n, "morph_targets": [names], "animations": [{"name", "duration"}],
 //                 "texture": [w, h] | null, "samples": [{"animation", "time", "bone", "world_position": [x,y,z]}]}
 import fs from 'node:fs';
+import path from 'node:path';
 import validator from 'gltf-validator';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -77,7 +79,29 @@ async function check(file, expectedFile) {
   if ((expected.samples ?? []).length) console.log(`  bone positions: ${expected.samples.length} samples, largest difference ${worst.toExponential(2)} m`);
 }
 
-const args = process.argv.slice(2);
+async function validateOnly(file) {
+  const dir = path.dirname(file);
+  const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)), {
+    maxIssues: 0,
+    writeTimestamp: false,
+    uri: path.basename(file),
+    externalResourceFunction: async (uri) => new Uint8Array(fs.readFileSync(path.join(dir, decodeURIComponent(uri)))),
+  });
+  const { numErrors, numWarnings, numInfos, numHints } = report.issues;
+  console.log(`${file}: validator errors ${numErrors}, warnings ${numWarnings}, infos ${numInfos}, hints ${numHints}`);
+  for (const m of report.issues.messages.filter((m) => m.severity <= 2)) {
+    console.log(`  ${["error", "warning", "info"][m.severity]} ${m.code} at ${m.pointer}: ${m.message}`);
+  }
+  if (numErrors !== 0 || numWarnings !== 0) fail(`${file}: validator reports ${numErrors} errors, ${numWarnings} warnings`);
+}
+
+let args = process.argv.slice(2);
+if (args[0] === '--validate') {
+  for (const f of args.slice(1)) await validateOnly(f);
+  if (process.exitCode) console.error('client checks FAILED');
+  else console.log(`validator passed for ${args.length - 1} file(s)`);
+  process.exit();
+}
 if (args.length === 0 || args.length % 2) {
   console.error('usage: node check.mjs FILE.glb EXPECTED.json [...]');
   process.exit(2);

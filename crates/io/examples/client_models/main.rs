@@ -5,11 +5,12 @@
 //! ```text
 //! cargo run --release -p manikin-io --example client_models -- out/clients
 //! node tests/clients/check.mjs out/clients/bar.glb out/clients/bar.json out/clients/stress.glb out/clients/stress.json
+//! node tests/clients/check.mjs --validate out/clients/bar.gltf out/clients/stress.gltf
 //! ```
 
 use std::path::PathBuf;
 
-use manikin_io::gltf::glb_bytes;
+use manikin_io::gltf::{glb_bytes, write_gltf};
 use manikin_io::write_atomic;
 
 mod models;
@@ -56,6 +57,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             dir.join(format!("{name}.glb")).display(),
             bytes.len()
         );
+        // The same model as .gltf JSON with .bin and .png beside it.
+        write_gltf(dir.join(format!("{name}.gltf")), &model)?;
     }
     Ok(())
 }
