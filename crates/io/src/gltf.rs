@@ -861,11 +861,59 @@ pub fn read_glb(bytes: &[u8]) -> Result<Model> {
         .blob
         .as_deref()
         .ok_or_else(|| format_error("glTF", "no binary chunk"))?;
-    check_ranges(&doc, blob)?;
-    let buffers = |b: gltf::Buffer| match b.source() {
-        gltf::buffer::Source::Bin => Some(blob),
-        gltf::buffer::Source::Uri(_) => None,
+    read_document(&doc, blob, &|uri| {
+        Err(format_error(
+            "glTF",
+            format!("a .glb cannot refer to the external image {uri:?}"),
+        ))
+    })
+}
+
+/// Reads a `.gltf` whose one buffer and images are files beside it (as [`write_gltf`] writes them).
+pub fn read_gltf(path: impl AsRef<Path>) -> Result<Model> {
+    use crate::error::IoContext;
+    let path = path.as_ref();
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let doc = gltf::Gltf::from_slice(&std::fs::read(path).at(path)?)
+        .map_err(|e| format_error("glTF", format!("{}: {e}", path.display())))?;
+    // Only plain relative file names: no data URIs, no escaping the directory.
+    let file = |uri: &str| -> Result<Vec<u8>> {
+        if uri.contains(':') || uri.starts_with('/') || uri.split('/').any(|c| c == "..") {
+            return Err(format_error(
+                "glTF",
+                format!("unsupported URI {uri:?} (a relative file name is needed)"),
+            ));
+        }
+        let p = dir.join(uri);
+        std::fs::read(&p).at(&p)
     };
+    let bin = match doc.buffers().next().map(|b| b.source()) {
+        Some(gltf::buffer::Source::Uri(uri)) => file(uri)?,
+        Some(gltf::buffer::Source::Bin) => {
+            return Err(format_error(
+                "glTF",
+                "a .gltf cannot use a GLB binary chunk",
+            ))
+        }
+        None => Vec::new(),
+    };
+    read_document(&doc, &bin, &file)
+}
+
+/// The model of a parsed document whose single buffer holds `blob`; `image_file` loads images given by URI.
+fn read_document(
+    doc: &gltf::Gltf,
+    blob: &[u8],
+    image_file: &dyn Fn(&str) -> Result<Vec<u8>>,
+) -> Result<Model> {
+    if doc.buffers().count() > 1 {
+        return Err(format_error(
+            "glTF",
+            "only single-buffer files are supported",
+        ));
+    }
+    check_ranges(doc, blob)?;
+    let buffers = |_: gltf::Buffer| Some(blob);
     let gmesh = doc
         .meshes()
         .next()
@@ -982,7 +1030,9 @@ pub fn read_glb(bytes: &[u8]) -> Result<Model> {
                     .ok_or_else(|| format_error("glTF", "image view out of range"))?;
                 Some(crate::image::decode_rgba8(bytes)?)
             }
-            gltf::image::Source::Uri { .. } => None,
+            gltf::image::Source::Uri { uri, .. } => {
+                Some(crate::image::decode_rgba8(&image_file(uri)?)?)
+            }
         },
         None => None,
     };
@@ -1066,9 +1116,7 @@ pub fn read_glb(bytes: &[u8]) -> Result<Model> {
 fn check_ranges(doc: &gltf::Gltf, blob: &[u8]) -> Result<()> {
     for view in doc.views() {
         let end = view.offset().checked_add(view.length());
-        if end.is_none_or(|e| e > blob.len())
-            || !matches!(view.buffer().source(), gltf::buffer::Source::Bin)
-        {
+        if end.is_none_or(|e| e > blob.len()) || view.buffer().index() != 0 {
             return Err(format_error(
                 "glTF",
                 format!("buffer view {} lies outside the binary chunk", view.index()),
@@ -1254,6 +1302,16 @@ pub(crate) mod tests {
         for (p, r) in pose.iter().zip(m.rest_world()) {
             assert!(p.abs_diff_eq(r, 1e-6));
         }
+    }
+
+    #[test]
+    fn gltf_with_files_beside_it_round_trips() {
+        let model = bar();
+        let dir = std::env::temp_dir().join(format!("manikin-io-gltf-{}", std::process::id()));
+        write_gltf(dir.join("bar.gltf"), &model).unwrap();
+        assert!(dir.join("bar.bin").exists() && dir.join("bar.png").exists());
+        assert_eq!(read_gltf(dir.join("bar.gltf")).unwrap(), model);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

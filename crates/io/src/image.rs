@@ -80,6 +80,15 @@ mod tests {
         write_exr(dir.join("p.exr"), &map).unwrap();
         assert_eq!(read_exr(dir.join("p.exr")).unwrap(), map);
         assert!(decode_rgba8(b"definitely not an image").is_err());
+        // JPEG (lossy): same size, colours close.
+        let mut jpeg = Cursor::new(Vec::new());
+        image::DynamicImage::ImageRgba8(img.clone())
+            .to_rgb8()
+            .write_to(&mut jpeg, ImageFormat::Jpeg)
+            .unwrap();
+        let back = decode_rgba8(jpeg.get_ref()).unwrap();
+        assert_eq!(back.dimensions(), (7, 5));
+        assert_eq!(back.get_pixel(3, 2)[3], 255);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -3,6 +3,7 @@
 //! | format | module | read | write |
 //! |---|---|---|---|
 //! | NumPy `.npz` (f32/f64/int/uint/bool; pickled members skipped and listed) | [`npz`] | ✔ | ✔ |
+//! | glTF 2.0 `.glb`, `.gltf` + `.bin` + `.png` (skin, morph targets, texture, animation) | [`gltf`] | ✔ | ✔ |
 //! | BVH motion capture | [`bvh`] | ✔ | ✔ |
 //! | OpenPose JSON keypoints | [`openpose`] | ✔ | |
 //! | Wavefront OBJ | [`obj`] | ✔ (`tobj`) | ✔ |
