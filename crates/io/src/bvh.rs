@@ -367,33 +367,41 @@ impl<'a> Parser<'a> {
         })
     }
 
-    /// Reads `Label: value` where the label may span tokens and the colon may stand alone or be attached.
+    /// Reads `Label: value` where the label may span tokens and the colon may stand alone, end the label
+    /// (`Frames:`) or start the value (`:2`), or join both (`Frames:2`).
     fn labelled(&mut self, label: &str) -> Result<f64> {
         let words: Vec<&str> = label.split(' ').collect();
+        let mut rest = String::new();
         for (i, w) in words.iter().enumerate() {
             let t = self.next()?;
             let last = i + 1 == words.len();
-            let ok = t.eq_ignore_ascii_case(w)
-                || last
-                    && t.len() == w.len() + 1
-                    && t[..w.len()].eq_ignore_ascii_case(w)
-                    && t.ends_with(':');
-            if !ok {
+            let head = t.as_bytes().get(..w.len());
+            if !head.is_some_and(|h| h.eq_ignore_ascii_case(w.as_bytes()))
+                || !last && t.len() != w.len()
+            {
                 return Err(self.err(format!("expected {label}:, found {t:?}")));
             }
-            if last && !t.ends_with(':') {
-                let colon = self.next()?;
-                if let Some(v) = colon.strip_prefix(':').filter(|v| !v.is_empty()) {
-                    return v
-                        .parse()
-                        .map_err(|_| self.err(format!("bad {label} value {v:?}")));
-                }
-                if colon != ":" {
-                    return Err(self.err(format!("expected ':' after {label}, found {colon:?}")));
-                }
+            if last {
+                // Whatever follows the label in this token: "", ":" or ":value".
+                rest = t[w.len()..].to_string();
             }
         }
-        self.number()
+        if rest.is_empty() {
+            rest = self.next()?.to_string();
+        }
+        let value = rest
+            .strip_prefix(':')
+            .ok_or_else(|| self.err(format!("expected ':' after {label}, found {rest:?}")))?;
+        if value.is_empty() {
+            return self.number();
+        }
+        let v: f64 = value
+            .parse()
+            .map_err(|_| self.err(format!("bad {label} value {value:?}")))?;
+        if !v.is_finite() {
+            return Err(self.err(format!("non-finite {label} {value:?}")));
+        }
+        Ok(v)
     }
 
     fn joint(
@@ -422,9 +430,19 @@ impl<'a> Parser<'a> {
             end_site: None,
             first_channel: *channels,
         });
+        let mut after_channels_allowed = true;
         loop {
             let t = self.next()?;
             if t.eq_ignore_ascii_case("CHANNELS") {
+                // Frames list channels in declaration order, so a joint's channels must come before its children's.
+                if !after_channels_allowed {
+                    return Err(self.err(format!(
+                        "CHANNELS of {:?} given twice or after its children",
+                        joints[index].name
+                    )));
+                }
+                after_channels_allowed = false;
+                joints[index].first_channel = *channels;
                 let n = self.number()?;
                 if n.fract() != 0.0 || !(0.0..=6.0).contains(&n) {
                     return Err(self.err(format!("a joint has 0 to 6 channels, not {n}")));
@@ -437,8 +455,10 @@ impl<'a> Parser<'a> {
                 }
                 *channels += n as usize;
             } else if t.eq_ignore_ascii_case("JOINT") {
+                after_channels_allowed = false;
                 self.joint(Some(index), depth + 1, joints, channels)?;
             } else if t.eq_ignore_ascii_case("End") {
+                after_channels_allowed = false;
                 self.expect("Site")?;
                 self.expect("{")?;
                 self.expect("OFFSET")?;
@@ -528,5 +548,29 @@ mod tests {
         .is_err());
         assert!(Bvh::parse("").is_err());
         assert!(Bvh::parse("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 9 Xrotation\n}").is_err());
+        // Found by fuzzing: a multi-byte character where the label's colon should be.
+        assert!(Bvh::parse(&WALK.replace("Frame Time: 0.04", "Frame wO\u{575}")).is_err());
+        // Labels with the colon attached to the value, or to both.
+        assert_eq!(
+            Bvh::parse(&WALK.replace("Frames:\t2", "Frames :2"))
+                .unwrap()
+                .num_frames(),
+            2
+        );
+        assert_eq!(
+            Bvh::parse(&WALK.replace("Frames:\t2", "Frames:2"))
+                .unwrap()
+                .num_frames(),
+            2
+        );
+        // Found by fuzzing: a second CHANNELS line would make the written file unreadable.
+        let twice = WALK.replace(
+            "\t\t}\r\n\t}\r\n\tJOINT mixamorig",
+            "\t\t}\r\n\t\tCHANNELS 1 Xrotation\r\n\t}\r\n\tJOINT mixamorig",
+        );
+        assert!(Bvh::parse(&twice)
+            .unwrap_err()
+            .to_string()
+            .contains("twice or after"));
     }
 }

@@ -856,7 +856,7 @@ fn build(model: &Model, container: Container) -> Result<(json::Root, Vec<u8>, Op
 /// mesh's first primitive, the first skin's joints, morph targets and names, the base-colour texture and all
 /// animations.
 pub fn read_glb(bytes: &[u8]) -> Result<Model> {
-    let doc = gltf::Gltf::from_slice(bytes).map_err(|e| format_error("glTF", e.to_string()))?;
+    let doc = parse(bytes)?;
     let blob = doc
         .blob
         .as_deref()
@@ -874,8 +874,12 @@ pub fn read_gltf(path: impl AsRef<Path>) -> Result<Model> {
     use crate::error::IoContext;
     let path = path.as_ref();
     let dir = path.parent().unwrap_or(Path::new("."));
-    let doc = gltf::Gltf::from_slice(&std::fs::read(path).at(path)?)
-        .map_err(|e| format_error("glTF", format!("{}: {e}", path.display())))?;
+    let doc = parse(&std::fs::read(path).at(path)?).map_err(|e| match e {
+        Error::Format { message, .. } => {
+            format_error("glTF", format!("{}: {message}", path.display()))
+        }
+        e => e,
+    })?;
     // Only plain relative file names: no data URIs, no escaping the directory.
     let file = |uri: &str| -> Result<Vec<u8>> {
         if uri.contains(':') || uri.starts_with('/') || uri.split('/').any(|c| c == "..") {
@@ -898,6 +902,34 @@ pub fn read_gltf(path: impl AsRef<Path>) -> Result<Model> {
         None => Vec::new(),
     };
     read_document(&doc, &bin, &file)
+}
+
+/// Parses and validates a glTF document (JSON or GLB). gltf-json's validator indexes a primitive's POSITION
+/// accessor before checking that it exists, so that index is checked first: malformed input is an error, not a
+/// panic (found by fuzzing).
+fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
+    let raw = gltf::Gltf::from_slice_without_validation(bytes)
+        .map_err(|e| format_error("glTF", e.to_string()))?;
+    let root = raw.document.into_json();
+    let accessors = root.accessors.len();
+    for (m, mesh) in root.meshes.iter().enumerate() {
+        for p in &mesh.primitives {
+            if let Some(a) = p.attributes.get(&Valid(json::mesh::Semantic::Positions)) {
+                if a.value() >= accessors {
+                    return Err(format_error(
+                        "glTF",
+                        format!("mesh {m}: POSITION accessor {} does not exist", a.value()),
+                    ));
+                }
+            }
+        }
+    }
+    let document =
+        gltf::Document::from_json(root).map_err(|e| format_error("glTF", e.to_string()))?;
+    Ok(gltf::Gltf {
+        document,
+        blob: raw.blob,
+    })
 }
 
 /// The model of a parsed document whose single buffer holds `blob`; `image_file` loads images given by URI.
@@ -1348,5 +1380,17 @@ pub(crate) mod tests {
         m.morphs[0].positions.pop();
         assert!(glb_bytes(&m).is_err());
         assert!(read_glb(b"glTF garbage").is_err());
+        // Found by fuzzing: a POSITION accessor that does not exist made gltf-json's validator panic.
+        let bytes = glb_bytes(&bar()).unwrap();
+        let glb = gltf::binary::Glb::from_slice(&bytes).unwrap();
+        let json = String::from_utf8(glb.json.to_vec()).unwrap();
+        let broken = json.replacen("\"POSITION\":0", "\"POSITION\":9999", 1);
+        assert_ne!(broken, json);
+        let glb = gltf::binary::Glb {
+            json: Cow::Owned(broken.into_bytes()),
+            ..glb
+        };
+        let e = read_glb(&glb.to_vec().unwrap()).unwrap_err().to_string();
+        assert!(e.contains("POSITION accessor 9999 does not exist"), "{e}");
     }
 }
