@@ -263,11 +263,14 @@ impl<'a> Parser<'a> {
 
     /// The rest of the current line, or the next line, as one string.
     fn rest_of_line(&mut self) -> Result<String> {
-        // A brace on the same line ("ROOT Hips {") is not part of the name.
-        let brace = self.tokens.back() == Some(&"{");
-        let keep = usize::from(brace);
-        if self.tokens.len() > keep {
-            let rest: Vec<&str> = self.tokens.drain(..self.tokens.len() - keep).collect();
+        // The name is the rest of the line up to a brace ("ROOT Hips {"), which stays for the parser.
+        let len = self
+            .tokens
+            .iter()
+            .position(|t| *t == "{" || *t == "}")
+            .unwrap_or(self.tokens.len());
+        if len > 0 {
+            let rest: Vec<&str> = self.tokens.drain(..len).collect();
             return Ok(rest.join(" "));
         }
         Err(self.err("expected a joint name"))
@@ -548,6 +551,18 @@ mod tests {
         .is_err());
         assert!(Bvh::parse("").is_err());
         assert!(Bvh::parse("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 9 Xrotation\n}").is_err());
+        // Found by fuzzing: braces after a name on its line are not part of the name.
+        assert!(
+            Bvh::parse(&WALK.replace("JOINT Left Up Leg\r\n\t{", "JOINT Left Up Leg\r{\t{"))
+                .is_err()
+        );
+        assert_eq!(
+            Bvh::parse(&WALK.replace("ROOT Hips\r\n{", "ROOT Hips {"))
+                .unwrap()
+                .joints[0]
+                .name,
+            "Hips"
+        );
         // Found by fuzzing: a multi-byte character where the label's colon should be.
         assert!(Bvh::parse(&WALK.replace("Frame Time: 0.04", "Frame wO\u{575}")).is_err());
         // Labels with the colon attached to the value, or to both.

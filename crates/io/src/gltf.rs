@@ -908,6 +908,21 @@ pub fn read_gltf(path: impl AsRef<Path>) -> Result<Model> {
 /// accessor before checking that it exists, so that index is checked first: malformed input is an error, not a
 /// panic (found by fuzzing).
 fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
+    // gltf subtracts the header size from the declared length unchecked (found by fuzzing): check it first.
+    if bytes.starts_with(b"glTF") {
+        let declared = bytes
+            .get(8..12)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize);
+        if !declared.is_some_and(|d| (12..=bytes.len()).contains(&d)) {
+            return Err(format_error(
+                "GLB",
+                format!(
+                    "declared length {declared:?} does not fit the {} bytes",
+                    bytes.len()
+                ),
+            ));
+        }
+    }
     let raw = gltf::Gltf::from_slice_without_validation(bytes)
         .map_err(|e| format_error("glTF", e.to_string()))?;
     let root = raw.document.into_json();
@@ -1380,6 +1395,10 @@ pub(crate) mod tests {
         m.morphs[0].positions.pop();
         assert!(glb_bytes(&m).is_err());
         assert!(read_glb(b"glTF garbage").is_err());
+        // Found by fuzzing: a GLB header declaring fewer bytes than the header itself.
+        let mut short = glb_bytes(&bar()).unwrap();
+        short[8..12].copy_from_slice(&4u32.to_le_bytes());
+        assert!(read_glb(&short).is_err());
         // Found by fuzzing: a POSITION accessor that does not exist made gltf-json's validator panic.
         let bytes = glb_bytes(&bar()).unwrap();
         let glb = gltf::binary::Glb::from_slice(&bytes).unwrap();
