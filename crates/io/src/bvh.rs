@@ -344,7 +344,7 @@ impl<'a> Parser<'a> {
             .map(|l| l.1.len() + 1)
             .sum::<usize>()
             + self.tokens.iter().map(|t| t.len() + 1).sum::<usize>();
-        let claimed = (frames as u128) * channels as u128;
+        let claimed = (frames as u128).saturating_mul(channels as u128);
         if claimed > (remaining as u128) / 2 + 1 {
             return Err(self.err(format!(
                 "the header claims {frames} frames of {channels} channels but the file holds at most {} values",
@@ -551,6 +551,8 @@ mod tests {
         .is_err());
         assert!(Bvh::parse("").is_err());
         assert!(Bvh::parse("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 9 Xrotation\n}").is_err());
+        // Found by fuzzing: an astronomically large frame count.
+        assert!(Bvh::parse(&WALK.replace("Frames:\t2", "Frames: 1e300")).is_err());
         // Found by fuzzing: braces after a name on its line are not part of the name.
         assert!(
             Bvh::parse(&WALK.replace("JOINT Left Up Leg\r\n\t{", "JOINT Left Up Leg\r{\t{"))

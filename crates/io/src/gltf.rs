@@ -939,6 +939,21 @@ fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
             }
         }
     }
+    // gltf's image accessors unwrap these (found by fuzzing): an image is one embedded view with a MIME type,
+    // or one URI.
+    for (i, img) in root.images.iter().enumerate() {
+        let ok = match (&img.buffer_view, &img.uri) {
+            (Some(_), None) => img.mime_type.is_some(),
+            (None, Some(_)) => true,
+            _ => false,
+        };
+        if !ok {
+            return Err(format_error(
+                "glTF",
+                format!("image {i} needs either a URI or a buffer view with a MIME type"),
+            ));
+        }
+    }
     let document =
         gltf::Document::from_json(root).map_err(|e| format_error("glTF", e.to_string()))?;
     Ok(gltf::Gltf {
@@ -1399,6 +1414,23 @@ pub(crate) mod tests {
         let mut short = glb_bytes(&bar()).unwrap();
         short[8..12].copy_from_slice(&4u32.to_le_bytes());
         assert!(read_glb(&short).is_err());
+        // Found by fuzzing: an embedded image without a MIME type.
+        let original = glb_bytes(&bar()).unwrap();
+        let glb = gltf::binary::Glb::from_slice(&original).unwrap();
+        let json = String::from_utf8(glb.json.to_vec()).unwrap().replacen(
+            "\"mimeType\":\"image/png\",",
+            "",
+            1,
+        );
+        assert!(!json.contains("image/png"));
+        let glb = gltf::binary::Glb {
+            json: Cow::Owned(json.into_bytes()),
+            ..glb
+        };
+        assert!(read_glb(&glb.to_vec().unwrap())
+            .unwrap_err()
+            .to_string()
+            .contains("MIME"));
         // Found by fuzzing: a POSITION accessor that does not exist made gltf-json's validator panic.
         let bytes = glb_bytes(&bar()).unwrap();
         let glb = gltf::binary::Glb::from_slice(&bytes).unwrap();
