@@ -975,6 +975,7 @@ fn read_document(
         ));
     }
     check_ranges(doc, blob)?;
+    check_types(doc)?;
     let buffers = |_: gltf::Buffer| Some(blob);
     let gmesh = doc
         .meshes()
@@ -1171,6 +1172,73 @@ fn read_document(
     };
     model.validate()?;
     Ok(model)
+}
+
+/// Checks that every accessor the reader uses has the element type it will be read as (gltf's readers assume it;
+/// found by fuzzing).
+fn check_types(doc: &gltf::Gltf) -> Result<()> {
+    use gltf::accessor::{DataType as C, Dimensions as T};
+    let expect = |a: &gltf::Accessor, what: &str, dims: T, types: &[C]| {
+        if a.dimensions() == dims && types.contains(&a.data_type()) {
+            Ok(())
+        } else {
+            Err(format_error(
+                "glTF",
+                format!(
+                    "{what} accessor {} is {:?} {:?}",
+                    a.index(),
+                    a.dimensions(),
+                    a.data_type()
+                ),
+            ))
+        }
+    };
+    for mesh in doc.meshes() {
+        for p in mesh.primitives() {
+            for (semantic, a) in p.attributes() {
+                use gltf::Semantic as S;
+                match semantic {
+                    S::Positions | S::Normals => expect(&a, "position/normal", T::Vec3, &[C::F32])?,
+                    S::TexCoords(_) => expect(&a, "texcoord", T::Vec2, &[C::F32, C::U8, C::U16])?,
+                    S::Joints(_) => expect(&a, "joints", T::Vec4, &[C::U8, C::U16])?,
+                    S::Weights(_) => expect(&a, "weights", T::Vec4, &[C::F32, C::U8, C::U16])?,
+                    _ => {}
+                }
+            }
+            if let Some(i) = p.indices() {
+                expect(&i, "index", T::Scalar, &[C::U8, C::U16, C::U32])?;
+            }
+            for t in p.morph_targets() {
+                if let Some(a) = t.positions() {
+                    expect(&a, "morph position", T::Vec3, &[C::F32])?;
+                }
+            }
+        }
+    }
+    for skin in doc.skins() {
+        if let Some(a) = skin.inverse_bind_matrices() {
+            expect(&a, "inverse bind matrix", T::Mat4, &[C::F32])?;
+        }
+    }
+    for anim in doc.animations() {
+        for ch in anim.channels() {
+            let s = ch.sampler();
+            expect(&s.input(), "animation input", T::Scalar, &[C::F32])?;
+            let (dims, types): (T, &[C]) = match ch.target().property() {
+                gltf::animation::Property::Translation | gltf::animation::Property::Scale => {
+                    (T::Vec3, &[C::F32])
+                }
+                gltf::animation::Property::Rotation => {
+                    (T::Vec4, &[C::F32, C::I8, C::U8, C::I16, C::U16])
+                }
+                gltf::animation::Property::MorphTargetWeights => {
+                    (T::Scalar, &[C::F32, C::I8, C::U8, C::I16, C::U16])
+                }
+            };
+            expect(&s.output(), "animation output", dims, types)?;
+        }
+    }
+    Ok(())
 }
 
 /// Checks that every buffer view lies inside the binary chunk and every accessor inside its view, so the
@@ -1414,6 +1482,19 @@ pub(crate) mod tests {
         let mut short = glb_bytes(&bar()).unwrap();
         short[8..12].copy_from_slice(&4u32.to_le_bytes());
         assert!(read_glb(&short).is_err());
+        // Found by fuzzing: POSITION as VEC2.
+        let original = glb_bytes(&bar()).unwrap();
+        let glb = gltf::binary::Glb::from_slice(&original).unwrap();
+        let json = String::from_utf8(glb.json.to_vec()).unwrap().replacen(
+            "\"type\":\"VEC3\"",
+            "\"type\":\"VEC2\"",
+            1,
+        );
+        let glb = gltf::binary::Glb {
+            json: Cow::Owned(json.into_bytes()),
+            ..glb
+        };
+        assert!(read_glb(&glb.to_vec().unwrap()).is_err());
         // Found by fuzzing: an embedded image without a MIME type.
         let original = glb_bytes(&bar()).unwrap();
         let glb = gltf::binary::Glb::from_slice(&original).unwrap();
