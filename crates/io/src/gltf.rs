@@ -939,6 +939,46 @@ fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
             }
         }
     }
+    // gltf unwraps these enumerations when they are read (found by fuzzing): unknown values are errors here.
+    use json::validation::Checked;
+    let invalid = |what: &str, i: usize| {
+        Err(format_error(
+            "glTF",
+            format!("{what} {i} has an unknown value"),
+        ))
+    };
+    for (i, a) in root.accessors.iter().enumerate() {
+        if matches!(a.component_type, Checked::Invalid) || matches!(a.type_, Checked::Invalid) {
+            return invalid("accessor", i);
+        }
+    }
+    for (i, v) in root.buffer_views.iter().enumerate() {
+        if matches!(v.target, Some(Checked::Invalid)) {
+            return invalid("buffer view", i);
+        }
+    }
+    for (i, m) in root.meshes.iter().enumerate() {
+        for p in &m.primitives {
+            if matches!(p.mode, Checked::Invalid)
+                || p.attributes.keys().any(|k| matches!(k, Checked::Invalid))
+            {
+                return invalid("mesh", i);
+            }
+        }
+    }
+    for (i, a) in root.animations.iter().enumerate() {
+        let bad_channel = a
+            .channels
+            .iter()
+            .any(|c| matches!(c.target.path, Checked::Invalid));
+        let bad_sampler = a
+            .samplers
+            .iter()
+            .any(|s| matches!(s.interpolation, Checked::Invalid));
+        if bad_channel || bad_sampler {
+            return invalid("animation", i);
+        }
+    }
     // gltf's image accessors unwrap these (found by fuzzing): an image is one embedded view with a MIME type,
     // or one URI.
     for (i, img) in root.images.iter().enumerate() {
@@ -1495,6 +1535,19 @@ pub(crate) mod tests {
             ..glb
         };
         assert!(read_glb(&glb.to_vec().unwrap()).is_err());
+        // Found by fuzzing: an unknown animation path.
+        let json = String::from_utf8(glb.json.to_vec()).unwrap();
+        let glb2 = gltf::binary::Glb {
+            json: Cow::Owned(
+                json.replacen("\"path\":\"rotation\"", "\"path\":\"pointer\"", 1)
+                    .into_bytes(),
+            ),
+            ..glb.clone()
+        };
+        assert!(read_glb(&glb2.to_vec().unwrap())
+            .unwrap_err()
+            .to_string()
+            .contains("unknown value"));
         // Found by fuzzing: an embedded image without a MIME type.
         let original = glb_bytes(&bar()).unwrap();
         let glb = gltf::binary::Glb::from_slice(&original).unwrap();
