@@ -967,10 +967,10 @@ fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
         }
     }
     for (i, a) in root.animations.iter().enumerate() {
-        let bad_channel = a
-            .channels
-            .iter()
-            .any(|c| matches!(c.target.path, Checked::Invalid));
+        // gltf-json validates neither the path nor the node of a channel's target.
+        let bad_channel = a.channels.iter().any(|c| {
+            matches!(c.target.path, Checked::Invalid) || c.target.node.value() >= root.nodes.len()
+        });
         let bad_sampler = a
             .samplers
             .iter()
@@ -1545,6 +1545,20 @@ pub(crate) mod tests {
             ..glb.clone()
         };
         assert!(read_glb(&glb2.to_vec().unwrap())
+            .unwrap_err()
+            .to_string()
+            .contains("unknown value"));
+        // Found by fuzzing: a channel targeting a node that does not exist.
+        let clean = gltf::binary::Glb::from_slice(&original).unwrap();
+        let json = String::from_utf8(clean.json.to_vec()).unwrap();
+        let at = json.find("\"target\":{\"node\":").unwrap();
+        let end = at + json[at..].find(',').unwrap();
+        let json = format!("{}\"target\":{{\"node\":4000{}", &json[..at], &json[end..]);
+        let glb3 = gltf::binary::Glb {
+            json: Cow::Owned(json.into_bytes()),
+            ..clean
+        };
+        assert!(read_glb(&glb3.to_vec().unwrap())
             .unwrap_err()
             .to_string()
             .contains("unknown value"));
