@@ -951,6 +951,13 @@ fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
         if matches!(a.component_type, Checked::Invalid) || matches!(a.type_, Checked::Invalid) {
             return invalid("accessor", i);
         }
+        // The spec's minimum; gltf's readers compute `count - 1`.
+        if a.count.0 == 0 {
+            return Err(format_error(
+                "glTF",
+                format!("accessor {i} has no elements"),
+            ));
+        }
     }
     for (i, v) in root.buffer_views.iter().enumerate() {
         if matches!(v.target, Some(Checked::Invalid)) {
