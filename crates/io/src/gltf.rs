@@ -1507,6 +1507,20 @@ pub(crate) mod tests {
         assert!(top4_weights(&dense, 7).is_err());
     }
 
+    /// The bar's GLB with its JSON changed by `edit`: what `read_glb` says about it (it must fail).
+    fn read_edited(edit: impl Fn(&str) -> String) -> String {
+        let original = glb_bytes(&bar()).unwrap();
+        let glb = gltf::binary::Glb::from_slice(&original).unwrap();
+        let json = String::from_utf8(glb.json.to_vec()).unwrap();
+        let edited = edit(&json);
+        assert_ne!(edited, json, "the edit must apply");
+        let glb = gltf::binary::Glb {
+            json: Cow::Owned(edited.into_bytes()),
+            ..glb
+        };
+        read_glb(&glb.to_vec().unwrap()).unwrap_err().to_string()
+    }
+
     #[test]
     fn inconsistent_models_are_refused() {
         let mut m = bar();
@@ -1529,74 +1543,25 @@ pub(crate) mod tests {
         let mut short = glb_bytes(&bar()).unwrap();
         short[8..12].copy_from_slice(&4u32.to_le_bytes());
         assert!(read_glb(&short).is_err());
-        // Found by fuzzing: POSITION as VEC2.
-        let original = glb_bytes(&bar()).unwrap();
-        let glb = gltf::binary::Glb::from_slice(&original).unwrap();
-        let json = String::from_utf8(glb.json.to_vec()).unwrap().replacen(
-            "\"type\":\"VEC3\"",
-            "\"type\":\"VEC2\"",
-            1,
+        // Found by fuzzing, each a panic inside gltf/gltf-json before the checks in `parse`:
+        // POSITION as VEC2 (refused by the validator or by the type check),
+        read_edited(|j| j.replacen("\"type\":\"VEC3\"", "\"type\":\"VEC2\"", 1));
+        // an unknown animation path,
+        assert!(
+            read_edited(|j| j.replacen("\"path\":\"rotation\"", "\"path\":\"pointer\"", 1))
+                .contains("unknown value")
         );
-        let glb = gltf::binary::Glb {
-            json: Cow::Owned(json.into_bytes()),
-            ..glb
+        // a channel targeting a node that does not exist,
+        let retarget = |j: &str| {
+            let at = j.find("\"target\":{\"node\":").unwrap();
+            let end = at + j[at..].find(',').unwrap();
+            format!("{}\"target\":{{\"node\":4000{}", &j[..at], &j[end..])
         };
-        assert!(read_glb(&glb.to_vec().unwrap()).is_err());
-        // Found by fuzzing: an unknown animation path.
-        let json = String::from_utf8(glb.json.to_vec()).unwrap();
-        let glb2 = gltf::binary::Glb {
-            json: Cow::Owned(
-                json.replacen("\"path\":\"rotation\"", "\"path\":\"pointer\"", 1)
-                    .into_bytes(),
-            ),
-            ..glb.clone()
-        };
-        assert!(read_glb(&glb2.to_vec().unwrap())
-            .unwrap_err()
-            .to_string()
-            .contains("unknown value"));
-        // Found by fuzzing: a channel targeting a node that does not exist.
-        let clean = gltf::binary::Glb::from_slice(&original).unwrap();
-        let json = String::from_utf8(clean.json.to_vec()).unwrap();
-        let at = json.find("\"target\":{\"node\":").unwrap();
-        let end = at + json[at..].find(',').unwrap();
-        let json = format!("{}\"target\":{{\"node\":4000{}", &json[..at], &json[end..]);
-        let glb3 = gltf::binary::Glb {
-            json: Cow::Owned(json.into_bytes()),
-            ..clean
-        };
-        assert!(read_glb(&glb3.to_vec().unwrap())
-            .unwrap_err()
-            .to_string()
-            .contains("unknown value"));
-        // Found by fuzzing: an embedded image without a MIME type.
-        let original = glb_bytes(&bar()).unwrap();
-        let glb = gltf::binary::Glb::from_slice(&original).unwrap();
-        let json = String::from_utf8(glb.json.to_vec()).unwrap().replacen(
-            "\"mimeType\":\"image/png\",",
-            "",
-            1,
-        );
-        assert!(!json.contains("image/png"));
-        let glb = gltf::binary::Glb {
-            json: Cow::Owned(json.into_bytes()),
-            ..glb
-        };
-        assert!(read_glb(&glb.to_vec().unwrap())
-            .unwrap_err()
-            .to_string()
-            .contains("MIME"));
-        // Found by fuzzing: a POSITION accessor that does not exist made gltf-json's validator panic.
-        let bytes = glb_bytes(&bar()).unwrap();
-        let glb = gltf::binary::Glb::from_slice(&bytes).unwrap();
-        let json = String::from_utf8(glb.json.to_vec()).unwrap();
-        let broken = json.replacen("\"POSITION\":0", "\"POSITION\":9999", 1);
-        assert_ne!(broken, json);
-        let glb = gltf::binary::Glb {
-            json: Cow::Owned(broken.into_bytes()),
-            ..glb
-        };
-        let e = read_glb(&glb.to_vec().unwrap()).unwrap_err().to_string();
+        assert!(read_edited(retarget).contains("unknown value"));
+        // an embedded image without a MIME type,
+        assert!(read_edited(|j| j.replacen("\"mimeType\":\"image/png\",", "", 1)).contains("MIME"));
+        // a POSITION accessor that does not exist.
+        let e = read_edited(|j| j.replacen("\"POSITION\":0", "\"POSITION\":9999", 1));
         assert!(e.contains("POSITION accessor 9999 does not exist"), "{e}");
     }
 }
