@@ -166,9 +166,7 @@ impl<const D: usize> Surface<D> {
             us.len() * vs.len(),
             "one output point per grid node"
         );
-        let vbasis = Collocation::new(&self.kv, vs);
-        let vpoly = SpanPower::new(&self.kv, vs);
-        self.grid_rows(us, &vbasis, vpoly.as_ref(), out);
+        self.grid_rows(us, &VAxis::new(&self.kv, vs), out);
     }
 
     /// [`Surface::grid`] with `u` rows split over the rayon thread pool.
@@ -194,21 +192,14 @@ impl<const D: usize> Surface<D> {
         if vs.is_empty() {
             return;
         }
-        let vbasis = Collocation::new(&self.kv, vs);
-        let vpoly = SpanPower::new(&self.kv, vs);
+        let vaxis = VAxis::new(&self.kv, vs);
         let rows = us.len().div_ceil(2 * rayon::current_num_threads()).max(1);
         out.par_chunks_mut(rows * vs.len())
             .zip(us.par_chunks(rows))
-            .for_each(|(o, u)| self.grid_rows(u, &vbasis, vpoly.as_ref(), o));
+            .for_each(|(o, u)| self.grid_rows(u, &vaxis, o));
     }
 
-    fn grid_rows(
-        &self,
-        us: &[f64],
-        vbasis: &Collocation,
-        vpoly: Option<&SpanPower>,
-        out: &mut [[f64; D]],
-    ) {
+    fn grid_rows(&self, us: &[f64], vaxis: &VAxis, out: &mut [[f64; D]]) {
         let p = self.ku.degree();
         let bv = self.kv.num_basis();
         let mut row = vec![[0.0; D]; bv];
@@ -225,14 +216,15 @@ impl<const D: usize> Surface<D> {
                     axpy(acc, w, c);
                 }
             }
-            let nv = vbasis.first.len();
-            let dst = &mut out[a * nv..(a + 1) * nv];
-            match (vbasis.order, vpoly) {
-                (4, Some(vp)) => vp.eval::<D, 4>(&row, dst),
-                (2, _) => contract::<D, 2>(&row, vbasis, dst),
-                (3, _) => contract::<D, 3>(&row, vbasis, dst),
-                (4, _) => contract::<D, 4>(&row, vbasis, dst),
-                _ => contract::<D, 0>(&row, vbasis, dst),
+            let dst = &mut out[a * vaxis.len()..(a + 1) * vaxis.len()];
+            match vaxis {
+                VAxis::Power(vp) => vp.eval::<D, 4>(&row, dst),
+                VAxis::Basis(b) => match b.order {
+                    2 => contract::<D, 2>(&row, b, dst),
+                    3 => contract::<D, 3>(&row, b, dst),
+                    4 => contract::<D, 4>(&row, b, dst),
+                    _ => contract::<D, 0>(&row, b, dst),
+                },
             }
         }
     }
@@ -468,6 +460,30 @@ fn check_grid<const D: usize>(
         });
     }
     crate::error::check_finite("points", points)
+}
+
+/// How grid evaluation contracts along `v`: span power bases when they pay off (cubic, many parameters), else
+/// the basis values of every parameter. Built once per grid, whichever it is.
+enum VAxis {
+    Power(SpanPower),
+    Basis(Collocation),
+}
+
+impl VAxis {
+    fn new(k: &Knots, params: &[f64]) -> Self {
+        match SpanPower::new(k, params) {
+            Some(p) => Self::Power(p),
+            None => Self::Basis(Collocation::new(k, params)),
+        }
+    }
+
+    /// Number of `v` parameters.
+    fn len(&self) -> usize {
+        match self {
+            Self::Power(p) => p.local.len(),
+            Self::Basis(b) => b.first.len(),
+        }
+    }
 }
 
 /// Grid evaluation along `v` through the power basis of each knot span (cubic `v` only): per span a 4×4 matrix
