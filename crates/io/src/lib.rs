@@ -30,4 +30,4 @@ pub mod openpose;
 pub use ::image::{Rgba, Rgba32FImage, RgbaImage};
 pub use atomic::{write_atomic, write_atomic_with};
 pub use error::{Error, Result};
-pub use mesh::Mesh;
+pub use mesh::{vertex_normals, Mesh};

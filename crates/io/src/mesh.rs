@@ -115,18 +115,27 @@ impl Mesh {
 
     /// Area-weighted vertex normals (zero for vertices of no triangle).
     pub fn vertex_normals(&self) -> Vec<[f32; 3]> {
-        let mut acc = vec![glam::Vec3::ZERO; self.positions.len()];
-        for t in &self.triangles {
-            let [a, b, c] = t.map(|i| glam::Vec3::from(self.positions[i as usize]));
-            let n = (b - a).cross(c - a);
-            for &i in t {
-                acc[i as usize] += n;
-            }
-        }
-        acc.into_iter()
-            .map(|n| n.normalize_or_zero().to_array())
+        vertex_normals(&self.positions, &self.triangles)
+            .into_iter()
+            .map(|n| n.to_array())
             .collect()
     }
+}
+
+/// Area-weighted unit vertex normals of a triangle mesh (zero for vertices of no triangle).
+pub fn vertex_normals<P: Copy + Into<glam::Vec3>>(
+    positions: &[P],
+    triangles: &[[u32; 3]],
+) -> Vec<glam::Vec3> {
+    let mut acc = vec![glam::Vec3::ZERO; positions.len()];
+    for t in triangles {
+        let [a, b, c] = t.map(|i| positions[i as usize].into());
+        let n = (b - a).cross(c - a);
+        for &i in t {
+            acc[i as usize] += n;
+        }
+    }
+    acc.into_iter().map(|n| n.normalize_or_zero()).collect()
 }
 
 #[cfg(test)]

@@ -109,7 +109,12 @@ impl Array {
 
     /// The elements as `f32` (integers and bools converted; float64 rounded).
     pub fn to_f32(&self) -> Vec<f32> {
-        self.to_f64().into_iter().map(|x| x as f32).collect()
+        // Direct paths for the float types: a real posedirs has 15 M elements, no f64 copy wanted.
+        match &self.data {
+            Data::F32(v) => v.clone(),
+            Data::F64(v) => v.iter().map(|&x| x as f32).collect(),
+            _ => self.to_f64().into_iter().map(|x| x as f32).collect(),
+        }
     }
 
     /// The elements as `f64`.

@@ -1,0 +1,102 @@
+//! Rotations as the reference package computes them, plus the derivatives the fitter needs.
+
+use glam::{DMat3, DVec3};
+
+/// Rodrigues' formula exactly as the reference `batch_rodrigues`: the angle is `‖r + 1e-8‖` (the constant is
+/// added to every component before the norm), the axis `r / angle`. At `r = 0` this is the identity exactly.
+pub fn rodrigues(r: [f64; 3]) -> DMat3 {
+    let shifted = DVec3::new(r[0] + 1e-8, r[1] + 1e-8, r[2] + 1e-8);
+    let angle = shifted.length();
+    let k = DVec3::from(r) / angle;
+    let kx = skew(k);
+    DMat3::IDENTITY + kx * angle.sin() + kx * kx * (1.0 - angle.cos())
+}
+
+/// The cross-product matrix `[v]×` (`[v]× w = v × w`).
+pub fn skew(v: DVec3) -> DMat3 {
+    DMat3::from_cols(
+        DVec3::new(0.0, v.z, -v.y),
+        DVec3::new(-v.z, 0.0, v.x),
+        DVec3::new(v.y, -v.x, 0.0),
+    )
+}
+
+/// The rotation vector (axis × angle, angle in `[0, π]`) of a rotation matrix.
+pub fn axis_angle(m: DMat3) -> [f64; 3] {
+    let q = glam::DQuat::from_mat3(&m).normalize();
+    let q = if q.w < 0.0 { -q } else { q };
+    let (axis, angle) = q.to_axis_angle();
+    (axis * angle).into()
+}
+
+/// `R(r)` (plain Rodrigues, no shift) and its three partial derivatives `∂R/∂r_i`
+/// (Gallego & Yezzi 2015: `∂R/∂r_i = (r_i [r]× + [r × (I − R) e_i]×) R / ‖r‖²`, `[e_i]×` at `r = 0`).
+pub fn rodrigues_with_jacobian(r: [f64; 3]) -> (DMat3, [DMat3; 3]) {
+    let v = DVec3::from(r);
+    let theta2 = v.length_squared();
+    let e = [DVec3::X, DVec3::Y, DVec3::Z];
+    if theta2 < 1e-24 {
+        return (DMat3::IDENTITY, [skew(e[0]), skew(e[1]), skew(e[2])]);
+    }
+    let theta = theta2.sqrt();
+    let kx = skew(v / theta);
+    let rot = DMat3::IDENTITY + kx * theta.sin() + kx * kx * (1.0 - theta.cos());
+    let vx = skew(v);
+    let i_minus_r = DMat3::IDENTITY - rot;
+    let d = e.map(|ei| (vx * v.dot(ei) + skew(v.cross(i_minus_r * ei))) * rot / theta2);
+    (rot, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zero_is_identity_exactly() {
+        assert_eq!(rodrigues([0.0; 3]), DMat3::IDENTITY);
+    }
+
+    #[test]
+    fn axis_angle_round_trips() {
+        for r in [
+            [0.3, -0.2, 0.9],
+            [2.0, 1.0, -0.5],
+            [0.0, 3.0, 0.0],
+            [1e-9, 0.0, 0.0],
+        ] {
+            let back = axis_angle(rodrigues_with_jacobian(r).0);
+            for i in 0..3 {
+                assert!((back[i] - r[i]).abs() < 1e-9, "{r:?} -> {back:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn jacobian_matches_central_differences() {
+        for r in [[0.3, -0.2, 0.9], [0.0, 0.0, 0.0], [1.5, 0.1, -2.0]] {
+            let (_, d) = rodrigues_with_jacobian(r);
+            for i in 0..3 {
+                let h = 1e-6;
+                let (mut a, mut b) = (r, r);
+                a[i] += h;
+                b[i] -= h;
+                let fd = (rodrigues_with_jacobian(a).0 - rodrigues_with_jacobian(b).0) * (0.5 / h);
+                let diff = (fd - d[i])
+                    .to_cols_array()
+                    .iter()
+                    .fold(0.0f64, |m, x| m.max(x.abs()));
+                assert!(diff < 1e-8, "r {r:?} axis {i}: {diff}");
+            }
+        }
+    }
+
+    #[test]
+    fn shifted_formula_agrees_with_plain_rodrigues() {
+        let r = [0.4, -0.7, 0.2];
+        let diff = (rodrigues(r) - rodrigues_with_jacobian(r).0)
+            .to_cols_array()
+            .iter()
+            .fold(0.0f64, |m, x| m.max(x.abs()));
+        assert!(diff < 1e-7, "{diff}");
+    }
+}

@@ -1,0 +1,69 @@
+//! Compressed sparse rows: the real `J_regressor` and `weights` are more than 95 % zeros.
+
+/// A sparse matrix in CSR form with `f32` values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Csr {
+    /// Number of columns.
+    pub cols: usize,
+    /// Row `r` holds entries `offsets[r]..offsets[r + 1]`.
+    pub offsets: Vec<u32>,
+    /// Column of each entry.
+    pub indices: Vec<u32>,
+    /// Value of each entry.
+    pub values: Vec<f32>,
+}
+
+impl Csr {
+    /// The non-zero entries of a dense row-major `rows × cols` matrix.
+    pub fn from_dense(dense: &[f32], rows: usize, cols: usize) -> Self {
+        debug_assert_eq!(dense.len(), rows * cols);
+        let mut offsets = Vec::with_capacity(rows + 1);
+        let (mut indices, mut values) = (Vec::new(), Vec::new());
+        offsets.push(0);
+        for row in dense.chunks_exact(cols.max(1)).take(rows) {
+            for (c, &v) in row.iter().enumerate() {
+                if v != 0.0 {
+                    indices.push(c as u32);
+                    values.push(v);
+                }
+            }
+            offsets.push(indices.len() as u32);
+        }
+        Self {
+            cols,
+            offsets,
+            indices,
+            values,
+        }
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// The `(column, value)` entries of row `r`.
+    pub fn row(&self, r: usize) -> impl Iterator<Item = (usize, f32)> + '_ {
+        let (a, b) = (self.offsets[r] as usize, self.offsets[r + 1] as usize);
+        self.indices[a..b]
+            .iter()
+            .zip(&self.values[a..b])
+            .map(|(&c, &v)| (c as usize, v))
+    }
+
+    /// Row-major dense copy.
+    pub fn to_dense(&self) -> Vec<f32> {
+        let mut out = vec![0.0; self.rows() * self.cols];
+        for r in 0..self.rows() {
+            for (c, v) in self.row(r) {
+                out[r * self.cols + c] = v;
+            }
+        }
+        out
+    }
+
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.values.len()
+    }
+}
