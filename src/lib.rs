@@ -10,8 +10,9 @@
 //! |---|---|---|
 //! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
 //! | [`io`] | `manikin-io` | npz, glTF 2.0/GLB (skinned, morphs, textures, animation), BVH, OBJ, PNG/EXR, OpenPose JSON |
+//! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
 //!
-//! The body model, back-texture GAN, animation and the end-to-end pipeline join as their crates land (see
+//! The back-texture GAN, animation and the end-to-end pipeline join as their crates land (see
 //! `ARCHITECTURE.md`).
 //!
 //! # Example: fit a trajectory to 1 mm with as few control points as possible
@@ -28,6 +29,7 @@
 //! # Features
 //! * `bspline` (default): the [`bspline`] module.
 //! * `io` (default): the [`io`] module.
+//! * `smplx` (default): the [`smplx`] module.
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
 
 #![warn(missing_docs)]
@@ -36,6 +38,8 @@
 pub use manikin_bspline as bspline;
 #[cfg(feature = "io")]
 pub use manikin_io as io;
+#[cfg(feature = "smplx")]
+pub use manikin_smplx as smplx;
 
 /// The README's library example, compiled and run as a doctest so it stays true.
 #[cfg(doctest)]

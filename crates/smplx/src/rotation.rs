@@ -25,8 +25,15 @@ pub fn skew(v: DVec3) -> DMat3 {
 pub fn axis_angle(m: DMat3) -> [f64; 3] {
     let q = glam::DQuat::from_mat3(&m).normalize();
     let q = if q.w < 0.0 { -q } else { q };
-    let (axis, angle) = q.to_axis_angle();
-    (axis * angle).into()
+    let v = DVec3::new(q.x, q.y, q.z);
+    let s = v.length();
+    // atan2 keeps full precision for tiny angles, where acos(w) would not.
+    let r = if s < 1e-300 {
+        DVec3::ZERO
+    } else {
+        v * (2.0 * s.atan2(q.w) / s)
+    };
+    r.into()
 }
 
 /// `R(r)` (plain Rodrigues, no shift) and its three partial derivatives `∂R/∂r_i`
