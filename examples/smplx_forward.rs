@@ -8,6 +8,7 @@
 //! cargo run --release --example smplx_forward -- --params P.npz --out O.npz            # built-in body
 //! cargo run --release --example smplx_forward -- --model SMPLX_NEUTRAL.npz --params P.npz --out O.npz \
 //!     [--num-betas N] [--num-expression N] [--pca N | --no-pca] [--flat-hand-mean] [--face-contour]
+//!     [--repeat N]      # time N forward passes of the whole batch, print median and best
 //! ```
 
 use std::path::PathBuf;
@@ -21,19 +22,20 @@ struct Args {
     params: PathBuf,
     out: PathBuf,
     options: LoadOptions,
+    repeat: usize,
 }
 
 fn usage(msg: &str) -> ! {
     eprintln!("error: {msg}");
     eprintln!(
         "usage: smplx_forward [--model M.npz] --params P.npz --out O.npz [--num-betas N] [--num-expression N] \
-         [--pca N | --no-pca] [--flat-hand-mean] [--face-contour]"
+         [--pca N | --no-pca] [--flat-hand-mean] [--face-contour] [--repeat N]"
     );
     exit(2)
 }
 
 fn parse() -> Args {
-    let (mut model, mut params, mut out) = (None, None, None);
+    let (mut model, mut params, mut out, mut repeat) = (None, None, None, 1);
     let mut options = LoadOptions::default();
     let mut args = std::env::args().skip(1);
     let number = |v: Option<String>, name: &str| -> usize {
@@ -54,6 +56,7 @@ fn parse() -> Args {
             "--no-pca" => options.use_pca = false,
             "--flat-hand-mean" => options.flat_hand_mean = true,
             "--face-contour" => options.use_face_contour = true,
+            "--repeat" => repeat = number(args.next(), "--repeat").max(1),
             other => usage(&format!("unknown argument {other}")),
         }
     }
@@ -62,6 +65,7 @@ fn parse() -> Args {
         params: params.unwrap_or_else(|| usage("--params is required")),
         out: out.unwrap_or_else(|| usage("--out is required")),
         options,
+        repeat,
     }
 }
 
@@ -132,9 +136,14 @@ fn run(args: &Args) -> Result<(), String> {
             transl: pick3(&tr, b)?,
         });
     }
-    let t0 = std::time::Instant::now();
-    let outs = model.forward_batch(&params).map_err(|e| e.to_string())?;
-    let seconds = t0.elapsed().as_secs_f64();
+    let mut times = Vec::with_capacity(args.repeat);
+    let mut outs = Vec::new();
+    for _ in 0..args.repeat {
+        let t0 = std::time::Instant::now();
+        outs = model.forward_batch(&params).map_err(|e| e.to_string())?;
+        times.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
     let (nv, nk) = (model.num_vertices(), model.num_keypoints());
     let flat = |f: &dyn Fn(&manikin::smplx::Output) -> Vec<f32>| {
         outs.iter().flat_map(f).collect::<Vec<f32>>()
@@ -171,8 +180,10 @@ fn run(args: &Args) -> Result<(), String> {
     );
     o.write(&args.out).map_err(|e| e.to_string())?;
     println!(
-        "{batch} bodies posed in {:.2} ms, wrote {}",
-        seconds * 1e3,
+        "{batch} bodies posed in {:.3} ms (median of {}, best {:.3} ms), wrote {}",
+        times[times.len() / 2],
+        times.len(),
+        times[0],
         args.out.display()
     );
     Ok(())

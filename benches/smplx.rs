@@ -1,0 +1,146 @@
+//! Criterion benchmarks of manikin-smplx (BENCHMARKS.md): the forward pass at batch 1 and 64 on a real-size
+//! random model (V = 10,475, 400 shape and 486 pose directions, sparse weights and regressor like the official
+//! file) and on the built-in body, next to the floor for batch 1: streaming `posedirs` once from memory.
+//!
+//! `cargo bench --bench smplx`
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use manikin::io::npz::{Array, Data, Npz};
+use manikin::smplx::{builtin, joints::PARENTS, LoadOptions, Model, Params};
+
+/// A random model with the official file's sizes and sparsity (synthetic; timing only).
+fn real_size_model() -> Model {
+    let (v, f, j) = (10_475usize, 20_908usize, 55usize);
+    let mut state = 0x1234_5678_9abc_def0u64;
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut npz = Npz::default();
+    let floats = |n: usize, s: f64, r: &mut dyn FnMut() -> f64| {
+        (0..n).map(|_| ((r() - 0.5) * s) as f32).collect::<Vec<_>>()
+    };
+    npz.insert(
+        "v_template",
+        Array::f32(&[v, 3], floats(v * 3, 1.0, &mut rnd)).unwrap(),
+    );
+    let faces: Vec<u32> = (0..f * 3).map(|_| (rnd() * v as f64) as u32).collect();
+    npz.insert("f", Array::new(&[f, 3], Data::U32(faces)).unwrap());
+    npz.insert(
+        "shapedirs",
+        Array::f32(&[v, 3, 400], floats(v * 3 * 400, 0.01, &mut rnd)).unwrap(),
+    );
+    npz.insert(
+        "posedirs",
+        Array::f32(&[v, 3, 486], floats(v * 3 * 486, 0.01, &mut rnd)).unwrap(),
+    );
+    let mut jr = vec![0.0f32; j * v];
+    for row in jr.chunks_mut(v) {
+        for _ in 0..20 {
+            row[(rnd() * v as f64) as usize] = 0.05;
+        }
+    }
+    npz.insert("J_regressor", Array::f32(&[j, v], jr).unwrap());
+    let mut w = vec![0.0f32; v * j];
+    for row in w.chunks_mut(j) {
+        for _ in 0..4 {
+            row[(rnd() * j as f64) as usize] += 0.25;
+        }
+    }
+    npz.insert("weights", Array::f32(&[v, j], w).unwrap());
+    let mut kin: Vec<i64> = vec![-1];
+    kin.extend(PARENTS[1..].iter().map(|p| i64::from(p.unwrap())));
+    kin.extend(0..j as i64);
+    npz.insert("kintree_table", Array::i64(&[2, j], kin).unwrap());
+    for s in ["l", "r"] {
+        let eye: Vec<f32> = (0..45 * 45)
+            .map(|i| if i % 46 == 0 { 1.0 } else { 0.0 })
+            .collect();
+        npz.insert(
+            format!("hands_components{s}"),
+            Array::f32(&[45, 45], eye).unwrap(),
+        );
+        npz.insert(
+            format!("hands_mean{s}"),
+            Array::f32(&[45], vec![0.1; 45]).unwrap(),
+        );
+    }
+    npz.insert(
+        "lmk_faces_idx",
+        Array::i64(&[51], (0..51).collect()).unwrap(),
+    );
+    npz.insert(
+        "lmk_bary_coords",
+        Array::f32(&[51, 3], vec![1.0 / 3.0; 153]).unwrap(),
+    );
+    Model::from_npz(&npz, &LoadOptions::axis_angle_hands()).unwrap()
+}
+
+fn random_params(n: usize) -> Vec<Params> {
+    (0..n)
+        .map(|i| {
+            let s = |k: usize| ((i * 7919 + k * 104_729) % 1000) as f32 / 1000.0 - 0.5;
+            Params {
+                betas: (0..10).map(s).collect(),
+                expression: (0..10).map(|k| s(k + 10)).collect(),
+                global_orient: [s(20), s(21), s(22)],
+                body_pose: (0..63).map(|k| 0.6 * s(k + 30)).collect(),
+                left_hand_pose: (0..45).map(|k| 0.6 * s(k + 100)).collect(),
+                right_hand_pose: (0..45).map(|k| 0.6 * s(k + 150)).collect(),
+                ..Default::default()
+            }
+        })
+        .collect()
+}
+
+fn forward(c: &mut Criterion) {
+    let one_thread = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    for (name, model) in [
+        ("real_size_random", real_size_model()),
+        (
+            "builtin",
+            builtin::model(&LoadOptions::axis_angle_hands()).unwrap(),
+        ),
+    ] {
+        let mut g = c.benchmark_group(format!("smplx_forward/{name}"));
+        g.sample_size(20);
+        let p1 = random_params(1);
+        g.throughput(Throughput::Elements(1));
+        g.bench_function("batch1", |b| {
+            b.iter(|| model.forward(black_box(&p1[0])).unwrap())
+        });
+        let p64 = random_params(64);
+        g.throughput(Throughput::Elements(64));
+        g.bench_function("batch64_1thread", |b| {
+            b.iter(|| one_thread.install(|| model.forward_batch(black_box(&p64)).unwrap()))
+        });
+        g.bench_function("batch64", |b| {
+            b.iter(|| model.forward_batch(black_box(&p64)).unwrap())
+        });
+        g.finish();
+    }
+    // The floor for batch 1: read 10,475 × 3 × 486 f32 (61 MB) once.
+    let stream = vec![1.0f32; 10_475 * 3 * 486];
+    let mut g = c.benchmark_group("smplx_forward/floor");
+    g.sample_size(20);
+    g.bench_function("stream_posedirs_61MB", |b| {
+        b.iter(|| {
+            let mut acc = [0.0f32; 8];
+            for c in black_box(&stream).chunks_exact(8) {
+                for i in 0..8 {
+                    acc[i] += c[i];
+                }
+            }
+            acc.iter().sum::<f32>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, forward);
+criterion_main!(benches);
