@@ -450,7 +450,7 @@ impl Model {
 
 /// The contour look-up row for the neck chain's yaw, as the reference: `round_half_even(min(−yaw°, 39))`, negative
 /// angles folded to rows 40..78.
-fn contour_row(rotations: &[DMat3]) -> usize {
+pub(crate) fn contour_row(rotations: &[DMat3]) -> usize {
     let mut rel = DMat3::IDENTITY;
     for j in [12, 9, 6, 3, 0] {
         rel = rotations[j] * rel;

@@ -7,6 +7,7 @@
 //! | load a model | [`Model::read`], [`Model::from_npz`], [`LoadOptions`] (betas, expressions, hand PCA, flat hand mean, face contour) |
 //! | pose bodies | [`Model::forward`], [`Model::forward_batch`], [`Model::forward_rotations`], [`Params`], [`Output`] |
 //! | the built-in body | [`builtin::model`], [`builtin::npz`] (synthetic, deterministic, in the SMPL-X file layout) |
+//! | fit to keypoints | [`Model::fit_3d`], [`Model::fit_2d`], [`fit::openpose_targets`], [`fit::Camera`] |
 //! | names and trees | [`joints`]: joint, vertex-joint and landmark names, parents, OpenPose maps |
 //!
 //! # Example
@@ -30,6 +31,7 @@
 
 pub mod builtin;
 mod error;
+pub mod fit;
 mod forward;
 pub mod joints;
 mod linalg;
