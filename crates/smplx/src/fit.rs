@@ -10,7 +10,8 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::{check_finite, value_error};
 use crate::joints::{
-    OPENPOSE_BODY25, OPENPOSE_BODY25_IGNORED, OPENPOSE_FACE_FIRST, OPENPOSE_LEFT_HAND, OPENPOSE_RIGHT_HAND,
+    OPENPOSE_BODY25, OPENPOSE_BODY25_IGNORED, OPENPOSE_FACE_FIRST, OPENPOSE_LEFT_HAND,
+    OPENPOSE_RIGHT_HAND,
 };
 use crate::model::{Model, CONTOUR_POINTS};
 use crate::rotation::{axis_angle, rodrigues_with_jacobian};
@@ -138,7 +139,7 @@ impl FitOptions {
     /// Defaults for 2-D targets (pixels): Geman–McClure with ρ = 100 px and SMPLify-like prior weights.
     pub fn for_2d() -> Self {
         Self {
-            iterations: 30,
+            iterations: 50,
             shape: true,
             expression: true,
             hands: true,
@@ -210,7 +211,11 @@ impl Layout {
         let body = 3;
         let jaw = body + 3 * kind.num_body_joints();
         let hands = jaw + if kind.has_face() { 3 } else { 0 };
-        let hand_len = if kind.has_hands() { model.hand_pose_len() } else { 0 };
+        let hand_len = if kind.has_hands() {
+            model.hand_pose_len()
+        } else {
+            0
+        };
         let betas = hands + 2 * hand_len;
         let expr = betas + model.num_betas();
         let transl = expr + model.num_expression();
@@ -287,14 +292,18 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
     }
     let coeffs64 = &x[lay.betas..lay.transl];
     let transl = DVec3::new(x[lay.transl], x[lay.transl + 1], x[lay.transl + 2]);
-    let rd: Vec<(DMat3, [DMat3; 3])> = pose.chunks_exact(3).map(|r| rodrigues_with_jacobian([r[0], r[1], r[2]])).collect();
+    let rd: Vec<(DMat3, [DMat3; 3])> = pose
+        .chunks_exact(3)
+        .map(|r| rodrigues_with_jacobian([r[0], r[1], r[2]]))
+        .collect();
     let rots: Vec<DMat3> = rd.iter().map(|r| r.0).collect();
     // Rest joints in f64 straight from the coefficients (not through f32).
     let rest: Vec<DVec3> = (0..nj)
         .map(|j| {
             DVec3::from(std::array::from_fn::<f64, 3, _>(|c| {
                 let dirs = &model.joint_shape_dirs[(3 * j + c) * k..(3 * j + c + 1) * k];
-                model.joint_template[3 * j + c] + dirs.iter().zip(coeffs64).map(|(d, x)| d * x).sum::<f64>()
+                model.joint_template[3 * j + c]
+                    + dirs.iter().zip(coeffs64).map(|(d, x)| d * x).sum::<f64>()
             }))
         })
         .collect();
@@ -359,15 +368,22 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
         let e = (i - off) % 45;
         let base = lay.hands + side * lay.hand_len;
         if model.options.use_pca {
-            (0..lay.hand_len).map(|c| (base + c, f64::from(h.components[side][45 * c + e]))).collect()
+            (0..lay.hand_len)
+                .map(|c| (base + c, f64::from(h.components[side][45 * c + e])))
+                .collect()
         } else {
             vec![(base + e, 1.0)]
         }
     };
-    let pose_cols: Vec<Vec<(usize, f64)>> = if with_jac { (0..3 * nj).map(pose_col).collect() } else { Vec::new() };
+    let pose_cols: Vec<Vec<(usize, f64)>> = if with_jac {
+        (0..3 * nj).map(pose_col).collect()
+    } else {
+        Vec::new()
+    };
 
     let np = 9 * (nj - 1);
-    let mut vertex_cache: std::collections::HashMap<u32, (DVec3, Vec<[f64; 3]>)> = Default::default();
+    let mut vertex_cache: std::collections::HashMap<u32, (DVec3, Vec<[f64; 3]>)> =
+        Default::default();
     let mut vertex = |v: u32| -> (DVec3, Vec<[f64; 3]>) {
         if let Some(c) = vertex_cache.get(&v) {
             return c.clone();
@@ -393,12 +409,26 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             }
             xv[c] = s;
         }
-        let w: Vec<(usize, f64)> = model.weights.row(vi).map(|(j, w)| (j, f64::from(w))).collect();
-        let ys: Vec<DVec3> = w.iter().map(|&(j, _)| world[j].0 * (xv - rest[j]) + world[j].1).collect();
-        let p: DVec3 = w.iter().zip(&ys).map(|(&(_, wj), y)| *y * wj).sum::<DVec3>() + transl;
+        let w: Vec<(usize, f64)> = model
+            .weights
+            .row(vi)
+            .map(|(j, w)| (j, f64::from(w)))
+            .collect();
+        let ys: Vec<DVec3> = w
+            .iter()
+            .map(|&(j, _)| world[j].0 * (xv - rest[j]) + world[j].1)
+            .collect();
+        let p: DVec3 = w
+            .iter()
+            .zip(&ys)
+            .map(|(&(_, wj), y)| *y * wj)
+            .sum::<DVec3>()
+            + transl;
         let mut jac = vec![[0.0; 3]; lay.len];
         if with_jac {
-            let blend: DMat3 = w.iter().fold(DMat3::ZERO, |m, &(j, wj)| m + world[j].0 * wj);
+            let blend: DMat3 = w
+                .iter()
+                .fold(DMat3::ZERO, |m, &(j, wj)| m + world[j].0 * wj);
             let mut add = |col: usize, d: DVec3| {
                 for c in 0..3 {
                     jac[col][c] += d[c];
@@ -406,8 +436,12 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             };
             for kk in 0..nj {
                 // Rotation of joint kk: rigid part over the joints it moves, plus the pose-corrective part.
-                let moved: DVec3 =
-                    w.iter().zip(&ys).filter(|((j, _), _)| ancestor(kk, *j)).map(|(&(_, wj), y)| (*y - world[kk].1) * wj).sum();
+                let moved: DVec3 = w
+                    .iter()
+                    .zip(&ys)
+                    .filter(|((j, _), _)| ancestor(kk, *j))
+                    .map(|(&(_, wj), y)| (*y - world[kk].1) * wj)
+                    .sum();
                 for a in 0..3 {
                     let mut d = omega[kk][a].cross(moved);
                     if kk >= 1 && model.pose_correctives {
@@ -438,7 +472,10 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
                     f64::from(model.shape_dirs[(3 * vi + 1) * k + l]),
                     f64::from(model.shape_dirs[(3 * vi + 2) * k + l]),
                 );
-                let d: DVec3 = w.iter().map(|&(j, wj)| (world[j].0 * (dir - dj(j, l)) + dp[j][l]) * wj).sum();
+                let d: DVec3 = w
+                    .iter()
+                    .map(|&(j, wj)| (world[j].0 * (dir - dj(j, l)) + dp[j][l]) * wj)
+                    .sum();
                 add(lay.betas + l, d);
             }
             for c in 0..3 {
@@ -449,7 +486,11 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
         (p, jac)
     };
 
-    let contour_row = model.landmarks.as_ref().and_then(|l| l.contour.as_ref()).map(|_| crate::forward::contour_row(&rots));
+    let contour_row = model
+        .landmarks
+        .as_ref()
+        .and_then(|l| l.contour.as_ref())
+        .map(|_| crate::forward::contour_row(&rots));
     let n_vj = model.vertex_joint_ids.len();
     let mut points = Vec::with_capacity(needed.len());
     let mut jac = Vec::with_capacity(if with_jac { needed.len() } else { 0 });
@@ -486,12 +527,18 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
                 jac.push(j);
             }
         } else {
-            let lmk = model.landmarks.as_ref().expect("landmark keypoints exist only with landmarks");
+            let lmk = model
+                .landmarks
+                .as_ref()
+                .expect("landmark keypoints exist only with landmarks");
             let i = kp - nj - n_vj;
             let (face, bary) = if i < lmk.faces.len() {
                 (lmk.faces[i], lmk.bary[i])
             } else {
-                let (faces, bary) = lmk.contour.as_ref().expect("contour keypoints need the contour");
+                let (faces, bary) = lmk
+                    .contour
+                    .as_ref()
+                    .expect("contour keypoints need the contour");
                 let at = contour_row.expect("contour") * CONTOUR_POINTS + i - lmk.faces.len();
                 (faces[at], bary[at])
             };
@@ -542,7 +589,9 @@ impl Data<'_> {
                     let w = f64::from(t.weight);
                     let r = (ev.points[i] - t.position.as_dvec3()) * w;
                     let rows = if with_jac {
-                        (0..3).map(|c| ev.jac[i].iter().map(|d| d[c] * w).collect()).collect()
+                        (0..3)
+                            .map(|c| ev.jac[i].iter().map(|d| d[c] * w).collect())
+                            .collect()
                     } else {
                         Vec::new()
                     };
@@ -558,7 +607,12 @@ impl Data<'_> {
                     let r = (px - t.pixel.as_dvec2()) * w;
                     let rows = if with_jac {
                         (0..2)
-                            .map(|c| ev.jac[i].iter().map(|d| DVec3::from(*d).dot(jp[c]) * w).collect())
+                            .map(|c| {
+                                ev.jac[i]
+                                    .iter()
+                                    .map(|d| DVec3::from(*d).dot(jp[c]) * w)
+                                    .collect()
+                            })
                             .collect()
                     } else {
                         Vec::new()
@@ -571,7 +625,13 @@ impl Data<'_> {
 }
 
 /// Prior residuals (value, Jacobian row as sparse (column, derivative)).
-fn priors(lay: &Layout, model: &Model, x: &[f64], p: &Priors, scale: f64) -> Vec<(f64, Vec<(usize, f64)>)> {
+fn priors(
+    lay: &Layout,
+    model: &Model,
+    x: &[f64],
+    p: &Priors,
+    scale: f64,
+) -> Vec<(f64, Vec<(usize, f64)>)> {
     let mut out = Vec::new();
     let mut l2 = |range: std::ops::Range<usize>, weight: f64| {
         let s = (weight * scale).sqrt();
@@ -579,11 +639,16 @@ fn priors(lay: &Layout, model: &Model, x: &[f64], p: &Priors, scale: f64) -> Vec
             out.push((s * x[i], vec![(i, s)]));
         }
     };
-    l2(lay.body..lay.jaw, p.pose);
     l2(lay.jaw..lay.hands, p.jaw);
     l2(lay.hands..lay.betas, p.hands);
     l2(lay.betas..lay.expr, p.shape);
     l2(lay.expr..lay.transl, p.expression);
+    // Body pose: a Gaussian per axis around the middle of the plausible range, σ = half the range.
+    let sp = (p.pose * scale).sqrt();
+    for i in lay.body..lay.jaw {
+        let (mean, sigma) = pose_prior(i - lay.body);
+        out.push((sp * (x[i] - mean) / sigma, vec![(i, sp / sigma)]));
+    }
     if model.kind().num_body_joints() == 21 {
         // Full-pose entries 55, 58 (elbows, y) and 12, 15 (knees, x), body_pose index = entry − 3.
         let s = (p.bend * scale).sqrt();
@@ -593,6 +658,24 @@ fn priors(lay: &Layout, model: &Model, x: &[f64], p: &Priors, scale: f64) -> Vec
         }
     }
     out
+}
+
+/// Mean and σ of body-pose entry `i` (`joints::BODY_POSE_RANGES`; N(0, 1) past its 21 joints).
+fn pose_prior(i: usize) -> (f64, f64) {
+    match crate::joints::BODY_POSE_RANGES.get(i / 3) {
+        Some(r) => {
+            let (lo, hi) = r[i % 3];
+            (0.5 * (lo + hi), 0.5 * (hi - lo))
+        }
+        None => (0.0, 1.0),
+    }
+}
+
+/// The start of the body stages: every body joint at its prior mean.
+fn mean_pose(lay: &Layout, x: &mut [f64]) {
+    for i in lay.body..lay.jaw {
+        x[i] = pose_prior(i - lay.body).0;
+    }
 }
 
 /// Geman–McClure cost ρ²e²/(e² + ρ²) of a squared residual norm, and its IRLS weight d cost / d e².
@@ -607,7 +690,15 @@ fn gmof(e2: f64, rho: Option<f64>) -> (f64, f64) {
 }
 
 /// One Levenberg–Marquardt stage on the free parameters; returns iterations and final cost.
-fn stage(model: &Model, lay: &Layout, x: &mut [f64], data: &Data, free: &[bool], opts: &FitOptions, prior_scale: f64) -> (usize, f64) {
+fn stage(
+    model: &Model,
+    lay: &Layout,
+    x: &mut [f64],
+    data: &Data,
+    free: &[bool],
+    opts: &FitOptions,
+    prior_scale: f64,
+) -> (usize, f64) {
     let needed = data.keypoints();
     let cols: Vec<usize> = (0..lay.len).filter(|&i| free[i]).collect();
     let n = cols.len();
@@ -618,7 +709,11 @@ fn stage(model: &Model, lay: &Layout, x: &mut [f64], data: &Data, free: &[bool],
             .iter()
             .map(|(_, r, _)| gmof(r.iter().map(|v| v * v).sum(), opts.robust).0)
             .sum();
-        data_cost + priors(lay, model, x, &opts.priors, prior_scale).iter().map(|(r, _)| r * r).sum::<f64>()
+        data_cost
+            + priors(lay, model, x, &opts.priors, prior_scale)
+                .iter()
+                .map(|(r, _)| r * r)
+                .sum::<f64>()
     };
     let mut cost = cost_of(x);
     let mut mu = 1e-3;
@@ -644,9 +739,13 @@ fn stage(model: &Model, lay: &Layout, x: &mut [f64], data: &Data, free: &[bool],
                 }
             }
         }
-        let index: std::collections::HashMap<usize, usize> = cols.iter().enumerate().map(|(i, &c)| (c, i)).collect();
+        let index: std::collections::HashMap<usize, usize> =
+            cols.iter().enumerate().map(|(i, &c)| (c, i)).collect();
         for (r, row) in priors(lay, model, x, &opts.priors, prior_scale) {
-            let sparse: Vec<(usize, f64)> = row.iter().filter_map(|&(c, d)| index.get(&c).map(|&i| (i, d))).collect();
+            let sparse: Vec<(usize, f64)> = row
+                .iter()
+                .filter_map(|&(c, d)| index.get(&c).map(|&i| (i, d)))
+                .collect();
             for &(a, da) in &sparse {
                 g[a] += da * r;
                 for &(b, db) in &sparse {
@@ -699,6 +798,15 @@ fn stage(model: &Model, lay: &Layout, x: &mut [f64], data: &Data, free: &[bool],
 }
 
 fn params_of(model: &Model, lay: &Layout, x: &[f64]) -> Params {
+    // Rotations past π are reported as their equivalent below π (the optimiser may wander past it).
+    let mut x = x.to_vec();
+    for i in (0..lay.hands).step_by(3) {
+        if DVec3::new(x[i], x[i + 1], x[i + 2]).length() > std::f64::consts::PI {
+            let r = axis_angle(crate::rotation::rodrigues([x[i], x[i + 1], x[i + 2]]));
+            x[i..i + 3].copy_from_slice(&r);
+        }
+    }
+    let x = &x;
     let f = |r: std::ops::Range<usize>| x[r].iter().map(|&v| v as f32).collect::<Vec<f32>>();
     let three = |i: usize| [x[i] as f32, x[i + 1] as f32, x[i + 2] as f32];
     let kind = model.kind();
@@ -707,7 +815,11 @@ fn params_of(model: &Model, lay: &Layout, x: &[f64]) -> Params {
         expression: f(lay.expr..lay.transl),
         global_orient: three(0),
         body_pose: f(lay.body..lay.jaw),
-        jaw_pose: if kind.has_face() { three(lay.jaw) } else { [0.0; 3] },
+        jaw_pose: if kind.has_face() {
+            three(lay.jaw)
+        } else {
+            [0.0; 3]
+        },
         left_hand_pose: f(lay.hands..lay.hands + lay.hand_len),
         right_hand_pose: f(lay.hands + lay.hand_len..lay.betas),
         transl: three(lay.transl),
@@ -718,26 +830,50 @@ fn params_of(model: &Model, lay: &Layout, x: &[f64]) -> Params {
 fn errors(model: &Model, lay: &Layout, x: &[f64], data: &Data) -> (f64, f64) {
     let ev = evaluate(model, lay, x, &data.keypoints(), false);
     let d: Vec<(f64, f64)> = match data {
-        Data::Points(t) => t.iter().zip(&ev.points).map(|(t, p)| (f64::from(t.weight), p.distance(t.position.as_dvec3()))).collect(),
-        Data::Pixels(t, cam) => {
-            t.iter().zip(&ev.points).map(|(t, p)| (f64::from(t.weight), cam.project_d(*p).0.distance(t.pixel.as_dvec2()))).collect()
-        }
+        Data::Points(t) => t
+            .iter()
+            .zip(&ev.points)
+            .map(|(t, p)| (f64::from(t.weight), p.distance(t.position.as_dvec3())))
+            .collect(),
+        Data::Pixels(t, cam) => t
+            .iter()
+            .zip(&ev.points)
+            .map(|(t, p)| {
+                (
+                    f64::from(t.weight),
+                    cam.project_d(*p).0.distance(t.pixel.as_dvec2()),
+                )
+            })
+            .collect(),
     };
-    let used: Vec<f64> = d.iter().filter(|(w, _)| *w > 0.0).map(|(_, e)| *e).collect();
+    let used: Vec<f64> = d
+        .iter()
+        .filter(|(w, _)| *w > 0.0)
+        .map(|(_, e)| *e)
+        .collect();
     let mean = used.iter().sum::<f64>() / used.len().max(1) as f64;
     (mean, used.iter().copied().fold(0.0, f64::max))
 }
 
-fn check_targets(model: &Model, keypoints: impl Iterator<Item = (usize, f32, [f32; 3])>) -> Result<()> {
+fn check_targets(
+    model: &Model,
+    keypoints: impl Iterator<Item = (usize, f32, [f32; 3])>,
+) -> Result<()> {
     let nk = model.num_keypoints();
     let mut any = false;
     for (i, (kp, w, v)) in keypoints.enumerate() {
         if kp >= nk {
-            return Err(value_error("targets", format!("target {i}: keypoint {kp} is past the model's {nk}")));
+            return Err(value_error(
+                "targets",
+                format!("target {i}: keypoint {kp} is past the model's {nk}"),
+            ));
         }
         check_finite("targets", v.into_iter().chain([w]))?;
         if w < 0.0 {
-            return Err(value_error("targets", format!("target {i}: negative weight {w}")));
+            return Err(value_error(
+                "targets",
+                format!("target {i}: negative weight {w}"),
+            ));
         }
         any |= w > 0.0;
     }
@@ -750,14 +886,27 @@ fn check_targets(model: &Model, keypoints: impl Iterator<Item = (usize, f32, [f3
 /// Torso keypoints used for the rigid first stage: pelvis, hips, spine, shoulders, neck.
 const TORSO: [usize; 8] = [0, 1, 2, 3, 6, 9, 16, 17];
 
-/// Rotation and translation that best map the model's rest torso onto the targets (Kabsch).
-fn kabsch(src: &[DVec3], dst: &[DVec3]) -> (DMat3, DVec3) {
+/// Keypoints that move (nearly) rigidly with the trunk and head: the torso joints, the head's vertex joints
+/// (nose, eyes, ears) and the face landmarks.
+fn is_rigid_keypoint(model: &Model, k: usize) -> bool {
+    let nj = model.num_joints();
+    TORSO.contains(&k)
+        || (nj..nj + 5).contains(&k) && model.kind().has_face()
+        || k >= nj + model.vertex_joint_ids().len()
+}
+
+/// Rotation, scale and translation that best map `src` onto `dst` in the least-squares sense (Kabsch–Umeyama;
+/// `with_scale = false` keeps the scale at 1).
+fn similarity(src: &[DVec3], dst: &[DVec3], with_scale: bool) -> (DMat3, f64, DVec3) {
     let n = src.len() as f64;
     let (cs, cd) = (src.iter().sum::<DVec3>() / n, dst.iter().sum::<DVec3>() / n);
     let mut h = nalgebra::Matrix3::<f64>::zeros();
+    let mut var = 0.0;
     for (s, d) in src.iter().zip(dst) {
         let (a, b) = (*s - cs, *d - cd);
-        h += nalgebra::Vector3::new(a.x, a.y, a.z) * nalgebra::Vector3::new(b.x, b.y, b.z).transpose();
+        var += a.length_squared();
+        h += nalgebra::Vector3::new(a.x, a.y, a.z)
+            * nalgebra::Vector3::new(b.x, b.y, b.z).transpose();
     }
     let svd = h.svd(true, true);
     let (u, vt) = (svd.u.expect("u"), svd.v_t.expect("v"));
@@ -766,8 +915,38 @@ fn kabsch(src: &[DVec3], dst: &[DVec3]) -> (DMat3, DVec3) {
         d[(2, 2)] = -1.0;
     }
     let r = vt.transpose() * d * u.transpose();
-    let m = DMat3::from_cols_array(&[r[(0, 0)], r[(1, 0)], r[(2, 0)], r[(0, 1)], r[(1, 1)], r[(2, 1)], r[(0, 2)], r[(1, 2)], r[(2, 2)]]);
-    (m, cd - m * cs)
+    let m = DMat3::from_cols_array(&[
+        r[(0, 0)],
+        r[(1, 0)],
+        r[(2, 0)],
+        r[(0, 1)],
+        r[(1, 1)],
+        r[(2, 1)],
+        r[(0, 2)],
+        r[(1, 2)],
+        r[(2, 2)],
+    ]);
+    let sv = &svd.singular_values;
+    let scale = if with_scale && var > 0.0 {
+        (sv[0] + sv[1] + d[(2, 2)] * sv[2]) / var
+    } else {
+        1.0
+    };
+    (m, scale, cd - m * cs * scale)
+}
+
+/// Mean distance between corresponding points after the best similarity transform of `fitted` onto `truth`
+/// (PA-MPJPE): the error left once global position, orientation and scale — what a single view cannot tell —
+/// are factored out.
+pub fn aligned_error(fitted: &[Vec3], truth: &[Vec3]) -> f64 {
+    let a: Vec<DVec3> = fitted.iter().map(|p| p.as_dvec3()).collect();
+    let b: Vec<DVec3> = truth.iter().map(|p| p.as_dvec3()).collect();
+    let (r, s, t) = similarity(&a, &b, true);
+    a.iter()
+        .zip(&b)
+        .map(|(p, q)| (r * *p * s + t).distance(*q))
+        .sum::<f64>()
+        / a.len().max(1) as f64
 }
 
 impl Model {
@@ -785,7 +964,12 @@ impl Model {
     /// # Ok::<(), manikin_smplx::Error>(())
     /// ```
     pub fn fit_3d(&self, targets: &[Target3], options: &FitOptions) -> Result<Fit> {
-        check_targets(self, targets.iter().map(|t| (t.keypoint, t.weight, t.position.to_array())))?;
+        check_targets(
+            self,
+            targets
+                .iter()
+                .map(|t| (t.keypoint, t.weight, t.position.to_array())),
+        )?;
         let lay = Layout::new(self);
         let mut x = vec![0.0; lay.len];
         // Rigid start: Kabsch on the torso joints that have targets.
@@ -796,7 +980,9 @@ impl Model {
             .map(|t| (rest[t.keypoint], t.position.as_dvec3()))
             .collect();
         if pairs.len() >= 3 {
-            let (r, t) = kabsch(&pairs.iter().map(|p| p.0).collect::<Vec<_>>(), &pairs.iter().map(|p| p.1).collect::<Vec<_>>());
+            let src: Vec<DVec3> = pairs.iter().map(|p| p.0).collect();
+            let dst: Vec<DVec3> = pairs.iter().map(|p| p.1).collect();
+            let (r, _, t) = similarity(&src, &dst, false);
             x[..3].copy_from_slice(&axis_angle(r));
             // The root rotates about the pelvis: transl = t + R·J0 − J0.
             let tr = t + r * rest[0] - rest[0];
@@ -807,9 +993,22 @@ impl Model {
 
     /// Fits a body to 2-D keypoints seen by `camera`; the body's translation in the camera frame is estimated
     /// (returned as `params.transl`), along with global orientation, pose, shape, expression and hands.
-    pub fn fit_2d(&self, targets: &[Target2], camera: &Camera, options: &FitOptions) -> Result<Fit> {
-        check_targets(self, targets.iter().map(|t| (t.keypoint, t.weight, [t.pixel.x, t.pixel.y, 0.0])))?;
-        check_finite("camera", [camera.focal, camera.principal.x, camera.principal.y])?;
+    pub fn fit_2d(
+        &self,
+        targets: &[Target2],
+        camera: &Camera,
+        options: &FitOptions,
+    ) -> Result<Fit> {
+        check_targets(
+            self,
+            targets
+                .iter()
+                .map(|t| (t.keypoint, t.weight, [t.pixel.x, t.pixel.y, 0.0])),
+        )?;
+        check_finite(
+            "camera",
+            [camera.focal, camera.principal.x, camera.principal.y],
+        )?;
         if camera.focal <= 0.0 {
             return Err(value_error("camera", "focal length must be positive"));
         }
@@ -817,25 +1016,78 @@ impl Model {
         let mut x = vec![0.0; lay.len];
         // Depth from the ratio of 3-D to 2-D torso size (SMPLify's initialisation), x/y from the centroid.
         let rest = self.rest_joints(&vec![0.0; self.num_coeffs()]);
-        let used: Vec<&Target2> = targets.iter().filter(|t| t.weight > 0.0 && TORSO.contains(&t.keypoint)).collect();
-        let used: Vec<&Target2> = if used.len() >= 2 { used } else { targets.iter().filter(|t| t.weight > 0.0).collect() };
+        let used: Vec<&Target2> = targets
+            .iter()
+            .filter(|t| t.weight > 0.0 && TORSO.contains(&t.keypoint))
+            .collect();
+        let used: Vec<&Target2> = if used.len() >= 2 {
+            used
+        } else {
+            targets.iter().filter(|t| t.weight > 0.0).collect()
+        };
         let c2: DVec2 = used.iter().map(|t| t.pixel.as_dvec2()).sum::<DVec2>() / used.len() as f64;
-        let c3: DVec3 = used.iter().map(|t| rest.get(t.keypoint).copied().unwrap_or(rest[0])).sum::<DVec3>() / used.len() as f64;
-        let spread2: f64 = used.iter().map(|t| t.pixel.as_dvec2().distance(c2)).sum::<f64>();
-        let spread3: f64 = used.iter().map(|t| rest.get(t.keypoint).copied().unwrap_or(rest[0]).truncate().distance(c3.truncate())).sum::<f64>();
+        let c3: DVec3 = used
+            .iter()
+            .map(|t| rest.get(t.keypoint).copied().unwrap_or(rest[0]))
+            .sum::<DVec3>()
+            / used.len() as f64;
+        let spread2: f64 = used
+            .iter()
+            .map(|t| t.pixel.as_dvec2().distance(c2))
+            .sum::<f64>();
+        let spread3: f64 = used
+            .iter()
+            .map(|t| {
+                rest.get(t.keypoint)
+                    .copied()
+                    .unwrap_or(rest[0])
+                    .truncate()
+                    .distance(c3.truncate())
+            })
+            .sum::<f64>();
         let f = f64::from(camera.focal);
-        let depth = if spread2 > 1e-9 && spread3 > 1e-9 { f * spread3 / spread2 } else { 3.0 };
+        let depth = if spread2 > 1e-9 && spread3 > 1e-9 {
+            f * spread3 / spread2
+        } else {
+            3.0
+        };
         let off = (c2 - camera.principal.as_dvec2()) * (depth / f);
         let t = DVec3::new(off.x, -off.y, -depth) - c3;
         x[lay.transl..lay.transl + 3].copy_from_slice(&t.to_array());
         let data = Data::Pixels(targets, *camera);
-        // The body may face away: try the start turned by 180° about y too and keep the better rigid fit.
-        let rigid = Free { global: true, body: false, hands: false, face: false, shape: false, transl: true };
+        // Rigid stage on the torso and the head's keypoints: the face tells front from back, which the torso
+        // alone cannot. The body may face away: try the start turned by 180° about y too, keep the better.
+        let rigid_targets: Vec<Target2> = targets
+            .iter()
+            .copied()
+            .filter(|t| is_rigid_keypoint(self, t.keypoint))
+            .collect();
+        let rigid_data = if rigid_targets.len() >= 3 {
+            Data::Pixels(&rigid_targets, *camera)
+        } else {
+            Data::Pixels(targets, *camera)
+        };
+        let rigid = Free {
+            global: true,
+            body: false,
+            hands: false,
+            face: false,
+            shape: false,
+            transl: true,
+        };
         let mut best: Option<(f64, Vec<f64>, usize)> = None;
         for turn in [0.0, std::f64::consts::PI] {
             let mut trial = x.clone();
             trial[1] = turn;
-            let (it, cost) = stage(self, &lay, &mut trial, &data, &lay.free_mask(rigid), options, 1.0);
+            let (it, cost) = stage(
+                self,
+                &lay,
+                &mut trial,
+                &rigid_data,
+                &lay.free_mask(rigid),
+                options,
+                1.0,
+            );
             if best.as_ref().is_none_or(|b| cost < b.0) {
                 best = Some((cost, trial, it));
             }
@@ -843,11 +1095,24 @@ impl Model {
         let (cost, start, it) = best.expect("two starts");
         x = start;
         let mut fit = self.run_stages(&lay, &mut x, &data, options)?;
-        fit.stages.insert(0, Stage { name: "camera", iterations: it, cost });
+        fit.stages.insert(
+            0,
+            Stage {
+                name: "camera",
+                iterations: it,
+                cost,
+            },
+        );
         Ok(fit)
     }
 
-    fn run_stages(&self, lay: &Layout, x: &mut [f64], data: &Data, options: &FitOptions) -> Result<Fit> {
+    fn run_stages(
+        &self,
+        lay: &Layout,
+        x: &mut [f64],
+        data: &Data,
+        options: &FitOptions,
+    ) -> Result<Fit> {
         let body = Free {
             global: true,
             body: true,
@@ -862,10 +1127,27 @@ impl Model {
             ..body
         };
         let mut stages = Vec::new();
+        mean_pose(lay, x);
         let (it, cost) = stage(self, lay, x, data, &lay.free_mask(body), options, 1.0);
-        stages.push(Stage { name: "body", iterations: it, cost });
-        let (it, cost) = stage(self, lay, x, data, &lay.free_mask(all), options, options.final_prior_scale);
-        stages.push(Stage { name: "hands and face", iterations: it, cost });
+        stages.push(Stage {
+            name: "body",
+            iterations: it,
+            cost,
+        });
+        let (it, cost) = stage(
+            self,
+            lay,
+            x,
+            data,
+            &lay.free_mask(all),
+            options,
+            options.final_prior_scale,
+        );
+        stages.push(Stage {
+            name: "hands and face",
+            iterations: it,
+            cost,
+        });
         let (mean_error, max_error) = errors(self, lay, x, data);
         Ok(Fit {
             params: params_of(self, lay, x),
@@ -876,29 +1158,102 @@ impl Model {
     }
 }
 
-/// OpenPose BODY_25 + hands + face keypoints of one person as 2-D targets (confidence as weight; SMPLify-X's
-/// ignored body points get weight 0; the 51 inner face points map to the static landmarks).
-pub fn openpose_targets(person: &manikin_io::openpose::Person, hands: bool, face: bool) -> Vec<Target2> {
+/// OpenPose BODY_25 + hands + face keypoints of one person as 2-D targets (confidence as weight). Left out:
+/// undetected points (confidence 0) and the body points SMPLify-X ignores (OpenPose's neck and hips sit elsewhere
+/// than SMPL-X's joints). Face points 17..68 map to the 51 static landmarks.
+pub fn openpose_targets(
+    person: &manikin_io::openpose::Person,
+    hands: bool,
+    face: bool,
+) -> Vec<Target2> {
     let mut out = Vec::new();
     let mut push = |kp: u8, p: &[f32; 3], w: f32| {
         if p[2] > 0.0 && w > 0.0 {
-            out.push(Target2 { keypoint: kp as usize, pixel: Vec2::new(p[0], p[1]), weight: p[2] * w });
+            out.push(Target2 {
+                keypoint: kp as usize,
+                pixel: Vec2::new(p[0], p[1]),
+                weight: p[2] * w,
+            });
         }
     };
     for (i, p) in person.body.iter().enumerate().take(25) {
-        push(OPENPOSE_BODY25[i], p, if OPENPOSE_BODY25_IGNORED.contains(&i) { 0.0 } else { 1.0 });
+        push(
+            OPENPOSE_BODY25[i],
+            p,
+            if OPENPOSE_BODY25_IGNORED.contains(&i) {
+                0.0
+            } else {
+                1.0
+            },
+        );
     }
     if hands {
-        for (map, pts) in [(&OPENPOSE_LEFT_HAND, &person.left_hand), (&OPENPOSE_RIGHT_HAND, &person.right_hand)] {
+        for (map, pts) in [
+            (&OPENPOSE_LEFT_HAND, &person.left_hand),
+            (&OPENPOSE_RIGHT_HAND, &person.right_hand),
+        ] {
             for (i, p) in pts.iter().enumerate().take(21) {
                 push(map[i], p, 1.0);
             }
         }
     }
     if face {
-        for (i, p) in person.face.iter().enumerate().skip(OPENPOSE_FACE_FIRST).take(51) {
+        for (i, p) in person
+            .face
+            .iter()
+            .enumerate()
+            .skip(OPENPOSE_FACE_FIRST)
+            .take(51)
+        {
             push((76 + i - OPENPOSE_FACE_FIRST) as u8, p, 1.0);
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{builtin, LoadOptions};
+
+    /// The analytic Jacobian of every kind of keypoint (skeleton, vertex joint, landmark, contour) matches
+    /// central differences, pose correctives and hand PCA included.
+    #[test]
+    fn jacobian_matches_central_differences() {
+        for use_pca in [true, false] {
+            let model = builtin::model(&LoadOptions {
+                use_pca,
+                use_face_contour: true,
+                ..Default::default()
+            })
+            .unwrap();
+            let lay = Layout::new(&model);
+            let mut x: Vec<f64> = (0..lay.len)
+                .map(|i| 0.3 * ((i as f64 * 1.7).sin()))
+                .collect();
+            x[lay.transl + 2] = -3.0;
+            let needed = [0, 4, 20, 37, 54, 55, 60, 70, 80, 120, 130, 143];
+            let ev = evaluate(&model, &lay, &x, &needed, true);
+            let mut worst = 0.0f64;
+            for col in 0..lay.len {
+                let h = 1e-6;
+                let (mut a, mut b) = (x.clone(), x.clone());
+                a[col] += h;
+                b[col] -= h;
+                let (pa, pb) = (
+                    evaluate(&model, &lay, &a, &needed, false),
+                    evaluate(&model, &lay, &b, &needed, false),
+                );
+                for i in 0..needed.len() {
+                    let fd = (pa.points[i] - pb.points[i]) / (2.0 * h);
+                    worst = worst.max((fd - DVec3::from(ev.jac[i][col])).length());
+                }
+            }
+            // Coordinates are f32 inside the model arrays: differences of 1e-6 resolve to ~1e-6 relative.
+            assert!(
+                worst < 2e-4,
+                "use_pca {use_pca}: largest Jacobian error {worst:e}"
+            );
+        }
+    }
 }

@@ -240,6 +240,34 @@ pub const CONTOUR_NAMES: [&str; 17] = [
     "left_contour_1",
 ];
 
+/// Plausible ranges (radians, per axis x, y, z) of the 21 body joints' axis-angle rotations for a body in the
+/// SMPL-X rest pose (T-pose, facing +Z): knees flex about +x, elbows about −y (left) / +y (right), the spine and
+/// neck turn little. Used by [`crate::builtin::sample_params`] and, as a Gaussian (mean = midpoint,
+/// σ = half-range), by the fitting pose prior.
+pub const BODY_POSE_RANGES: [[(f64, f64); 3]; 21] = [
+    [(-0.8, 0.2), (-0.2, 0.2), (-0.1, 0.4)],     // left hip
+    [(-0.8, 0.2), (-0.2, 0.2), (-0.4, 0.1)],     // right hip
+    [(-0.1, 0.1), (-0.1, 0.1), (-0.1, 0.1)],     // spine1
+    [(0.0, 1.0), (-0.05, 0.05), (-0.05, 0.05)],  // left knee
+    [(0.0, 1.0), (-0.05, 0.05), (-0.05, 0.05)],  // right knee
+    [(-0.1, 0.1), (-0.1, 0.1), (-0.1, 0.1)],     // spine2
+    [(-0.2, 0.2), (-0.1, 0.1), (-0.1, 0.1)],     // left ankle
+    [(-0.2, 0.2), (-0.1, 0.1), (-0.1, 0.1)],     // right ankle
+    [(-0.1, 0.1), (-0.1, 0.1), (-0.1, 0.1)],     // spine3
+    [(-0.1, 0.1), (-0.05, 0.05), (-0.05, 0.05)], // left foot
+    [(-0.1, 0.1), (-0.05, 0.05), (-0.05, 0.05)], // right foot
+    [(-0.15, 0.15), (-0.15, 0.15), (-0.1, 0.1)], // neck
+    [(-0.1, 0.1), (-0.1, 0.1), (-0.1, 0.1)],     // left collar
+    [(-0.1, 0.1), (-0.1, 0.1), (-0.1, 0.1)],     // right collar
+    [(-0.2, 0.2), (-0.3, 0.3), (-0.1, 0.1)],     // head
+    [(-0.5, 0.5), (-0.6, 0.4), (-1.0, 0.4)],     // left shoulder (z < 0 lowers the arm)
+    [(-0.5, 0.5), (-0.4, 0.6), (-0.4, 1.0)],     // right shoulder
+    [(-0.1, 0.1), (-1.4, 0.0), (-0.1, 0.1)],     // left elbow (flexes about −y)
+    [(-0.1, 0.1), (0.0, 1.4), (-0.1, 0.1)],      // right elbow
+    [(-0.3, 0.3), (-0.3, 0.3), (-0.4, 0.4)],     // left wrist
+    [(-0.3, 0.3), (-0.3, 0.3), (-0.4, 0.4)],     // right wrist
+];
+
 /// Output keypoint of each OpenPose BODY_25 point (SMPLify-X's `smpl_to_openpose`).
 pub const OPENPOSE_BODY25: [u8; 25] = [
     55, 12, 17, 19, 21, 16, 18, 20, 0, 2, 5, 8, 1, 4, 7, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65,

@@ -1503,6 +1503,54 @@ fn finish(mut body: Body) -> Npz {
     npz
 }
 
+/// A random plausible body for synthetic experiments (deterministic in `seed`): betas ~ N(0, 1), expressions
+/// ~ N(0, 0.5²), joint rotations inside anatomical ranges (knees and elbows bend only forward, small spine and
+/// neck rotations), hands from the PCA space (or ±0.3 rad per axis), a slightly opened jaw.
+pub fn sample_params(model: &Model, seed: u64) -> crate::Params {
+    let mut rng = Rng(seed ^ 0x005E_ED0F_B0D1);
+    let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.uniform()) as f32;
+    let nb = 3 * model.kind().num_body_joints();
+    let mut body_pose: Vec<f32> = crate::joints::BODY_POSE_RANGES
+        .iter()
+        .flatten()
+        .map(|&(lo, hi)| u(lo, hi))
+        .collect();
+    body_pose.resize(nb, 0.0);
+    let hand = |u: &mut dyn FnMut(f64, f64) -> f32| -> Vec<f32> {
+        if model.options().use_pca {
+            (0..model.hand_pose_len()).map(|_| u(-1.0, 1.0)).collect()
+        } else {
+            (0..45).map(|_| u(-0.3, 0.3)).collect()
+        }
+    };
+    let (left_hand_pose, right_hand_pose) = if model.kind().has_hands() {
+        (hand(&mut u), hand(&mut u))
+    } else {
+        (vec![], vec![])
+    };
+    let mut normal = |sigma: f64| {
+        let (a, b) = (rng.uniform().max(1e-300), rng.uniform());
+        ((-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos() * sigma) as f32
+    };
+    let betas = (0..model.num_betas()).map(|_| normal(1.0)).collect();
+    let expression = (0..model.num_expression()).map(|_| normal(0.5)).collect();
+    let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.uniform()) as f32;
+    crate::Params {
+        betas,
+        expression,
+        global_orient: [u(-0.2, 0.2), u(-0.6, 0.6), u(-0.1, 0.1)],
+        body_pose,
+        jaw_pose: if model.kind().has_face() {
+            [u(0.0, 0.25), 0.0, 0.0]
+        } else {
+            [0.0; 3]
+        },
+        left_hand_pose,
+        right_hand_pose,
+        ..Default::default()
+    }
+}
+
 /// The built-in body's arrays in the official SMPL-X `.npz` layout (generated once, then cached).
 pub fn npz() -> &'static Npz {
     static CACHE: OnceLock<Npz> = OnceLock::new();

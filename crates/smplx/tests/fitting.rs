@@ -1,0 +1,143 @@
+//! Fitting the built-in body to its own keypoints (synthetic ground truth).
+
+use std::sync::OnceLock;
+
+use manikin_io::openpose::Person;
+use manikin_smplx::fit::{aligned_error, openpose_targets, Camera, FitOptions, Target2, Target3};
+use manikin_smplx::{builtin, Error, LoadOptions, Model, Params};
+
+fn model() -> &'static Model {
+    static M: OnceLock<Model> = OnceLock::new();
+    M.get_or_init(|| builtin::model(&LoadOptions::default()).unwrap())
+}
+
+#[test]
+fn a_3d_fit_recovers_the_keypoints_to_a_millimetre() {
+    let m = model();
+    for seed in 0..3 {
+        let truth = m.forward(&builtin::sample_params(m, seed)).unwrap();
+        let targets: Vec<Target3> = truth
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(k, &p)| Target3 {
+                keypoint: k,
+                position: p,
+                weight: 1.0,
+            })
+            .collect();
+        let fit = m.fit_3d(&targets, &FitOptions::for_3d()).unwrap();
+        let got = m.forward(&fit.params).unwrap();
+        let mean = got
+            .joints
+            .iter()
+            .zip(&truth.joints)
+            .map(|(a, b)| a.distance(*b))
+            .sum::<f32>()
+            / 127.0;
+        assert!(
+            mean < 1e-3 && (fit.mean_error - f64::from(mean)).abs() < 1e-5,
+            "seed {seed}: {mean}"
+        );
+    }
+}
+
+#[test]
+fn a_2d_fit_reprojects_to_a_pixel_and_recovers_the_body_up_to_the_view() {
+    let m = model();
+    let camera = Camera::for_image(1000, 1000, 1500.0);
+    let mut pa = Vec::new();
+    for seed in 0..6 {
+        let truth = m.forward(&builtin::sample_params(m, seed)).unwrap();
+        let at = glam::Vec3::new(0.05 * seed as f32, 0.3, -3.2);
+        let targets: Vec<Target2> = truth
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(k, &p)| Target2 {
+                keypoint: k,
+                pixel: camera.project(p, at),
+                weight: 1.0,
+            })
+            .collect();
+        let fit = m.fit_2d(&targets, &camera, &FitOptions::for_2d()).unwrap();
+        assert!(
+            fit.mean_error < 1.0,
+            "seed {seed}: reprojection {} px",
+            fit.mean_error
+        );
+        let got = m
+            .forward(&Params {
+                transl: [0.0; 3],
+                ..fit.params.clone()
+            })
+            .unwrap();
+        pa.push(aligned_error(&got.joints, &truth.joints));
+    }
+    let mean = pa.iter().sum::<f64>() / pa.len() as f64;
+    assert!(mean < 0.02, "PA-MPJPE per body {pa:?}");
+}
+
+#[test]
+fn bad_targets_get_typed_errors() {
+    let m = model();
+    let none: Vec<Target3> = vec![Target3 {
+        keypoint: 0,
+        position: glam::Vec3::ZERO,
+        weight: 0.0,
+    }];
+    assert!(matches!(
+        m.fit_3d(&none, &FitOptions::for_3d()),
+        Err(Error::Empty(_))
+    ));
+    let past = vec![Target3 {
+        keypoint: 500,
+        position: glam::Vec3::ZERO,
+        weight: 1.0,
+    }];
+    assert!(matches!(
+        m.fit_3d(&past, &FitOptions::for_3d()),
+        Err(Error::Value { .. })
+    ));
+    let nan = vec![Target2 {
+        keypoint: 0,
+        pixel: glam::Vec2::new(f32::NAN, 0.0),
+        weight: 1.0,
+    }];
+    let cam = Camera::for_image(100, 100, 100.0);
+    assert!(matches!(
+        m.fit_2d(&nan, &cam, &FitOptions::for_2d()),
+        Err(Error::Value { .. })
+    ));
+    let bad_cam = Camera { focal: -1.0, ..cam };
+    let ok = vec![Target2 {
+        keypoint: 0,
+        pixel: glam::Vec2::new(1.0, 1.0),
+        weight: 1.0,
+    }];
+    assert!(matches!(
+        m.fit_2d(&ok, &bad_cam, &FitOptions::for_2d()),
+        Err(Error::Value { .. })
+    ));
+}
+
+#[test]
+fn openpose_points_map_to_smplx_keypoints() {
+    let person = Person {
+        body: (0..25).map(|i| [i as f32, 0.0, 0.9]).collect(),
+        left_hand: (0..21).map(|i| [i as f32, 1.0, 0.5]).collect(),
+        face: (0..70)
+            .map(|i| [i as f32, 2.0, if i == 30 { 0.0 } else { 1.0 }])
+            .collect(),
+        ..Default::default()
+    };
+    let t = openpose_targets(&person, true, true);
+    // BODY_25 point 0 (nose) is SMPL-X keypoint 55; neck and hips (1, 9, 12) are left out.
+    assert_eq!((t[0].keypoint, t[0].weight), (55, 0.9));
+    assert_eq!(t.iter().filter(|x| x.pixel.y == 0.0).count(), 22);
+    // Left hand point 0 is the wrist (joint 20); face point 17 is the first static landmark (76).
+    assert!(t.iter().any(|x| x.keypoint == 20 && x.pixel.y == 1.0));
+    assert!(t.iter().any(|x| x.keypoint == 76 && x.pixel.x == 17.0));
+    // Undetected points (confidence 0) are left out.
+    assert!(!t.iter().any(|x| x.pixel == glam::Vec2::new(30.0, 2.0)));
+}
