@@ -6,10 +6,13 @@ Writes, under crates/smplx/tests/fixtures/:
   vectors_tiny_<case>.npz  inputs `in_*` (float32, batch 4) and the package's outputs `out_*` (float64 model)
                            for six configurations, plus `vertex_ids` (the 21 extra-joint vertices, remapped
                            for this mesh as the package hard-codes ids up to 9929)
+  SMPL_NEUTRAL_tiny.npz, SMPLH_NEUTRAL_tiny.npz and vectors_tiny_smpl.npz, vectors_tiny_smplh_pca6.npz: the
+                           same for the SMPL (24 joints) and SMPL+H (52 joints) layouts
 
 Usage: python3 scripts/reference/smplx_vectors.py   (needs numpy, torch, smplx)
 """
 import pathlib
+import pickle
 import tempfile
 
 import numpy as np
@@ -58,6 +61,29 @@ def random_model(rng):
         "dynamic_lmk_faces_idx": rng.integers(0, F, (79, 17)).astype(np.int64),
         "dynamic_lmk_bary_coords": rng.dirichlet(np.ones(3), (79, 17)).astype(np.float32),
     }
+
+
+SMPL_PARENTS = [-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19, 20, 21]
+SMPLH_PARENTS = PARENTS[:22] + [p if p < 22 else p - 3 for p in PARENTS[25:]]
+
+
+def random_body(rng, parents, dirs, hands):
+    """A random SMPL or SMPL+H model (no face keys)."""
+    j = len(parents)
+    m = random_model(rng)
+    out = {
+        "v_template": m["v_template"],
+        "f": m["f"],
+        "shapedirs": rng.normal(0, 0.01, (V, 3, dirs)).astype(np.float32),
+        "posedirs": rng.normal(0, 0.01, (V, 3, 9 * (j - 1))).astype(np.float32),
+        "J_regressor": m["J_regressor"][:j],
+        "weights": (m["weights"][:, :j] + 1e-3) / (m["weights"][:, :j] + 1e-3).sum(1, keepdims=True),
+        "kintree_table": np.array([[-1] + parents[1:], list(range(j))], dtype=np.int64),
+    }
+    if hands:
+        for k in ["hands_componentsl", "hands_componentsr", "hands_meanl", "hands_meanr"]:
+            out[k] = m[k]
+    return out
 
 
 def inputs(rng, nb, ne, nh, batch=4, scale=0.4):
@@ -126,6 +152,48 @@ def main():
             cfg_use_face_contour=np.bool_(cfg.get("use_face_contour", False)),
             cfg_num_betas=np.int64(nb),
             cfg_num_expression=np.int64(ne),
+        )
+        print(f"{case}: joints {tuple(out.joints.shape)}")
+    other_layouts(rng, names)
+
+
+def other_layouts(rng, names):
+    """SMPL (24 joints, 10 shape dirs) and SMPL+H (52 joints, 16 shape dirs, PCA-6 hands)."""
+    for prefix, case, parents, dirs, hands in [("SMPL", "smpl", SMPL_PARENTS, 10, False),
+                                                ("SMPLH", "smplh_pca6", SMPLH_PARENTS, 16, True)]:
+        model = random_body(rng, parents, dirs, hands)
+        np.savez(OUT / f"{prefix}_NEUTRAL_tiny.npz", **model)
+        ids = rng.choice(V, 21, replace=False)
+        smplx.body_models.VERTEX_IDS["smplh"] = {n: int(i) for n, i in zip(names, ids)}
+        x = inputs(rng, 10, 0, 6, scale=0.4)
+        x = {k: v for k, v in x.items() if k in ("betas", "global_orient", "transl")}
+        nbody = 69 if prefix == "SMPL" else 63
+        x["body_pose"] = rng.normal(0, 0.4, (4, nbody))
+        if hands:
+            x["left_hand_pose"] = rng.normal(0, 0.4, (4, 6))
+            x["right_hand_pose"] = rng.normal(0, 0.4, (4, 6))
+        x32 = {k: v.astype(np.float32) for k, v in x.items()}
+        with tempfile.TemporaryDirectory() as tmp:
+            # The package reads SMPL only from .pkl (a pickled dict of arrays); SMPL+H from either.
+            path = pathlib.Path(tmp) / f"{prefix}_NEUTRAL.pkl"
+            with open(path, "wb") as f:
+                pickle.dump(model, f)
+            cfg = dict(use_pca=True, num_pca_comps=6) if hands else {}
+            body = smplx.create(str(path), model_type=prefix.lower(), ext="pkl", batch_size=4, dtype=torch.float64, **cfg)
+            with torch.no_grad():
+                out = body(**{k: torch.from_numpy(v.astype(np.float64)) for k, v in x32.items()},
+                           return_full_pose=True)
+        np.savez(
+            OUT / f"vectors_tiny_{case}.npz",
+            **{f"in_{k}": v for k, v in x32.items()},
+            out_vertices=out.vertices.numpy(),
+            out_joints=out.joints.numpy(),
+            out_full_pose=out.full_pose.numpy(),
+            vertex_ids=ids.astype(np.int64),
+            cfg_use_pca=np.bool_(hands),
+            cfg_num_pca_comps=np.int64(6),
+            cfg_num_betas=np.int64(10),
+            cfg_num_expression=np.int64(0),
         )
         print(f"{case}: joints {tuple(out.joints.shape)}")
 

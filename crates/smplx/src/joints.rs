@@ -164,6 +164,12 @@ pub const SMPLX_VERTEX_JOINT_IDS: [u32; 21] = [
     8079, 7669, 7794, 7905, 8022,
 ];
 
+/// The vertices of [`VERTEX_JOINT_NAMES`] in the official SMPL and SMPL+H mesh (6,890 vertices).
+pub const SMPLH_VERTEX_JOINT_IDS: [u32; 21] = [
+    332, 6260, 2800, 4071, 583, 3216, 3226, 3387, 6617, 6624, 6787, 2746, 2319, 2445, 2556, 2673, 6191, 5782, 5905,
+    6016, 6133,
+];
+
 /// The 51 static face landmarks (output joints 76..127).
 pub const LANDMARK_NAMES: [&str; 51] = [
     "right_eye_brow1",

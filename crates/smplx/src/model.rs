@@ -6,7 +6,7 @@ use std::path::Path;
 use manikin_io::npz::{Array, Npz};
 
 use crate::error::{check_finite, shape_error, value_error};
-use crate::joints::SMPLX_VERTEX_JOINT_IDS;
+use crate::joints::{SMPLH_VERTEX_JOINT_IDS, SMPLX_VERTEX_JOINT_IDS};
 use crate::sparse::Csr;
 use crate::{Error, Result};
 
@@ -83,7 +83,7 @@ pub struct LoadOptions {
     pub flat_hand_mean: bool,
     /// Append the 17 face-contour landmarks to the output keypoints (needs `dynamic_lmk_*` in the file).
     pub use_face_contour: bool,
-    /// Vertices the 21 extra keypoints are picked from; `None` uses the official SMPL-X ids (SMPL-X only).
+    /// Vertices the 21 extra keypoints are picked from; `None` uses the official ids (SMPL-X, or SMPL/SMPL+H).
     pub vertex_joint_ids: Option<Vec<u32>>,
 }
 
@@ -404,7 +404,7 @@ impl Model {
         let vertex_joint_ids = match (&options.vertex_joint_ids, kind) {
             (Some(ids), _) => ids.clone(),
             (None, ModelKind::SmplX) => SMPLX_VERTEX_JOINT_IDS.to_vec(),
-            (None, _) => Vec::new(),
+            (None, _) => SMPLH_VERTEX_JOINT_IDS.to_vec(),
         };
         if let Some(&id) = vertex_joint_ids.iter().find(|&&id| id as usize >= nv) {
             return Err(value_error(

@@ -24,6 +24,13 @@ fn flag(npz: &Npz, key: &str, default: i64) -> i64 {
 /// Runs one vector file; returns the largest vertex and joint differences.
 fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
     let v = Npz::read(vectors).unwrap();
+    // The SMPL and SMPL+H cases use their own models.
+    let name = vectors.file_name().unwrap().to_string_lossy().to_string();
+    let own = ["smplh", "smpl"]
+        .iter()
+        .find(|k| name.starts_with(&format!("vectors_tiny_{k}")))
+        .map(|k| vectors.with_file_name(format!("{}_NEUTRAL_tiny.npz", k.to_uppercase())));
+    let model_path = own.as_deref().unwrap_or(model_path);
     let ids_key = if v.get("vertex_ids").is_some() {
         "vertex_ids"
     } else {
@@ -53,12 +60,16 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
     let model = Model::read(model_path, &options).unwrap();
     let f32s = |key: &str| -> Vec<f32> { array(&v, key).iter().map(|&x| x as f32).collect() };
     let batch = v.get("in_betas").unwrap().shape[0];
+    // Inputs the case does not have (expression, jaw, eyes, hands of SMPL) are empty, i.e. zeros.
     let rows = |key: &str| -> Vec<Vec<f32>> {
+        if v.get(key).is_none() {
+            return vec![Vec::new(); batch];
+        }
         let all = f32s(key);
         let n = all.len() / batch;
         all.chunks(n).map(<[f32]>::to_vec).collect()
     };
-    let three = |x: &[f32]| [x[0], x[1], x[2]];
+    let three = |x: &[f32]| if x.is_empty() { [0.0; 3] } else { [x[0], x[1], x[2]] };
     let (betas, expr, go, body, jaw, le, re, lh, rh, tr) = (
         rows("in_betas"),
         rows("in_expression"),
@@ -87,7 +98,8 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
         .collect();
     let batched = model.forward_batch(&params).unwrap();
     let (want_v, want_j) = (array(&v, "out_vertices"), array(&v, "out_joints"));
-    let (want_p, want_s) = (array(&v, "out_full_pose"), array(&v, "out_v_shaped"));
+    // SMPL and SMPL+H outputs of the package have no v_shaped.
+    let (want_p, want_s) = (array(&v, "out_full_pose"), v.get("out_v_shaped").map(|a| a.to_f64()));
     let (mut dv, mut dj) = (0.0f64, 0.0f64);
     for (b, out) in batched.iter().enumerate() {
         // One body at a time takes the matrix-vector path: it must agree with the batch.
@@ -118,12 +130,11 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
                 "full_pose[{i}]"
             );
         }
-        for (i, p) in out.v_shaped.iter().enumerate() {
-            for c in 0..3 {
-                assert!(
-                    (f64::from(p[c]) - want_s[(b * nv + i) * 3 + c]).abs() < TOLERANCE,
-                    "v_shaped"
-                );
+        if let Some(want_s) = &want_s {
+            for (i, p) in out.v_shaped.iter().enumerate() {
+                for c in 0..3 {
+                    assert!((f64::from(p[c]) - want_s[(b * nv + i) * 3 + c]).abs() < TOLERANCE, "v_shaped");
+                }
             }
         }
     }
@@ -155,7 +166,7 @@ fn run_dir(dir: &Path, model: &str, prefix: &str) -> usize {
 #[test]
 fn matches_the_reference_package_on_the_tiny_model() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures");
-    assert_eq!(run_dir(&dir, "SMPLX_NEUTRAL_tiny.npz", "vectors_tiny_"), 6);
+    assert_eq!(run_dir(&dir, "SMPLX_NEUTRAL_tiny.npz", "vectors_tiny_"), 8);
 }
 
 #[test]
