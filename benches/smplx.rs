@@ -129,17 +129,36 @@ fn forward(c: &mut Criterion) {
     let mut g = c.benchmark_group("smplx_forward/floor");
     g.sample_size(20);
     g.bench_function("stream_posedirs_61MB", |b| {
-        b.iter(|| {
-            let mut acc = [0.0f32; 8];
-            for c in black_box(&stream).chunks_exact(8) {
-                for i in 0..8 {
-                    acc[i] += c[i];
-                }
-            }
-            acc.iter().sum::<f32>()
-        })
+        b.iter(|| stream_sum(black_box(&stream)))
     });
     g.finish();
+}
+
+/// Sum of all values with 32 independent partial sums, bound by memory bandwidth, not by the latency of the adds
+/// (AVX2 when the CPU has it, like the forward pass's kernel).
+fn stream_sum(v: &[f32]) -> f32 {
+    #[inline(always)]
+    fn sum(v: &[f32]) -> f32 {
+        let mut acc = [0.0f32; 32];
+        for c in v.chunks_exact(32) {
+            for i in 0..32 {
+                acc[i] += c[i];
+            }
+        }
+        acc.iter().sum()
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn sum_avx2(v: &[f32]) -> f32 {
+            sum(v)
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above).
+            return unsafe { sum_avx2(v) };
+        }
+    }
+    sum(v)
 }
 
 criterion_group!(benches, forward);

@@ -166,8 +166,8 @@ pub const SMPLX_VERTEX_JOINT_IDS: [u32; 21] = [
 
 /// The vertices of [`VERTEX_JOINT_NAMES`] in the official SMPL and SMPL+H mesh (6,890 vertices).
 pub const SMPLH_VERTEX_JOINT_IDS: [u32; 21] = [
-    332, 6260, 2800, 4071, 583, 3216, 3226, 3387, 6617, 6624, 6787, 2746, 2319, 2445, 2556, 2673, 6191, 5782, 5905,
-    6016, 6133,
+    332, 6260, 2800, 4071, 583, 3216, 3226, 3387, 6617, 6624, 6787, 2746, 2319, 2445, 2556, 2673,
+    6191, 5782, 5905, 6016, 6133,
 ];
 
 /// The 51 static face landmarks (output joints 76..127).

@@ -69,7 +69,13 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
         let n = all.len() / batch;
         all.chunks(n).map(<[f32]>::to_vec).collect()
     };
-    let three = |x: &[f32]| if x.is_empty() { [0.0; 3] } else { [x[0], x[1], x[2]] };
+    let three = |x: &[f32]| {
+        if x.is_empty() {
+            [0.0; 3]
+        } else {
+            [x[0], x[1], x[2]]
+        }
+    };
     let (betas, expr, go, body, jaw, le, re, lh, rh, tr) = (
         rows("in_betas"),
         rows("in_expression"),
@@ -99,7 +105,10 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
     let batched = model.forward_batch(&params).unwrap();
     let (want_v, want_j) = (array(&v, "out_vertices"), array(&v, "out_joints"));
     // SMPL and SMPL+H outputs of the package have no v_shaped.
-    let (want_p, want_s) = (array(&v, "out_full_pose"), v.get("out_v_shaped").map(|a| a.to_f64()));
+    let (want_p, want_s) = (
+        array(&v, "out_full_pose"),
+        v.get("out_v_shaped").map(|a| a.to_f64()),
+    );
     let (mut dv, mut dj) = (0.0f64, 0.0f64);
     for (b, out) in batched.iter().enumerate() {
         // One body at a time takes the matrix-vector path: it must agree with the batch.
@@ -133,7 +142,10 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
         if let Some(want_s) = &want_s {
             for (i, p) in out.v_shaped.iter().enumerate() {
                 for c in 0..3 {
-                    assert!((f64::from(p[c]) - want_s[(b * nv + i) * 3 + c]).abs() < TOLERANCE, "v_shaped");
+                    assert!(
+                        (f64::from(p[c]) - want_s[(b * nv + i) * 3 + c]).abs() < TOLERANCE,
+                        "v_shaped"
+                    );
                 }
             }
         }
