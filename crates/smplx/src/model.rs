@@ -615,6 +615,17 @@ impl Model {
         TopWeights { k, joints, weights }
     }
 
+    /// Blend-shape direction `k` as per-vertex displacements: betas first (`k < num_betas`), then expressions
+    /// (what glTF morph targets hold). `None` past the last.
+    pub fn blend_direction(&self, k: usize) -> Option<Vec<glam::Vec3>> {
+        let n = self.num_coeffs();
+        (k < n).then(|| {
+            (0..self.num_vertices())
+                .map(|v| glam::Vec3::from_array(std::array::from_fn(|c| self.shape_dirs[(3 * v + c) * n + k])))
+                .collect()
+        })
+    }
+
     /// Approximate resident size of the model's arrays in bytes.
     pub fn memory_bytes(&self) -> usize {
         let f = std::mem::size_of::<f32>();
