@@ -10,9 +10,10 @@
 //! |---|---|---|
 //! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
 //! | [`io`] | `manikin-io` | npz, glTF 2.0/GLB (skinned, morphs, textures, animation), BVH, OBJ, PNG/EXR, OpenPose JSON |
+//! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
 //! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
 //!
-//! The back-texture GAN, animation and the end-to-end pipeline join as their crates land (see
+//! The back-texture GAN and the end-to-end pipeline join as their crates land (see
 //! `ARCHITECTURE.md`).
 //!
 //! # Example: fit a trajectory to 1 mm with as few control points as possible
@@ -30,10 +31,13 @@
 //! * `bspline` (default): the [`bspline`] module.
 //! * `io` (default): the [`io`] module.
 //! * `smplx` (default): the [`smplx`] module.
+//! * `animate` (default): the [`animate`] module.
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
 
 #![warn(missing_docs)]
 
+#[cfg(feature = "animate")]
+pub use manikin_animate as animate;
 #[cfg(feature = "bspline")]
 pub use manikin_bspline as bspline;
 #[cfg(feature = "io")]

@@ -621,7 +621,11 @@ impl Model {
         let n = self.num_coeffs();
         (k < n).then(|| {
             (0..self.num_vertices())
-                .map(|v| glam::Vec3::from_array(std::array::from_fn(|c| self.shape_dirs[(3 * v + c) * n + k])))
+                .map(|v| {
+                    glam::Vec3::from_array(std::array::from_fn(|c| {
+                        self.shape_dirs[(3 * v + c) * n + k]
+                    }))
+                })
                 .collect()
         })
     }

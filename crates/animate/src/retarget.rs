@@ -1,0 +1,640 @@
+//! Retargeting motion onto the SMPL-X skeleton: joint-name maps for the common conventions, up-axis and unit
+//! detection, rest-pose alignment by global-rotation transfer, root translation scaled by the leg-length ratio.
+
+use std::collections::BTreeMap;
+
+use glam::{DQuat, DVec3};
+
+use crate::clip::{kabsch_rotation, Clip, Skeleton};
+use crate::{Error, Result};
+
+/// SMPL-X joints every map must reach (the body's large bones).
+pub const REQUIRED: [&str; 14] = [
+    "pelvis",
+    "left_hip",
+    "right_hip",
+    "left_knee",
+    "right_knee",
+    "left_ankle",
+    "right_ankle",
+    "left_shoulder",
+    "right_shoulder",
+    "left_elbow",
+    "right_elbow",
+    "left_wrist",
+    "right_wrist",
+    "head",
+];
+
+/// A naming convention: for each SMPL-X joint, the source names that mean it (compared after [`normalize`]).
+pub struct Convention {
+    /// The convention's name.
+    pub name: &'static str,
+    /// `(SMPL-X joint, source names)`; `{s}` stands for the side (`Left`/`Right`, `l`/`r`, …, see `sides`).
+    pub joints: &'static [(&'static str, &'static [&'static str])],
+    /// How the side is spelled: (left, right).
+    pub sides: (&'static str, &'static str),
+}
+
+/// The built-in conventions, tried in order.
+pub const CONVENTIONS: &[Convention] = &[
+    Convention {
+        name: "CMU/MotionBuilder BVH",
+        sides: ("Left", "Right"),
+        joints: &[
+            ("pelvis", &["Hips"]),
+            ("{s}_hip", &["{s}UpLeg"]),
+            ("{s}_knee", &["{s}Leg"]),
+            ("{s}_ankle", &["{s}Foot"]),
+            ("{s}_foot", &["{s}ToeBase"]),
+            ("spine1", &["LowerBack"]),
+            ("spine2", &["Spine"]),
+            ("spine3", &["Spine1"]),
+            ("neck", &["Neck", "Neck1"]),
+            ("head", &["Head"]),
+            ("{s}_collar", &["{s}Shoulder"]),
+            ("{s}_shoulder", &["{s}Arm"]),
+            ("{s}_elbow", &["{s}ForeArm"]),
+            ("{s}_wrist", &["{s}Hand"]),
+        ],
+    },
+    Convention {
+        name: "Mixamo",
+        sides: ("Left", "Right"),
+        joints: &[
+            ("pelvis", &["Hips"]),
+            ("{s}_hip", &["{s}UpLeg"]),
+            ("{s}_knee", &["{s}Leg"]),
+            ("{s}_ankle", &["{s}Foot"]),
+            ("{s}_foot", &["{s}ToeBase", "{s}Toe"]),
+            ("spine1", &["Spine"]),
+            ("spine2", &["Spine1"]),
+            ("spine3", &["Spine2"]),
+            ("neck", &["Neck"]),
+            ("head", &["Head"]),
+            ("{s}_collar", &["{s}Shoulder"]),
+            ("{s}_shoulder", &["{s}Arm"]),
+            ("{s}_elbow", &["{s}ForeArm"]),
+            ("{s}_wrist", &["{s}Hand"]),
+            ("{s}_index1", &["{s}HandIndex1"]),
+            ("{s}_index2", &["{s}HandIndex2"]),
+            ("{s}_index3", &["{s}HandIndex3"]),
+            ("{s}_middle1", &["{s}HandMiddle1"]),
+            ("{s}_middle2", &["{s}HandMiddle2"]),
+            ("{s}_middle3", &["{s}HandMiddle3"]),
+            ("{s}_ring1", &["{s}HandRing1"]),
+            ("{s}_ring2", &["{s}HandRing2"]),
+            ("{s}_ring3", &["{s}HandRing3"]),
+            ("{s}_pinky1", &["{s}HandPinky1"]),
+            ("{s}_pinky2", &["{s}HandPinky2"]),
+            ("{s}_pinky3", &["{s}HandPinky3"]),
+            ("{s}_thumb1", &["{s}HandThumb1"]),
+            ("{s}_thumb2", &["{s}HandThumb2"]),
+            ("{s}_thumb3", &["{s}HandThumb3"]),
+        ],
+    },
+    Convention {
+        name: "CMU ASF",
+        sides: ("l", "r"),
+        joints: &[
+            ("pelvis", &["root", "hips"]),
+            ("{s}_hip", &["{s}femur"]),
+            ("{s}_knee", &["{s}tibia"]),
+            ("{s}_ankle", &["{s}foot"]),
+            ("{s}_foot", &["{s}toes"]),
+            ("spine1", &["lowerback"]),
+            ("spine2", &["upperback"]),
+            ("spine3", &["thorax"]),
+            ("neck", &["lowerneck"]),
+            ("head", &["head"]),
+            ("{s}_collar", &["{s}clavicle"]),
+            ("{s}_shoulder", &["{s}humerus"]),
+            ("{s}_elbow", &["{s}radius"]),
+            ("{s}_wrist", &["{s}wrist"]),
+        ],
+    },
+    Convention {
+        name: "Hips/Chest/LeftCollar/LeftShoulder/LeftElbow/LeftWrist/LeftHip/LeftKnee/LeftAnkle",
+        sides: ("Left", "Right"),
+        joints: &[
+            ("pelvis", &["Hips"]),
+            ("{s}_hip", &["{s}Hip"]),
+            ("{s}_knee", &["{s}Knee"]),
+            ("{s}_ankle", &["{s}Ankle"]),
+            ("{s}_foot", &["{s}Toe"]),
+            ("spine2", &["Chest"]),
+            ("spine3", &["Chest2"]),
+            ("neck", &["Neck"]),
+            ("head", &["Head"]),
+            ("{s}_collar", &["{s}Collar"]),
+            ("{s}_shoulder", &["{s}Shoulder"]),
+            ("{s}_elbow", &["{s}Elbow"]),
+            ("{s}_wrist", &["{s}Wrist"]),
+        ],
+    },
+    Convention {
+        name: "Rigify",
+        sides: (".L", ".R"),
+        joints: &[
+            ("pelvis", &["spine", "hips"]),
+            ("{s}_hip", &["thigh{s}"]),
+            ("{s}_knee", &["shin{s}"]),
+            ("{s}_ankle", &["foot{s}"]),
+            ("{s}_foot", &["toe{s}"]),
+            ("spine1", &["spine.001"]),
+            ("spine2", &["spine.002"]),
+            ("spine3", &["spine.003"]),
+            ("neck", &["spine.004", "neck"]),
+            ("head", &["spine.006", "head"]),
+            ("{s}_collar", &["shoulder{s}"]),
+            ("{s}_shoulder", &["upper_arm{s}"]),
+            ("{s}_elbow", &["forearm{s}"]),
+            ("{s}_wrist", &["hand{s}"]),
+        ],
+    },
+    Convention {
+        name: "Kinect v1 (20 joints)",
+        sides: ("Left", "Right"),
+        joints: &[
+            ("pelvis", &["HipCenter"]),
+            ("{s}_hip", &["Hip{s}"]),
+            ("{s}_knee", &["Knee{s}"]),
+            ("{s}_ankle", &["Ankle{s}"]),
+            ("{s}_foot", &["Foot{s}"]),
+            ("spine2", &["Spine"]),
+            ("spine3", &["ShoulderCenter"]),
+            ("head", &["Head"]),
+            ("{s}_shoulder", &["Shoulder{s}"]),
+            ("{s}_elbow", &["Elbow{s}"]),
+            ("{s}_wrist", &["Wrist{s}"]),
+            ("{s}_middle1", &["Hand{s}"]),
+        ],
+    },
+];
+
+/// A name compared across conventions: lower case, namespace (`mixamorig:`) and `DEF-` prefixes dropped,
+/// separators removed except the `.` of Rigify's side suffix.
+pub fn normalize(name: &str) -> String {
+    let name = name.rsplit(':').next().unwrap_or(name);
+    let name = name
+        .strip_prefix("DEF-")
+        .or_else(|| name.strip_prefix("ORG-"))
+        .unwrap_or(name);
+    name.chars()
+        .filter(|c| !matches!(c, '_' | ' ' | '-'))
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
+/// Which source joint drives which SMPL-X joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointMap {
+    /// The convention's name (or "user map").
+    pub convention: String,
+    /// `target (SMPL-X) joint index → source joint index`.
+    pub pairs: BTreeMap<usize, usize>,
+}
+
+impl JointMap {
+    /// Builds the map of one convention against a source skeleton.
+    fn of(convention: &Convention, source: &Skeleton) -> Self {
+        let by_name: BTreeMap<String, usize> = source
+            .names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (normalize(n), i))
+            .collect();
+        let mut pairs = BTreeMap::new();
+        for (target, names) in convention.joints {
+            let sides: &[(&str, &str)] = if target.contains("{s}") {
+                &[("left", convention.sides.0), ("right", convention.sides.1)]
+            } else {
+                &[("", "")]
+            };
+            for &(side, spelled) in sides {
+                let t = target.replace("{s}", side);
+                let Some(ti) = manikin_smplx::joints::JOINT_NAMES
+                    .iter()
+                    .position(|n| *n == t)
+                else {
+                    continue;
+                };
+                if let Some(&si) = names
+                    .iter()
+                    .find_map(|n| by_name.get(&normalize(&n.replace("{s}", spelled))))
+                {
+                    pairs.insert(ti, si);
+                }
+            }
+        }
+        Self {
+            convention: convention.name.to_string(),
+            pairs,
+        }
+    }
+
+    /// The convention that maps the most joints of `source`; fails listing the required joints it leaves out.
+    pub fn detect(source: &Skeleton) -> Result<Self> {
+        let best = CONVENTIONS
+            .iter()
+            .map(|c| Self::of(c, source))
+            .max_by_key(|m| m.pairs.len())
+            .expect("conventions exist");
+        best.check()?;
+        Ok(best)
+    }
+
+    /// A user map from JSON `{"source joint": "smplx joint", …}`.
+    pub fn from_json(json: &str, source: &Skeleton) -> Result<Self> {
+        let raw: BTreeMap<String, String> = serde_json::from_str(json)
+            .map_err(|e| crate::error::value_error("joint map JSON", e.to_string()))?;
+        let mut pairs = BTreeMap::new();
+        for (s, t) in raw {
+            let si = source
+                .index(&s)
+                .ok_or_else(|| Error::UnknownJoint(s.clone()))?;
+            let ti = manikin_smplx::joints::JOINT_NAMES
+                .iter()
+                .position(|n| *n == t)
+                .ok_or(Error::UnknownJoint(t))?;
+            pairs.insert(ti, si);
+        }
+        let map = Self {
+            convention: "user map".into(),
+            pairs,
+        };
+        map.check()?;
+        Ok(map)
+    }
+
+    fn check(&self) -> Result<()> {
+        let unmapped: Vec<String> = REQUIRED
+            .iter()
+            .filter(|t| {
+                let ti = manikin_smplx::joints::JOINT_NAMES
+                    .iter()
+                    .position(|n| n == *t)
+                    .expect("known");
+                !self.pairs.contains_key(&ti)
+            })
+            .map(|t| t.to_string())
+            .collect();
+        if unmapped.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::UnknownSkeleton {
+                unmapped,
+                tried: CONVENTIONS
+                    .iter()
+                    .map(|c| c.name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })
+        }
+    }
+
+    /// SMPL-X joints without a source joint (they stay at rest relative to their parent).
+    pub fn unmapped(&self, target: &Skeleton) -> Vec<String> {
+        (0..target.len())
+            .filter(|t| !self.pairs.contains_key(t))
+            .map(|t| target.names[t].clone())
+            .collect()
+    }
+}
+
+/// Units a source skeleton seems to use, told by its standing height.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Units {
+    /// Metres.
+    Metres,
+    /// Centimetres.
+    Centimetres,
+    /// Millimetres.
+    Millimetres,
+    /// Inches.
+    Inches,
+}
+
+/// A prepared retargeting from one source skeleton onto an SMPL-X skeleton.
+#[derive(Clone, Debug)]
+pub struct Retarget {
+    /// The joint map in use.
+    pub map: JointMap,
+    /// Rotation from source axes to the target's (Y up, facing +Z, left +X).
+    pub axes: DQuat,
+    /// Source units, as detected.
+    pub units: Units,
+    /// Root translation scale: target leg length / source leg length (includes the unit change).
+    pub scale: f64,
+    target: Skeleton,
+    /// Per target joint: the rest alignment `Q_j` (target rest → source rest, in target axes).
+    align: Vec<DQuat>,
+    /// Per target joint: the source joint whose world rotation drives it.
+    driver: Vec<Option<usize>>,
+    source_floor: f64,
+    target_floor: f64,
+}
+
+/// The axis (±X, ±Y, ±Z) closest to `v`.
+fn snap(v: DVec3) -> DVec3 {
+    let a = v.abs();
+    if a.x >= a.y && a.x >= a.z {
+        DVec3::X * v.x.signum()
+    } else if a.y >= a.z {
+        DVec3::Y * v.y.signum()
+    } else {
+        DVec3::Z * v.z.signum()
+    }
+}
+
+impl Retarget {
+    /// Prepares retargeting from `source` (its rest pose as the reference) onto `target`, with `map` (or the
+    /// detected convention when `None`).
+    pub fn new(source: &Skeleton, target: &Skeleton, map: Option<JointMap>) -> Result<Self> {
+        let map = match map {
+            Some(m) => m,
+            None => JointMap::detect(source)?,
+        };
+        let t_index = |n: &str| {
+            target
+                .index(n)
+                .ok_or_else(|| Error::UnknownJoint(n.to_string()))
+        };
+        let src_rest = source.rest_positions();
+        let tgt_rest = target.rest_positions();
+        let s_of = |n: &str| -> Result<DVec3> { Ok(src_rest[map.pairs[&t_index(n)?]]) };
+        // Up: feet to head; left: right hip to left hip. Snapped to axes, then turned onto +Y and +X.
+        let feet = (s_of("left_ankle")? + s_of("right_ankle")?) * 0.5;
+        let up = snap(s_of("head")? - feet);
+        let left = snap(
+            (s_of("left_hip")? - s_of("right_hip")?)
+                + (s_of("left_shoulder")? - s_of("right_shoulder")?),
+        );
+        if up.dot(left).abs() > 0.5 {
+            return Err(crate::error::value_error(
+                "source skeleton",
+                "its up and left directions coincide",
+            ));
+        }
+        let forward = left.cross(up);
+        let from = glam::DMat3::from_cols(left, up, forward);
+        let axes = DQuat::from_mat3(&from.transpose()).normalize();
+        let height = (s_of("head")? - feet).dot(up).abs();
+        let units = match height {
+            h if h < 5.0 => Units::Metres,
+            h if h < 120.0 => Units::Inches,
+            h if h < 500.0 => Units::Centimetres,
+            _ => Units::Millimetres,
+        };
+        let leg = |rest: &dyn Fn(&str) -> Result<DVec3>| -> Result<f64> {
+            Ok(["left", "right"]
+                .iter()
+                .map(|s| {
+                    Ok(
+                        (rest(&format!("{s}_hip"))? - rest(&format!("{s}_knee"))?).length()
+                            + (rest(&format!("{s}_knee"))? - rest(&format!("{s}_ankle"))?).length(),
+                    )
+                })
+                .collect::<Result<Vec<f64>>>()?
+                .iter()
+                .sum::<f64>()
+                / 2.0)
+        };
+        let t_of = |n: &str| -> Result<DVec3> { Ok(tgt_rest[t_index(n)?]) };
+        let _ = leg;
+        let foot_names = ["left_ankle", "right_ankle", "left_foot", "right_foot"];
+        let source_floor = foot_names
+            .iter()
+            .filter_map(|n| t_index(n).ok().and_then(|t| map.pairs.get(&t)))
+            .map(|&s| (axes * src_rest[s]).y)
+            .fold(f64::INFINITY, f64::min);
+        let target_floor = foot_names
+            .iter()
+            .filter_map(|n| t_index(n).ok().filter(|t| map.pairs.contains_key(t)))
+            .map(|t| tgt_rest[t].y)
+            .fold(f64::INFINITY, f64::min);
+        // Hip-height ratio: the pelvis's rest height above each skeleton's floor (so a standing source keeps the
+        // target's feet on its floor).
+        let scale = (t_of("pelvis")?.y - target_floor)
+            / ((axes * s_of("pelvis")?).y - source_floor).max(1e-12);
+
+        // Which source joint's rotation drives each target joint: its own when mapped; for an unmapped joint
+        // between mapped ones (a collar, an extra spine or neck link), its nearest mapped ancestor's; none for
+        // joints with nothing mapped below (fingers, jaw, eyes), which stay at rest relative to their parent.
+        let mapped_ancestor = |mut j: usize| loop {
+            match target.parents[j] {
+                Some(p) if map.pairs.contains_key(&p) => return Some(p),
+                Some(p) => j = p,
+                None => return None,
+            }
+        };
+        let has_mapped_below = |j: usize| {
+            let mut stack = target.children(j);
+            while let Some(d) = stack.pop() {
+                if map.pairs.contains_key(&d) {
+                    return true;
+                }
+                stack.extend(target.children(d));
+            }
+            false
+        };
+        let driver: Vec<Option<usize>> = (0..target.len())
+            .map(|j| match map.pairs.get(&j) {
+                Some(&s) => Some(s),
+                None if has_mapped_below(j) => mapped_ancestor(j).map(|t| map.pairs[&t]),
+                None => None,
+            })
+            .collect();
+        // Rest alignment Q_j of each driven joint: the segment into every mapped child must point along the
+        // source's bone (from that child's nearest mapped ancestor); mapped joints further down (through
+        // unmapped links) add their chords. One direction: shortest arc; several: Kabsch.
+        let mut align = vec![DQuat::IDENTITY; target.len()];
+        for j in 0..target.len() {
+            if driver[j].is_none() {
+                continue;
+            }
+            let mut pairs = Vec::new();
+            for c in target.children(j) {
+                let mut stack = vec![c];
+                while let Some(d) = stack.pop() {
+                    match map.pairs.get(&d) {
+                        Some(&sd) => {
+                            let st = map.pairs[&mapped_ancestor(d).expect("below a driven joint")];
+                            pairs.push((
+                                tgt_rest[d] - tgt_rest[j],
+                                axes * (src_rest[sd] - src_rest[st]),
+                            ));
+                        }
+                        None => stack.extend(target.children(d)),
+                    }
+                }
+            }
+            pairs.retain(|(a, b)| a.length() > 1e-9 && b.length() > 1e-9);
+            align[j] = match pairs.len() {
+                0 => DQuat::IDENTITY,
+                1 => DQuat::from_rotation_arc(pairs[0].0.normalize(), pairs[0].1.normalize()),
+                _ => kabsch_rotation(&pairs).unwrap_or_else(|| {
+                    DQuat::from_rotation_arc(pairs[0].0.normalize(), pairs[0].1.normalize())
+                }),
+            };
+        }
+        Ok(Self {
+            map,
+            axes,
+            units,
+            scale,
+            target: target.clone(),
+            align,
+            driver,
+            source_floor,
+            target_floor,
+        })
+    }
+
+    /// The motion of `clip` (on the source skeleton) on the target skeleton: world rotations transferred relative
+    /// to each skeleton's rest (`G_t = C·G_s·C⁻¹·Q`, keeping twist), local rotations for unmapped joints at
+    /// identity, root translation scaled with the floor kept.
+    pub fn apply(&self, source: &Skeleton, clip: &Clip) -> Result<Clip> {
+        if clip.joints != source.len() {
+            return Err(crate::error::shape_error(
+                "clip",
+                format!("{} joints", source.len()),
+                clip.joints.to_string(),
+            ));
+        }
+        let nt = self.target.len();
+        // The feet: (target joint, source joint) of the mapped ankles and toes.
+        let feet: Vec<(usize, usize)> = ["left_ankle", "right_ankle", "left_foot", "right_foot"]
+            .iter()
+            .filter_map(|n| self.target.index(n))
+            .filter_map(|t| self.map.pairs.get(&t).map(|&s| (t, s)))
+            .collect();
+        // The source's floor from its own motion: a low percentile of the lowest foot per frame (robust to
+        // capture noise); the rest pose's feet when the clip is too short to tell.
+        let lowest: Vec<f64> = (0..clip.frames())
+            .map(|f| {
+                let p = clip.positions(source, f);
+                feet.iter()
+                    .map(|&(_, s)| (self.axes * p[s]).y)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        let source_floor = if lowest.len() >= 10 {
+            let mut sorted = lowest.clone();
+            sorted.sort_by(f64::total_cmp);
+            sorted[sorted.len() / 20]
+        } else {
+            self.source_floor
+        };
+        let mut rotations = Vec::with_capacity(clip.frames() * nt);
+        let mut root = Vec::with_capacity(clip.frames());
+        let mut world = vec![DQuat::IDENTITY; nt];
+        let mut src_world = vec![DQuat::IDENTITY; source.len()];
+        for f in 0..clip.frames() {
+            let local = clip.frame(f);
+            for (j, parent) in source.parents.iter().enumerate() {
+                src_world[j] = parent.map_or(local[j], |p| src_world[p] * local[j]);
+            }
+            for t in 0..nt {
+                let parent = self.target.parents[t].map_or(DQuat::IDENTITY, |p| world[p]);
+                world[t] = match self.driver[t] {
+                    Some(s) => {
+                        (self.axes * src_world[s] * self.axes.inverse() * self.align[t]).normalize()
+                    }
+                    None => parent,
+                };
+                rotations.push((parent.inverse() * world[t]).normalize());
+            }
+            // Horizontal motion scales with the hip-height ratio. Vertically the target's lowest foot keeps the
+            // source's (scaled) height above the floor, so contacts stay on the ground whatever the proportions.
+            let p = self.axes * clip.root[f];
+            let mut r = DVec3::new(p.x * self.scale, 0.0, p.z * self.scale);
+            let pose = self.target.world(&rotations[f * nt..], r);
+            let target_lowest = feet
+                .iter()
+                .map(|&(t, _)| pose[t].1.y)
+                .fold(f64::INFINITY, f64::min);
+            r.y = self.target_floor + (lowest[f] - source_floor) * self.scale - target_lowest;
+            root.push(r);
+        }
+        Clip::new(clip.fps, nt, rotations, root)
+    }
+
+    /// The target skeleton.
+    pub fn target(&self) -> &Skeleton {
+        &self.target
+    }
+
+    /// Every mapped target joint below another: (joint, its nearest mapped ancestor).
+    fn bones(&self) -> Vec<(usize, usize)> {
+        self.map
+            .pairs
+            .keys()
+            .filter_map(|&d| {
+                let mut j = d;
+                loop {
+                    match self.target.parents[j] {
+                        Some(p) if self.map.pairs.contains_key(&p) => return Some((d, p)),
+                        Some(p) => j = p,
+                        None => return None,
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// How faithful a retargeted clip is: on every frame, the angle between the target segment that ends at each
+    /// mapped joint and the source bone from that joint's nearest mapped ancestor, and how far the feet come
+    /// below the target's floor.
+    pub fn quality(&self, source: &Skeleton, source_clip: &Clip, target_clip: &Clip) -> Quality {
+        let bones = self.bones();
+        let feet: Vec<usize> = ["left_ankle", "right_ankle", "left_foot", "right_foot"]
+            .iter()
+            .filter_map(|n| self.target.index(n))
+            .filter(|t| self.map.pairs.contains_key(t))
+            .collect();
+        let (mut max, mut sum, mut count, mut lowest) = (0.0f64, 0.0f64, 0usize, f64::INFINITY);
+        for f in 0..source_clip.frames().min(target_clip.frames()) {
+            let ps = source_clip.positions(source, f);
+            let pt = target_clip.positions(&self.target, f);
+            for &(d, t) in &bones {
+                let last = self.target.parents[d].expect("has a mapped ancestor");
+                let (a, b) = (
+                    pt[d] - pt[last],
+                    self.axes * (ps[self.map.pairs[&d]] - ps[self.map.pairs[&t]]),
+                );
+                if a.length() > 1e-9 && b.length() > 1e-9 {
+                    let e = a
+                        .normalize()
+                        .dot(b.normalize())
+                        .clamp(-1.0, 1.0)
+                        .acos()
+                        .to_degrees();
+                    max = max.max(e);
+                    sum += e;
+                    count += 1;
+                }
+            }
+            for &j in &feet {
+                lowest = lowest.min(pt[j].y - self.target_floor);
+            }
+        }
+        Quality {
+            max_bone_deg: max,
+            mean_bone_deg: sum / count.max(1) as f64,
+            lowest_foot_m: lowest,
+        }
+    }
+}
+
+/// See [`Retarget::quality`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quality {
+    /// Largest angle between a retargeted bone and its source bone (degrees).
+    pub max_bone_deg: f64,
+    /// Mean of those angles.
+    pub mean_bone_deg: f64,
+    /// Lowest height of a foot joint above the floor it stands on at rest, over all frames (metres; the
+    /// source's own dips show here, scaled).
+    pub lowest_foot_m: f64,
+}
