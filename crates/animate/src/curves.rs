@@ -33,7 +33,9 @@ fn exp(r: DVec3) -> DQuat {
 
 /// Angle between two rotations (radians, in `[0, π]`).
 pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
-    2.0 * a.dot(b).abs().min(1.0).acos()
+    // atan2 of the relative rotation's parts: accurate for tiny angles, where acos of the dot product is not.
+    let d = a.inverse() * b;
+    2.0 * DVec3::new(d.x, d.y, d.z).length().atan2(d.w.abs())
 }
 
 /// Unwrapped rotation vectors of one joint over a sequence of rotations.
@@ -58,10 +60,11 @@ pub enum Fit {
     Interpolate,
     /// This many control points per curve (at least 4).
     ControlPoints(usize),
-    /// Smoothing capture noise of about this many degrees: the fewest control points whose RMS angular residual
-    /// is at most the noise (the discrepancy principle); the root curve gets the pelvis's count.
+    /// Smoothing capture noise of σ degrees per rotation axis: the fewest control points whose RMS angular
+    /// residual is at most the noise's expected RMS angle, σ·√3 (the discrepancy principle); the root curve gets
+    /// the pelvis's count.
     Smooth {
-        /// Noise standard deviation (degrees).
+        /// Noise standard deviation per axis (degrees).
         noise_deg: f64,
     },
     /// Compression: the fewest control points that keep every frame of every joint within `max_deg` degrees, and
@@ -253,7 +256,7 @@ impl MotionCurves {
                 Fit::Interpolate => nf,
                 Fit::ControlPoints(n) => n,
                 Fit::Smooth { noise_deg } => {
-                    let noise = noise_deg.to_radians();
+                    let noise = noise_deg.to_radians() * 3f64.sqrt();
                     smallest(4, max_n, |n| {
                         Ok(
                             rotation_errors(&fit_track(track, &params, n, closed)?, track, &params)
@@ -434,7 +437,7 @@ impl MotionCurves {
     }
 }
 
-/// Smooths a noisy clip (noise σ in degrees) and returns it at the same frames.
+/// Smooths a noisy clip (noise σ in degrees per rotation axis) and returns it at the same frames.
 pub fn smooth(clip: &Clip, noise_deg: f64) -> Result<Clip> {
     MotionCurves::fit(clip, Fit::Smooth { noise_deg })?.resample(clip.fps, Some(clip.duration()))
 }

@@ -503,29 +503,8 @@ impl Retarget {
             ));
         }
         let nt = self.target.len();
-        // The feet: (target joint, source joint) of the mapped ankles and toes.
-        let feet: Vec<(usize, usize)> = ["left_ankle", "right_ankle", "left_foot", "right_foot"]
-            .iter()
-            .filter_map(|n| self.target.index(n))
-            .filter_map(|t| self.map.pairs.get(&t).map(|&s| (t, s)))
-            .collect();
-        // The source's floor from its own motion: a low percentile of the lowest foot per frame (robust to
-        // capture noise); the rest pose's feet when the clip is too short to tell.
-        let lowest: Vec<f64> = (0..clip.frames())
-            .map(|f| {
-                let p = clip.positions(source, f);
-                feet.iter()
-                    .map(|&(_, s)| (self.axes * p[s]).y)
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .collect();
-        let source_floor = if lowest.len() >= 10 {
-            let mut sorted = lowest.clone();
-            sorted.sort_by(f64::total_cmp);
-            sorted[sorted.len() / 20]
-        } else {
-            self.source_floor
-        };
+        let feet = self.feet();
+        let (lowest, source_floor) = self.source_floor(source, clip);
         let mut rotations = Vec::with_capacity(clip.frames() * nt);
         let mut root = Vec::with_capacity(clip.frames());
         let mut world = vec![DQuat::IDENTITY; nt];
@@ -558,6 +537,38 @@ impl Retarget {
             root.push(r);
         }
         Clip::new(clip.fps, nt, rotations, root)
+    }
+
+    /// (target joint, source joint) of the mapped ankles and toes.
+    fn feet(&self) -> Vec<(usize, usize)> {
+        ["left_ankle", "right_ankle", "left_foot", "right_foot"]
+            .iter()
+            .filter_map(|n| self.target.index(n))
+            .filter_map(|t| self.map.pairs.get(&t).map(|&s| (t, s)))
+            .collect()
+    }
+
+    /// The source's lowest foot height per frame (target axes) and its floor, taken from the motion itself: a
+    /// low percentile of those heights (robust to capture noise), or the rest pose's feet for clips too short
+    /// to tell.
+    fn source_floor(&self, source: &Skeleton, clip: &Clip) -> (Vec<f64>, f64) {
+        let feet = self.feet();
+        let lowest: Vec<f64> = (0..clip.frames())
+            .map(|f| {
+                let p = clip.positions(source, f);
+                feet.iter()
+                    .map(|&(_, s)| (self.axes * p[s]).y)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        let floor = if lowest.len() >= 10 {
+            let mut sorted = lowest.clone();
+            sorted.sort_by(f64::total_cmp);
+            sorted[sorted.len() / 20]
+        } else {
+            self.source_floor
+        };
+        (lowest, floor)
     }
 
     /// The target skeleton.
@@ -619,10 +630,15 @@ impl Retarget {
                 lowest = lowest.min(pt[j].y - self.target_floor);
             }
         }
+        let (source_lowest, floor) = self.source_floor(source, source_clip);
+        let source_lowest = source_lowest
+            .iter()
+            .fold(f64::INFINITY, |m, &h| m.min((h - floor) * self.scale));
         Quality {
             max_bone_deg: max,
             mean_bone_deg: sum / count.max(1) as f64,
             lowest_foot_m: lowest,
+            source_lowest_foot_m: source_lowest,
         }
     }
 }
@@ -634,7 +650,9 @@ pub struct Quality {
     pub max_bone_deg: f64,
     /// Mean of those angles.
     pub mean_bone_deg: f64,
-    /// Lowest height of a foot joint above the floor it stands on at rest, over all frames (metres; the
-    /// source's own dips show here, scaled).
+    /// Lowest height of a target foot joint above the target's floor, over all frames (metres).
     pub lowest_foot_m: f64,
+    /// The same for the source (its floor taken from its motion), scaled to the target: the target's feet go no
+    /// lower than this.
+    pub source_lowest_foot_m: f64,
 }
