@@ -238,6 +238,8 @@ impl JointMap {
         let best = CONVENTIONS
             .iter()
             .map(|c| Self::of(c, source))
+            // The first convention among those mapping the most joints.
+            .rev()
             .max_by_key(|m| m.pairs.len())
             .expect("conventions exist");
         best.check()?;

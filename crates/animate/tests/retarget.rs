@@ -36,7 +36,7 @@ fn source(convention: usize, unit: f64, axes: DQuat, a_pose: bool) -> Skeleton {
     let name_of = |j: &str| -> Option<String> {
         c.joints.iter().find_map(|(t, names)| {
             for (side, spelled) in [("left", c.sides.0), ("right", c.sides.1), ("", "")] {
-                if t.replace("{s}", side) == j && (side.is_empty() == !t.contains("{s}")) {
+                if t.replace("{s}", side) == j && (side.is_empty() != t.contains("{s}")) {
                     return Some(names[0].replace("{s}", spelled));
                 }
             }

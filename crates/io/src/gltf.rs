@@ -356,6 +356,41 @@ fn f32_sum(w: &[f32; 4]) -> f32 {
     ((w[0] + w[1]) + w[2]) + w[3]
 }
 
+/// What a glTF client should find in `model` (the expectations `tests/clients/check.mjs` reads): bone and morph
+/// counts, the animations and their durations, the texture size, and the world positions of `bones` at `times`
+/// in the first animation as [`Model::pose`] computes them.
+pub fn client_expectations(
+    model: &Model,
+    bones: &[&str],
+    times: &[f32],
+) -> Result<serde_json::Value> {
+    let mut samples = Vec::new();
+    if let Some(clip) = model.clips.first() {
+        for &t in times {
+            let pose = model.pose(clip, t);
+            for &b in bones {
+                let j = model
+                    .skeleton
+                    .iter()
+                    .position(|x| x.name == b)
+                    .ok_or_else(|| Error::Value {
+                        what: "expectations".into(),
+                        message: format!("no bone {b}"),
+                    })?;
+                let p = pose[j].w_axis.truncate();
+                samples.push(serde_json::json!({ "animation": clip.name, "time": t, "bone": b, "world_position": [p.x, p.y, p.z] }));
+            }
+        }
+    }
+    Ok(serde_json::json!({
+        "bones": model.skeleton.len(),
+        "morph_targets": model.morphs.iter().map(|m| m.name.clone()).collect::<Vec<_>>(),
+        "animations": model.clips.iter().map(|c| serde_json::json!({ "name": c.name, "duration": c.duration() })).collect::<Vec<_>>(),
+        "texture": model.texture.as_ref().map(|t| [t.width(), t.height()]),
+        "samples": samples,
+    }))
+}
+
 /// Reduces dense per-vertex weights (`num_vertices × num_joints`, row-major) to the four largest per vertex,
 /// renormalised so that their `f32` sum in slot order is 1 within the validator's tolerance (the residual goes to
 /// the largest weight). Weights below 1e-6 are dropped; a vertex with no weight is bound fully to joint 0.

@@ -27,27 +27,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ] {
         let bytes = glb_bytes(&model)?;
         write_atomic(dir.join(format!("{name}.glb")), &bytes)?;
-        let clip = &model.clips[0];
-        let mut samples = Vec::new();
-        for t in [0.0, 0.37, 0.5, 1.25, clip.duration() * 0.9] {
-            let pose = model.pose(clip, t);
-            for b in bones {
-                let j = model
-                    .skeleton
-                    .iter()
-                    .position(|x| x.name == b)
-                    .expect("bone exists");
-                let p = pose[j].w_axis.truncate();
-                samples.push(serde_json::json!({ "animation": clip.name, "time": t, "bone": b, "world_position": [p.x, p.y, p.z] }));
-            }
-        }
-        let expected = serde_json::json!({
-            "bones": model.skeleton.len(),
-            "morph_targets": model.morphs.iter().map(|m| m.name.clone()).collect::<Vec<_>>(),
-            "animations": model.clips.iter().map(|c| serde_json::json!({ "name": c.name, "duration": c.duration() })).collect::<Vec<_>>(),
-            "texture": model.texture.as_ref().map(|t| [t.width(), t.height()]),
-            "samples": samples,
-        });
+        let times = [0.0, 0.37, 0.5, 1.25, model.clips[0].duration() * 0.9];
+        let expected = manikin_io::gltf::client_expectations(&model, &bones, &times)?;
         write_atomic(
             dir.join(format!("{name}.json")),
             serde_json::to_string_pretty(&expected)?.as_bytes(),
