@@ -49,7 +49,9 @@ fn motion(s: &Skeleton, frames: usize) -> Clip {
         let t = f as f64 / 30.0;
         for j in 0..s.len() {
             let k = j as f64;
-            rotations.push(DQuat::from_scaled_axis(DVec3::new((t + k).sin(), (0.7 * t + k).cos(), (1.3 * t).sin()) * 0.3));
+            rotations.push(DQuat::from_scaled_axis(
+                DVec3::new((t + k).sin(), (0.7 * t + k).cos(), (1.3 * t).sin()) * 0.3,
+            ));
         }
         root.push(DVec3::new(0.0, 0.95, 0.5 * t));
     }
@@ -65,11 +67,24 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("animate");
     g.sample_size(20);
     g.throughput(Throughput::Elements(1000));
-    g.bench_function("retarget_1000_frames_22_joints", |b| b.iter(|| retarget.apply(black_box(&src), black_box(&clip)).unwrap()));
+    g.bench_function("retarget_1000_frames_22_joints", |b| {
+        b.iter(|| retarget.apply(black_box(&src), black_box(&clip)).unwrap())
+    });
 
     // 1,000 frames of SMPL-X motion: the library's walk, looped and resampled to 33.3 s, retargeted.
-    let rec = library::record(Action::Walk, Variation { subject: 1, trial: 1, noise_m: 0.0 }).unwrap();
-    let long = MotionCurves::fit_loop(&rec.clip, Fit::ControlPoints(30)).unwrap().resample(30.0, Some(999.0 / 30.0)).unwrap();
+    let rec = library::record(
+        Action::Walk,
+        Variation {
+            subject: 1,
+            trial: 1,
+            noise_m: 0.0,
+        },
+    )
+    .unwrap();
+    let long = MotionCurves::fit_loop(&rec.clip, Fit::ControlPoints(30))
+        .unwrap()
+        .resample(30.0, Some(999.0 / 30.0))
+        .unwrap();
     let r = Retarget::new(&rec.skeleton, &target, None).unwrap();
     let smplx_clip = r.apply(&rec.skeleton, &long).unwrap();
     assert_eq!((smplx_clip.frames(), smplx_clip.joints), (1000, 55));
@@ -78,7 +93,9 @@ fn bench(c: &mut Criterion) {
         b.iter(|| MotionCurves::compress(black_box(&smplx_clip), 0.5, 1e-3).unwrap())
     });
     g.bench_function("smooth_fit_1000_frames_55_joints", |b| {
-        b.iter(|| MotionCurves::fit(black_box(&smplx_clip), Fit::Smooth { noise_deg: 1.0 }).unwrap())
+        b.iter(|| {
+            MotionCurves::fit(black_box(&smplx_clip), Fit::Smooth { noise_deg: 1.0 }).unwrap()
+        })
     });
     g.bench_function("fit_40_control_points_1000_frames_55_joints", |b| {
         b.iter(|| MotionCurves::fit(black_box(&smplx_clip), Fit::ControlPoints(40)).unwrap())

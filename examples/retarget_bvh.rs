@@ -7,8 +7,9 @@
 //!
 //! ```text
 //! cargo run --release --example retarget_bvh -- --bvh IN.bvh --out OUT.glb [--fps 30] [--smooth 1.0] \
-//!     [--map MAP.json] [--model SMPLX_NEUTRAL.npz] [--expect OUT.json]
+//!     [--map MAP.json] [--model SMPLX_NEUTRAL.npz] [--flat-hands] [--expect OUT.json]
 //! ```
+//! Fingers the source does not drive get the model's relaxed hand (`--flat-hands`: flat).
 //! `MAP.json` is `{"source joint": "smplx joint", …}`; `--smooth DEG` is the capture noise per axis to smooth
 //! away (0 keeps every frame); `--expect` writes what a glTF client should find (for `tests/clients/check.mjs`).
 
@@ -38,6 +39,7 @@ fn main() {
         None,
         None,
     );
+    let mut flat_hands = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -61,6 +63,7 @@ fn main() {
             "--map" => map = Some(PathBuf::from(v())),
             "--model" => model = Some(PathBuf::from(v())),
             "--expect" => expect = Some(PathBuf::from(v())),
+            "--flat-hands" => flat_hands = true,
             other => fail(&format!(
                 "unknown argument {other} (see the example's header for usage)"
             )),
@@ -98,8 +101,11 @@ fn main() {
             std::fs::read_to_string(&p).unwrap_or_else(|e| fail(&format!("{}: {e}", p.display())));
         JointMap::from_json(&text, &skeleton).unwrap_or_else(|e| fail(&e.to_string()))
     });
-    let retarget =
+    let mut retarget =
         Retarget::new(&skeleton, &target, joint_map).unwrap_or_else(|e| fail(&e.to_string()));
+    if !flat_hands {
+        retarget.set_undriven_pose(&Retarget::relaxed_hands(&body));
+    }
     let unmapped_source: Vec<&str> = (0..skeleton.len())
         .filter(|s| !retarget.map.pairs.values().any(|v| v == s))
         .map(|s| skeleton.names[s].as_str())
@@ -118,6 +124,13 @@ fn main() {
         } else {
             unmapped_source.join(", ")
         }
+    );
+    let undriven = retarget.map.unmapped(&target);
+    println!(
+        "SMPL-X joints without a source joint ({}; links between mapped joints follow them, the others keep their rest pose, fingers {}): {}",
+        undriven.len(),
+        if flat_hands { "flat" } else { "relaxed" },
+        undriven.join(", ")
     );
     let moved = retarget
         .apply(&skeleton, &clip)

@@ -333,6 +333,8 @@ pub struct Retarget {
     align: Vec<DQuat>,
     /// Per target joint: the source joint whose world rotation drives it.
     driver: Vec<Option<usize>>,
+    /// Local rotation of each joint no source joint drives (fingers, jaw, eyes): identity unless set.
+    rest_pose: Vec<DQuat>,
     source_floor: f64,
     target_floor: f64,
 }
@@ -488,6 +490,7 @@ impl Retarget {
             target: target.clone(),
             align,
             driver,
+            rest_pose: vec![DQuat::IDENTITY; target.len()],
             source_floor,
             target_floor,
         })
@@ -522,7 +525,7 @@ impl Retarget {
                     Some(s) => {
                         (self.axes * src_world[s] * self.axes.inverse() * self.align[t]).normalize()
                     }
-                    None => parent,
+                    None => parent * self.rest_pose[t],
                 };
                 rotations.push((parent.inverse() * world[t]).normalize());
             }
@@ -539,6 +542,36 @@ impl Retarget {
             root.push(r);
         }
         Clip::new(clip.fps, nt, rotations, root)
+    }
+
+    /// Poses the joints no source joint drives (typically the fingers) with local axis-angle rotations, e.g. a
+    /// hand preset: `(joint index, rotation vector)`. Driven joints are not affected.
+    pub fn set_undriven_pose(&mut self, rotations: &[(usize, DVec3)]) {
+        for &(j, r) in rotations {
+            if j < self.rest_pose.len() && self.driver[j].is_none() {
+                self.rest_pose[j] = DQuat::from_scaled_axis(r);
+            }
+        }
+    }
+
+    /// The relaxed hand of an SMPL-X model (its mean hand pose, the reference package's default for zero hand
+    /// parameters) as input for [`Retarget::set_undriven_pose`].
+    pub fn relaxed_hands(model: &manikin_smplx::Model) -> Vec<(usize, DVec3)> {
+        let Some(h) = model.hands() else {
+            return Vec::new();
+        };
+        let first = [25usize, 40];
+        (0..2)
+            .flat_map(|side| {
+                (0..15).map(move |k| {
+                    let m = &h.mean[side][3 * k..3 * k + 3];
+                    (
+                        first[side] + k,
+                        DVec3::new(f64::from(m[0]), f64::from(m[1]), f64::from(m[2])),
+                    )
+                })
+            })
+            .collect()
     }
 
     /// (target joint, source joint) of the mapped ankles and toes.
