@@ -91,6 +91,7 @@ struct Pipeline {
     smooth_deg: f64,
     worst_bone_deg: f64,
     lowest_foot_m: f64,
+    source_lowest_foot_m: f64,
 }
 
 impl Pipeline {
@@ -102,6 +103,7 @@ impl Pipeline {
         let q = retarget.quality(&rest, &clip, &moved);
         self.worst_bone_deg = self.worst_bone_deg.max(q.max_bone_deg);
         self.lowest_foot_m = self.lowest_foot_m.min(q.lowest_foot_m);
+        self.source_lowest_foot_m = self.source_lowest_foot_m.min(q.source_lowest_foot_m);
         let smoothed = smooth(&moved, self.smooth_deg)?;
         self.base.clips = vec![gltf_clip(&smoothed, "motion")];
         let back = read_glb(&glb_bytes(&self.base)?)?;
@@ -136,14 +138,19 @@ fn heat_map(
         .margin(10)
         .x_label_area_size(70)
         .y_label_area_size(90)
-        .build_cartesian_2d(0i32..10, 0i32..10)?;
+        .build_cartesian_2d(-0.5f64..9.5, -0.5f64..9.5)?;
     chart
         .configure_mesh()
         .disable_mesh()
         .x_labels(10)
         .y_labels(10)
-        .x_label_formatter(&|x| labels.get(*x as usize).unwrap_or(&"").to_string())
-        .y_label_formatter(&|y| labels.get(9 - *y as usize).unwrap_or(&"").to_string())
+        .x_label_formatter(&|x| labels.get(x.round() as usize).unwrap_or(&"").to_string())
+        .y_label_formatter(&|y| {
+            labels
+                .get(9 - y.round() as usize)
+                .unwrap_or(&"")
+                .to_string()
+        })
         .x_desc("predicted")
         .y_desc("true action")
         .draw()?;
@@ -152,14 +159,15 @@ fn heat_map(
         for j in 0..10 {
             let v = f64::from(report.confusion[i][j]) / f64::from(row.max(1));
             let shade = (255.0 * (1.0 - v)) as u8;
-            let (x, y) = (j as i32, 9 - i as i32);
+            // Cells centred on the integer ticks, so the labels sit in the middle of their row and column.
+            let (x, y) = (j as f64, (9 - i) as f64);
             chart.draw_series(std::iter::once(Rectangle::new(
-                [(x, y), (x + 1, y + 1)],
+                [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)],
                 RGBColor(shade, shade, 255).filled(),
             )))?;
             chart.draw_series(std::iter::once(Text::new(
                 format!("{:.2}", v),
-                (x, y + 1),
+                (x - 0.3, y + 0.15),
                 ("sans-serif", 14)
                     .into_font()
                     .color(if v > 0.5 { &WHITE } else { &BLACK }),
@@ -226,6 +234,7 @@ fn main() {
         smooth_deg: args.smooth_deg,
         worst_bone_deg: 0.0,
         lowest_foot_m: f64::INFINITY,
+        source_lowest_foot_m: f64::INFINITY,
     };
     let t1 = Instant::now();
     let generated: Vec<Sequence> = sources
@@ -238,12 +247,13 @@ fn main() {
         .collect();
     println!(
         "Animated {} clips through retarget → B-spline smoothing ({} °) → GLB → read back in {:.1} s \
-         (largest retargeted-bone deviation {:.2}°, lowest foot {:+.3} m relative to the floor).",
+         (largest retargeted-bone deviation {:.2}°, lowest foot {:+.3} m relative to the floor; the noisy sources' own lowest {:+.3} m).",
         generated.len(),
         args.smooth_deg,
         t1.elapsed().as_secs_f64(),
         pipeline.worst_bone_deg,
-        pipeline.lowest_foot_m
+        pipeline.lowest_foot_m,
+        pipeline.source_lowest_foot_m
     );
     let labels: Vec<Action> = sources.iter().map(|s| s.action).collect();
     let mut shuffled = labels.clone();
@@ -311,6 +321,7 @@ fn main() {
             "smooth_deg": args.smooth_deg,
             "largest_bone_deviation_deg": pipeline.worst_bone_deg,
             "lowest_foot_m": pipeline.lowest_foot_m,
+            "source_lowest_foot_m": pipeline.source_lowest_foot_m,
             "results": results.iter().map(|(m, r, u, c)| entry(m, r, u, c)).collect::<Vec<_>>(),
         });
         manikin::io::write_atomic(
