@@ -1,0 +1,438 @@
+//! The **synthetic** front/back data set: procedural outfits painted on a body mesh (given as plain data, posed
+//! positions plus the same vertices in the SMPL-X rest frame), rendered front and back with a mask; and the
+//! folder layout `DATASET/{train,val,test}/{front,back,mask}/NAME.png` that users with their own renders
+//! provide, read back with checks.
+
+use std::path::{Path, PathBuf};
+
+use glam::Vec3;
+use manikin_io::RgbaImage;
+
+use crate::render::{render, Frame, View};
+use crate::{Error, Result};
+
+/// A surface pattern of a garment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Pattern {
+    /// One colour.
+    Plain,
+    /// Horizontal stripes of this period (metres) in a second colour.
+    Stripes(f32, Vec3),
+    /// Checks of this size in a second colour.
+    Checks(f32, Vec3),
+    /// Dots on this grid in a second colour.
+    Dots(f32, Vec3),
+}
+
+/// A procedural outfit (synthetic). Colours are RGB in 0–1.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outfit {
+    /// Which garment combination this is (splits keep garments apart).
+    pub garment: u32,
+    /// Skin colour.
+    pub skin: Vec3,
+    /// Shirt colour and pattern; sleeve length from 0 (sleeveless) to 1 (to the wrist).
+    pub shirt: (Vec3, Pattern, f32),
+    /// Trousers (or skirt/dress when `dress`) colour and pattern; leg length 0 (shorts) to 1 (to the ankle).
+    pub trousers: (Vec3, Pattern, f32),
+    /// A dress: the shirt colour continues to the knees.
+    pub dress: bool,
+    /// A print on the chest, front only: colour and radius (metres).
+    pub print: Option<(Vec3, f32)>,
+    /// Hair colour and length below the crown at the back (metres).
+    pub hair: (Vec3, f32),
+    /// Shoe colour.
+    pub shoes: Vec3,
+}
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn colour(&mut self) -> Vec3 {
+        Vec3::new(self.next(), self.next(), self.next()) * 0.85 + 0.05
+    }
+}
+
+impl Outfit {
+    /// The outfit of garment number `garment` (deterministic), worn by skin tone `skin_seed`.
+    pub fn new(garment: u32, skin_seed: u32) -> Self {
+        let mut r = Rng(0x6A12_0000 ^ u64::from(garment) << 8);
+        let pattern = |r: &mut Rng| {
+            let (k, period, c) = (r.next(), 0.03 + 0.08 * r.next(), r.colour());
+            match (k * 4.0) as u32 {
+                0 => Pattern::Plain,
+                1 => Pattern::Stripes(period, c),
+                2 => Pattern::Checks(period, c),
+                _ => Pattern::Dots(period, c),
+            }
+        };
+        let shirt = (r.colour(), pattern(&mut r), r.next());
+        let trousers = (r.colour() * 0.7, pattern(&mut r), 0.3 + 0.7 * r.next());
+        let dress = r.next() < 0.2;
+        let print = (r.next() < 0.6).then(|| (r.colour(), 0.03 + 0.05 * r.next()));
+        let hair = (
+            Vec3::new(0.1, 0.07, 0.04).lerp(Vec3::new(0.75, 0.6, 0.3), r.next()),
+            0.05 + 0.25 * r.next(),
+        );
+        let shoes = r.colour() * 0.5;
+        let mut s = Rng(0x5C1E_0000 ^ u64::from(skin_seed));
+        let skin = Vec3::new(0.96, 0.80, 0.69).lerp(Vec3::new(0.36, 0.23, 0.15), s.next());
+        Self {
+            garment,
+            skin,
+            shirt,
+            trousers,
+            dress,
+            print,
+            hair,
+            shoes,
+        }
+    }
+
+    fn pattern(base: Vec3, p: Pattern, at: Vec3) -> Vec3 {
+        match p {
+            Pattern::Plain => base,
+            Pattern::Stripes(period, c) => {
+                if (at.y / period).rem_euclid(1.0) < 0.5 {
+                    c
+                } else {
+                    base
+                }
+            }
+            Pattern::Checks(period, c) => {
+                let k = (at.x / period).floor() as i64
+                    + (at.y / period).floor() as i64
+                    + (at.z / period).floor() as i64;
+                if k.rem_euclid(2) == 0 {
+                    c
+                } else {
+                    base
+                }
+            }
+            Pattern::Dots(period, c) => {
+                let f = |v: f32| (v / period).rem_euclid(1.0) - 0.5;
+                if f(at.x).hypot(f(at.y)).hypot(f(at.z)) < 0.3 {
+                    c
+                } else {
+                    base
+                }
+            }
+        }
+    }
+
+    /// The albedo at a point given in the SMPL-X rest frame (T-pose, facing +Z, floor at y = −1.3).
+    pub fn paint(&self, rest: Vec3) -> Vec3 {
+        let (x, y, z) = (rest.x.abs(), rest.y, rest.z);
+        // Head: hair on the crown and down the back, the face and ears in skin.
+        if y > 0.22 && x < 0.12 {
+            let crown = y > 0.40
+                || (z < -0.01 && y > 0.40 - self.hair.1 && y > 0.2)
+                || (y > 0.36 && z < 0.06);
+            return if crown { self.hair.0 } else { self.skin };
+        }
+        if y < -1.21 {
+            return self.shoes;
+        }
+        // Arms beyond the shoulders: sleeve, then skin; hands always skin.
+        if x > 0.19 && y > -0.1 {
+            let sleeve_end = 0.22 + 0.5 * self.shirt.2;
+            return if x < sleeve_end && x < 0.68 {
+                Self::pattern(self.shirt.0, self.shirt.1, rest)
+            } else {
+                self.skin
+            };
+        }
+        if y > -0.38 {
+            // Torso: the shirt; a print on the chest, front only.
+            if let Some((c, radius)) = self.print {
+                if z > 0.0 && Vec3::new(rest.x, y + 0.05, 0.0).length() < radius {
+                    return c;
+                }
+            }
+            return if y > 0.17 {
+                self.skin
+            } else {
+                Self::pattern(self.shirt.0, self.shirt.1, rest)
+            };
+        }
+        // Legs: a dress to the knees, or trousers down to their length.
+        if self.dress {
+            return if y > -0.82 {
+                Self::pattern(self.shirt.0, self.shirt.1, rest)
+            } else {
+                self.skin
+            };
+        }
+        let hem = -0.45 - 0.75 * self.trousers.2;
+        if y > hem {
+            Self::pattern(self.trousers.0, self.trousers.1, rest)
+        } else {
+            self.skin
+        }
+    }
+}
+
+/// A rendered front/back pair with the front mask (the GAN's input) and the back mask.
+#[derive(Clone, Debug)]
+pub struct Pair {
+    /// Front view.
+    pub front: RgbaImage,
+    /// Back view (as seen from behind).
+    pub back: RgbaImage,
+    /// Front silhouette (255 inside).
+    pub mask: RgbaImage,
+    /// Back silhouette.
+    pub back_mask: RgbaImage,
+}
+
+/// Renders one body (posed `positions`, the same vertices at rest in `rest`) in `outfit`, `size` × `size`.
+pub fn render_pair(
+    positions: &[Vec3],
+    rest: &[Vec3],
+    triangles: &[[u32; 3]],
+    outfit: &Outfit,
+    size: u32,
+) -> Result<Pair> {
+    if positions.len() != rest.len()
+        || triangles
+            .iter()
+            .flatten()
+            .any(|&i| i as usize >= positions.len())
+    {
+        return Err(Error::Input(
+            "positions, rest positions and triangles do not fit together".into(),
+        ));
+    }
+    let frame = Frame::fit(positions, size, 0.03);
+    let colour = |t: u32, b: [f32; 3]| {
+        let tri = triangles[t as usize];
+        let at = (0..3).map(|k| rest[tri[k] as usize] * b[k]).sum::<Vec3>();
+        outfit.paint(at)
+    };
+    let f = render(positions, triangles, &frame, View::Front, &colour);
+    let b = render(positions, triangles, &frame, View::Back, &colour);
+    Ok(Pair {
+        front: f.image,
+        back: b.image,
+        mask: f.mask,
+        back_mask: b.mask,
+    })
+}
+
+/// A data-set split.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Split {
+    /// Training.
+    Train,
+    /// Validation.
+    Val,
+    /// Test: garments never seen in training.
+    Test,
+}
+
+impl Split {
+    /// The folder name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Split::Train => "train",
+            Split::Val => "val",
+            Split::Test => "test",
+        }
+    }
+
+    /// The split of a garment: 70 % train, 10 % val, 20 % test, by garment, so test garments are unseen.
+    pub fn of_garment(garment: u32) -> Self {
+        match garment % 10 {
+            7 => Split::Val,
+            8 | 9 => Split::Test,
+            _ => Split::Train,
+        }
+    }
+}
+
+/// Writes a pair as `dir/SPLIT/{front,back,mask}/NAME.png` (atomically).
+pub fn write_pair(dir: &Path, split: Split, name: &str, pair: &Pair) -> Result<()> {
+    for (kind, img) in [
+        ("front", &pair.front),
+        ("back", &pair.back),
+        ("mask", &pair.mask),
+    ] {
+        let d = dir.join(split.name()).join(kind);
+        std::fs::create_dir_all(&d).map_err(|e| manikin_io::Error::Io {
+            path: d.clone(),
+            source: e,
+        })?;
+        manikin_io::image::write_png(d.join(format!("{name}.png")), img)?;
+    }
+    Ok(())
+}
+
+/// One sample read back: its name and the three images.
+#[derive(Clone, Debug)]
+pub struct Sample {
+    /// File stem.
+    pub name: String,
+    /// Front view.
+    pub front: RgbaImage,
+    /// Back view.
+    pub back: RgbaImage,
+    /// Binary mask.
+    pub mask: RgbaImage,
+}
+
+/// Reads every sample of `dir/SPLIT`, checking that each front has its back and mask, that sizes agree and that
+/// masks are binary (0 or 255 in the red channel).
+pub fn read_split(dir: &Path, split: Split) -> Result<Vec<Sample>> {
+    let base = dir.join(split.name());
+    let list = |kind: &str| -> Result<Vec<String>> {
+        let d = base.join(kind);
+        let mut names: Vec<String> = std::fs::read_dir(&d)
+            .map_err(|e| manikin_io::Error::Io {
+                path: d.clone(),
+                source: e,
+            })?
+            .filter_map(|e| e.ok())
+            .filter_map(|e| {
+                e.file_name()
+                    .to_str()
+                    .and_then(|n| n.strip_suffix(".png"))
+                    .map(str::to_string)
+            })
+            .collect();
+        names.sort();
+        Ok(names)
+    };
+    let fronts = list("front")?;
+    let (backs, masks) = (list("back")?, list("mask")?);
+    for (kind, others) in [("back", &backs), ("mask", &masks)] {
+        if let Some(n) = fronts.iter().find(|n| !others.contains(n)) {
+            return Err(Error::Input(format!(
+                "{}: {n}.png has no partner in {kind}/",
+                base.join("front").display()
+            )));
+        }
+        if let Some(n) = others.iter().find(|n| !fronts.contains(n)) {
+            return Err(Error::Input(format!(
+                "{}: {n}.png has no front",
+                base.join(kind).display()
+            )));
+        }
+    }
+    let path = |kind: &str, n: &str| -> PathBuf { base.join(kind).join(format!("{n}.png")) };
+    fronts
+        .iter()
+        .map(|n| {
+            let front = manikin_io::image::read_rgba8(path("front", n))?;
+            let back = manikin_io::image::read_rgba8(path("back", n))?;
+            let mask = manikin_io::image::read_rgba8(path("mask", n))?;
+            if back.dimensions() != front.dimensions() || mask.dimensions() != front.dimensions() {
+                return Err(Error::Input(format!(
+                    "{n}: sizes differ (front {:?}, back {:?}, mask {:?})",
+                    front.dimensions(),
+                    back.dimensions(),
+                    mask.dimensions()
+                )));
+            }
+            if let Some(p) = mask.pixels().find(|p| p.0[0] != 0 && p.0[0] != 255) {
+                return Err(Error::Input(format!(
+                    "{}: the mask is not binary (value {})",
+                    path("mask", n).display(),
+                    p.0[0]
+                )));
+            }
+            Ok(Sample {
+                name: n.clone(),
+                front,
+                back,
+                mask,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A closed box standing in for a body (rest = posed).
+    fn cuboid() -> (Vec<Vec3>, Vec<[u32; 3]>) {
+        let p: Vec<Vec3> = (0..8)
+            .map(|i| {
+                Vec3::new(
+                    if i & 1 == 0 { -0.2 } else { 0.2 },
+                    if i & 2 == 0 { -1.2 } else { 0.3 },
+                    if i & 4 == 0 { -0.1 } else { 0.1 },
+                )
+            })
+            .collect();
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let t = quads
+            .iter()
+            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+            .collect();
+        (p, t)
+    }
+
+    #[test]
+    fn pairs_round_trip_through_the_folder_layout_with_checks() {
+        let (p, t) = cuboid();
+        let outfit = Outfit {
+            shirt: (Vec3::new(0.1, 0.2, 0.8), Pattern::Plain, 1.0),
+            print: Some((Vec3::new(1.0, 0.0, 0.0), 0.08)),
+            ..Outfit::new(3, 1)
+        };
+        let pair = render_pair(&p, &p, &t, &outfit, 32).unwrap();
+        // The red print is on the front only.
+        let red = |img: &RgbaImage| {
+            img.pixels()
+                .filter(|x| x.0[0] > 150 && x.0[1] < 60 && x.0[2] < 60)
+                .count()
+        };
+        assert!(
+            red(&pair.front) > 0 && red(&pair.back) == 0,
+            "{} {}",
+            red(&pair.front),
+            red(&pair.back)
+        );
+        let dir = std::env::temp_dir().join(format!("texgan_ds_{}", std::process::id()));
+        write_pair(&dir, Split::Train, "a", &pair).unwrap();
+        write_pair(&dir, Split::Train, "b", &pair).unwrap();
+        assert_eq!(read_split(&dir, Split::Train).unwrap().len(), 2);
+        std::fs::remove_file(dir.join("train/back/b.png")).unwrap();
+        assert!(
+            matches!(read_split(&dir, Split::Train), Err(Error::Input(m)) if m.contains("no partner"))
+        );
+        let mut grey = pair.mask.clone();
+        grey.put_pixel(0, 0, manikin_io::Rgba([128, 128, 128, 255]));
+        manikin_io::image::write_png(dir.join("train/mask/a.png"), &grey).unwrap();
+        manikin_io::image::write_png(dir.join("train/back/b.png"), &RgbaImage::new(8, 8)).unwrap();
+        let err = read_split(&dir, Split::Train).unwrap_err().to_string();
+        assert!(
+            err.contains("not binary") || err.contains("sizes differ"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn test_garments_are_never_trained_on() {
+        let test: Vec<u32> = (0..100)
+            .filter(|&g| Split::of_garment(g) == Split::Test)
+            .collect();
+        assert_eq!(test.len(), 20);
+        assert!(test.iter().all(|&g| Split::of_garment(g) != Split::Train));
+    }
+}

@@ -1,0 +1,173 @@
+//! A small z-buffer rasteriser: orthographic front and back views of a triangle mesh, each pixel coloured by a
+//! function of the surface point (so procedural patterns stay sharp), Lambert-shaded, with a coverage mask.
+
+use glam::{Vec2, Vec3};
+use manikin_io::{Rgba, RgbaImage};
+
+/// Which side the orthographic camera looks from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum View {
+    /// From +Z, looking down −Z (the body's front; its left on the image's right).
+    Front,
+    /// From −Z, looking down +Z (the back, as seen from behind: the body's left on the image's left).
+    Back,
+}
+
+/// An orthographic frame: world rectangle `[x0, x0 + span] × [y0 − span, y0]` onto a square image.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    /// World x at the image's left edge (front view).
+    pub x0: f32,
+    /// World y at the image's top edge.
+    pub y0: f32,
+    /// World size of the image's side.
+    pub span: f32,
+    /// Image side in pixels.
+    pub size: u32,
+}
+
+impl Frame {
+    /// The square frame that fits `positions` with a margin of `margin` (fraction of the span) on each side.
+    pub fn fit(positions: &[Vec3], size: u32, margin: f32) -> Self {
+        let (lo, hi) = positions.iter().fold(
+            (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+            |(a, b), p| (a.min(*p), b.max(*p)),
+        );
+        let span = (hi.x - lo.x).max(hi.y - lo.y) * (1.0 + 2.0 * margin);
+        let c = (lo + hi) * 0.5;
+        Self {
+            x0: c.x - span / 2.0,
+            y0: c.y + span / 2.0,
+            span,
+            size,
+        }
+    }
+
+    /// Pixel coordinates (x right, y down, pixel centres at .5) of a world point seen from `view`.
+    pub fn project(&self, p: Vec3, view: View) -> Vec2 {
+        let s = self.size as f32 / self.span;
+        let u = (p.x - self.x0) * s;
+        let x = match view {
+            View::Front => u,
+            View::Back => self.size as f32 - u,
+        };
+        Vec2::new(x, (self.y0 - p.y) * s)
+    }
+}
+
+/// One rendered view.
+#[derive(Clone, Debug)]
+pub struct Rendered {
+    /// Shaded colours (background transparent black).
+    pub image: RgbaImage,
+    /// 255 where the body covers the pixel, 0 elsewhere.
+    pub mask: RgbaImage,
+    /// For each pixel the triangle seen (`u32::MAX` for background) and its barycentrics: for texture
+    /// projection.
+    pub hits: Vec<(u32, [f32; 3])>,
+}
+
+/// Renders `positions`/`triangles` seen from `view` in `frame`; `colour(triangle, barycentrics)` gives each
+/// visible surface point's albedo (RGB 0–1).
+pub fn render(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    frame: &Frame,
+    view: View,
+    colour: &dyn Fn(u32, [f32; 3]) -> Vec3,
+) -> Rendered {
+    let n = frame.size as usize;
+    let mut depth = vec![f32::NEG_INFINITY; n * n];
+    let mut hits = vec![(u32::MAX, [0.0f32; 3]); n * n];
+    // Depth toward the camera: +z for the front view, −z for the back.
+    let toward = match view {
+        View::Front => 1.0,
+        View::Back => -1.0,
+    };
+    for (t, tri) in triangles.iter().enumerate() {
+        let p = tri.map(|i| positions[i as usize]);
+        let q = p.map(|v| frame.project(v, view));
+        let area = (q[1] - q[0]).perp_dot(q[2] - q[0]);
+        if area.abs() < 1e-12 {
+            continue;
+        }
+        let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
+        let hi = q[0]
+            .max(q[1])
+            .max(q[2])
+            .ceil()
+            .min(Vec2::splat(n as f32 - 1.0));
+        for y in lo.y as usize..=hi.y as usize {
+            for x in lo.x as usize..=hi.x as usize {
+                let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                let w0 = (q[1] - c).perp_dot(q[2] - c) / area;
+                let w1 = (q[2] - c).perp_dot(q[0] - c) / area;
+                let w2 = 1.0 - w0 - w1;
+                if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
+                    continue;
+                }
+                let z = toward * (w0 * p[0].z + w1 * p[1].z + w2 * p[2].z);
+                let i = y * n + x;
+                if z > depth[i] {
+                    depth[i] = z;
+                    hits[i] = (t as u32, [w0, w1, w2]);
+                }
+            }
+        }
+    }
+    let light = Vec3::new(0.3 * toward, 0.5, 0.8 * toward).normalize();
+    let mut image = RgbaImage::new(frame.size, frame.size);
+    let mut mask = RgbaImage::new(frame.size, frame.size);
+    for (i, &(t, b)) in hits.iter().enumerate() {
+        let (x, y) = ((i % n) as u32, (i / n) as u32);
+        if t == u32::MAX {
+            mask.put_pixel(x, y, Rgba([0, 0, 0, 255]));
+            continue;
+        }
+        let p = triangles[t as usize].map(|v| positions[v as usize]);
+        let normal = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+        let shade = 0.35 + 0.65 * normal.dot(light).abs();
+        let c = (colour(t, b) * shade).clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
+        image.put_pixel(
+            x,
+            y,
+            Rgba([c.x.round() as u8, c.y.round() as u8, c.z.round() as u8, 255]),
+        );
+        mask.put_pixel(x, y, Rgba([255, 255, 255, 255]));
+    }
+    Rendered { image, mask, hits }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_square_covers_its_pixels_and_the_nearer_face_wins() {
+        // Two squares, one in front of the other, red behind, green in front (front view).
+        let sq = |z: f32| {
+            [
+                Vec3::new(-1.0, -1.0, z),
+                Vec3::new(1.0, -1.0, z),
+                Vec3::new(1.0, 1.0, z),
+                Vec3::new(-1.0, 1.0, z),
+            ]
+        };
+        let positions: Vec<Vec3> = sq(0.0).into_iter().chain(sq(0.5)).collect();
+        let triangles = vec![[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]];
+        let frame = Frame {
+            x0: -2.0,
+            y0: 2.0,
+            span: 4.0,
+            size: 16,
+        };
+        let colour = |t: u32, _: [f32; 3]| if t < 2 { Vec3::X } else { Vec3::Y };
+        let front = render(&positions, &triangles, &frame, View::Front, &colour);
+        let px = front.image.get_pixel(8, 8).0;
+        assert!(px[1] > 0 && px[0] == 0, "{px:?}");
+        let back = render(&positions, &triangles, &frame, View::Back, &colour);
+        assert!(back.image.get_pixel(8, 8).0[0] > 0);
+        let covered = front.mask.pixels().filter(|p| p.0[0] == 255).count();
+        assert_eq!(covered, 64, "an 8 × 8 pixel square");
+    }
+}
