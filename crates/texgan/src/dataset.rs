@@ -189,6 +189,8 @@ pub struct Pair {
     pub mask: RgbaImage,
     /// Back silhouette.
     pub back_mask: RgbaImage,
+    /// The orthographic frame of both views (for projecting them back onto the mesh).
+    pub frame: Frame,
 }
 
 /// Renders one body (posed `positions`, the same vertices at rest in `rest`) in `outfit`, `size` × `size`.
@@ -215,13 +217,14 @@ pub fn render_pair(
         let at = (0..3).map(|k| rest[tri[k] as usize] * b[k]).sum::<Vec3>();
         outfit.paint(at)
     };
-    let f = render(positions, triangles, &frame, View::Front, &colour);
-    let b = render(positions, triangles, &frame, View::Back, &colour);
+    let f = render(positions, triangles, &frame, View::Front, true, &colour);
+    let b = render(positions, triangles, &frame, View::Back, true, &colour);
     Ok(Pair {
         front: f.image,
         back: b.image,
         mask: f.mask,
         back_mask: b.mask,
+        frame,
     })
 }
 

@@ -2,10 +2,13 @@
 //! scikit-image, piq and sewar), a z-buffer renderer for orthographic front and back views, and the
 //! **synthetic** front/back data set (procedural outfits on body meshes, the `DATASET/{train,val,test}` layout).
 //!
-//! The conditional GAN (U-Net generator, PatchGAN discriminator) and the texture atlas join this crate next.
+//! [`atlas::bake`] projects a front and a back view onto a mesh's UV layout, seam-free at the silhouette.
+//!
+//! The conditional GAN (U-Net generator, PatchGAN discriminator) joins this crate next.
 
 #![warn(missing_docs)]
 
+pub mod atlas;
 pub mod dataset;
 mod error;
 pub mod metrics;

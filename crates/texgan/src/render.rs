@@ -27,6 +27,14 @@ pub struct Frame {
 }
 
 impl Frame {
+    /// Depth of a world point toward the camera of `view` (larger is nearer).
+    pub fn depth(p: Vec3, view: View) -> f32 {
+        match view {
+            View::Front => p.z,
+            View::Back => -p.z,
+        }
+    }
+
     /// The square frame that fits `positions` with a margin of `margin` (fraction of the span) on each side.
     pub fn fit(positions: &[Vec3], size: u32, margin: f32) -> Self {
         let (lo, hi) = positions.iter().fold(
@@ -65,15 +73,19 @@ pub struct Rendered {
     /// For each pixel the triangle seen (`u32::MAX` for background) and its barycentrics: for texture
     /// projection.
     pub hits: Vec<(u32, [f32; 3])>,
+    /// For each pixel the depth toward the camera of the surface seen (`−∞` for background).
+    pub depth: Vec<f32>,
 }
 
 /// Renders `positions`/`triangles` seen from `view` in `frame`; `colour(triangle, barycentrics)` gives each
-/// visible surface point's albedo (RGB 0–1).
+/// visible surface point's albedo (RGB 0–1), Lambert-shaded when `lit` (unlit: the colour as given, e.g. for
+/// an already shaded texture).
 pub fn render(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     frame: &Frame,
     view: View,
+    lit: bool,
     colour: &dyn Fn(u32, [f32; 3]) -> Vec3,
 ) -> Rendered {
     let n = frame.size as usize;
@@ -126,7 +138,11 @@ pub fn render(
         }
         let p = triangles[t as usize].map(|v| positions[v as usize]);
         let normal = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
-        let shade = 0.35 + 0.65 * normal.dot(light).abs();
+        let shade = if lit {
+            0.35 + 0.65 * normal.dot(light).abs()
+        } else {
+            1.0
+        };
         let c = (colour(t, b) * shade).clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
         image.put_pixel(
             x,
@@ -135,7 +151,12 @@ pub fn render(
         );
         mask.put_pixel(x, y, Rgba([255, 255, 255, 255]));
     }
-    Rendered { image, mask, hits }
+    Rendered {
+        image,
+        mask,
+        hits,
+        depth,
+    }
 }
 
 #[cfg(test)]
@@ -162,10 +183,10 @@ mod tests {
             size: 16,
         };
         let colour = |t: u32, _: [f32; 3]| if t < 2 { Vec3::X } else { Vec3::Y };
-        let front = render(&positions, &triangles, &frame, View::Front, &colour);
+        let front = render(&positions, &triangles, &frame, View::Front, true, &colour);
         let px = front.image.get_pixel(8, 8).0;
         assert!(px[1] > 0 && px[0] == 0, "{px:?}");
-        let back = render(&positions, &triangles, &frame, View::Back, &colour);
+        let back = render(&positions, &triangles, &frame, View::Back, true, &colour);
         assert!(back.image.get_pixel(8, 8).0[0] > 0);
         let covered = front.mask.pixels().filter(|p| p.0[0] == 255).count();
         assert_eq!(covered, 64, "an 8 × 8 pixel square");

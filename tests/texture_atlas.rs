@@ -1,0 +1,87 @@
+//! Texture completion on the built-in body: a synthetic front/back pair projected into its UV atlas and
+//! rendered again from the front reproduces the front view.
+
+use glam::{Vec2, Vec3};
+use manikin::smplx::{builtin, LoadOptions, Params};
+use manikin_texgan::atlas::{bake, Projected};
+use manikin_texgan::dataset::{render_pair, Outfit};
+use manikin_texgan::metrics::{psnr, Planes};
+use manikin_texgan::render::{render, View};
+
+#[test]
+fn the_baked_atlas_reproduces_both_views() {
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let uv = model.uv().unwrap();
+    let p = builtin::sample_params(&model, 7);
+    let body = model
+        .forward(&Params {
+            global_orient: [0.0; 3],
+            ..p
+        })
+        .unwrap();
+    let pair = render_pair(
+        &body.vertices,
+        &model.template(),
+        model.faces(),
+        &Outfit::new(11, 2),
+        256,
+    )
+    .unwrap();
+    let views = [
+        Projected {
+            view: View::Front,
+            image: &pair.front,
+            frame: pair.frame,
+        },
+        Projected {
+            view: View::Back,
+            image: &pair.back,
+            frame: pair.frame,
+        },
+    ];
+    let atlas = bake(
+        &body.vertices,
+        model.faces(),
+        &uv.vt,
+        &uv.ft,
+        &views,
+        512,
+        256,
+    )
+    .unwrap();
+    assert!(
+        atlas.seen > 0.85,
+        "only {:.1} % of the texels seen",
+        100.0 * atlas.seen
+    );
+    let texture = |t: u32, b: [f32; 3]| {
+        let f = uv.ft[t as usize];
+        let at = (0..3)
+            .map(|k| Vec2::from(uv.vt[f[k] as usize]) * b[k])
+            .sum::<Vec2>();
+        let px = atlas
+            .image
+            .get_pixel(
+                ((at.x * 512.0) as u32).min(511),
+                ((at.y * 256.0) as u32).min(255),
+            )
+            .0;
+        Vec3::new(f32::from(px[0]), f32::from(px[1]), f32::from(px[2])) / 255.0
+    };
+    for (view, original) in [(View::Front, &pair.front), (View::Back, &pair.back)] {
+        let again = render(
+            &body.vertices,
+            model.faces(),
+            &pair.frame,
+            view,
+            false,
+            &texture,
+        );
+        let db = psnr(&Planes::rgb(original), &Planes::rgb(&again.image)).unwrap();
+        assert!(db > 35.0, "{view:?}: {db:.1} dB");
+        println!(
+            "{view:?}: re-rendered from the atlas at {db:.1} dB PSNR; {:.1} % of texels seen",
+            100.0 * atlas.seen
+        );
+    }
+}
