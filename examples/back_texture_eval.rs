@@ -1,0 +1,217 @@
+//! Back-texture evaluation on the **synthetic** front/back data set: each method predicts the back view from
+//! the front view and its mask; the table gives PSNR, SSIM, MSE (0–255) and VIFp (sewar's per-channel
+//! convention), mean ± standard deviation over the test split (garments unseen in training).
+//!
+//! Methods so far are the non-learned baselines: the front copied as the back, the front mirrored (the back
+//! view is seen from behind, so a mirrored front matches its silhouette), and the mean training back
+//! (masked to the silhouette). The conditional GAN joins this table when it lands.
+//!
+//! ```text
+//! cargo run --release --example back_texture_eval                     # table + out/back_texture_eval.png
+//! cargo run --release --example back_texture_eval -- --dataset DIR --json out/back_texture_eval.json
+//! ```
+//! Without `--dataset`, a data set of 300 bodies at 128² is generated in memory (like `make_texture_dataset`).
+
+use std::path::PathBuf;
+use std::process::exit;
+
+use manikin::io::{Rgba, RgbaImage};
+use manikin::smplx::{builtin, LoadOptions, Params};
+use manikin_texgan::dataset::{read_split, render_pair, Outfit, Sample, Split};
+use manikin_texgan::metrics::{mse, psnr, ssim, vifp, Planes};
+
+fn fail(msg: &str) -> ! {
+    eprintln!("error: {msg}");
+    exit(1)
+}
+
+fn generate(count: u32, size: u32) -> (Vec<Sample>, Vec<Sample>) {
+    let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
+    let rest = model.template();
+    let (mut train, mut test) = (Vec::new(), Vec::new());
+    for i in 0..count {
+        let p = builtin::sample_params(&model, u64::from(i) + 1000);
+        let body = model
+            .forward(&Params {
+                global_orient: [0.0; 3],
+                ..p
+            })
+            .unwrap_or_else(|e| fail(&e.to_string()));
+        let garment = i / 2;
+        let pair = render_pair(
+            &body.vertices,
+            &rest,
+            model.faces(),
+            &Outfit::new(garment, i),
+            size,
+        )
+        .unwrap_or_else(|e| fail(&e.to_string()));
+        let s = Sample {
+            name: format!("{i:05}"),
+            front: pair.front,
+            back: pair.back,
+            mask: pair.mask,
+        };
+        match Split::of_garment(garment) {
+            Split::Train => train.push(s),
+            Split::Test => test.push(s),
+            Split::Val => {}
+        }
+    }
+    (train, test)
+}
+
+fn mirrored(img: &RgbaImage) -> RgbaImage {
+    image::imageops::flip_horizontal(img)
+}
+
+fn mean_back(train: &[Sample]) -> RgbaImage {
+    let (w, h) = train[0].back.dimensions();
+    let mut acc = vec![[0.0f64; 3]; (w * h) as usize];
+    for s in train {
+        for (a, p) in acc.iter_mut().zip(s.back.pixels()) {
+            for c in 0..3 {
+                a[c] += f64::from(p.0[c]);
+            }
+        }
+    }
+    let n = train.len() as f64;
+    let mut out = RgbaImage::new(w, h);
+    for (i, a) in acc.iter().enumerate() {
+        out.put_pixel(
+            i as u32 % w,
+            i as u32 / w,
+            Rgba([(a[0] / n) as u8, (a[1] / n) as u8, (a[2] / n) as u8, 255]),
+        );
+    }
+    out
+}
+
+/// `img` kept inside `mask`, background transparent black: a prediction only paints the body.
+fn masked(img: &RgbaImage, mask: &RgbaImage) -> RgbaImage {
+    let mut out = img.clone();
+    for (p, m) in out.pixels_mut().zip(mask.pixels()) {
+        if m.0[0] == 0 {
+            *p = Rgba([0, 0, 0, 0]);
+        }
+    }
+    out
+}
+
+struct Row {
+    method: &'static str,
+    values: [Vec<f64>; 4],
+}
+
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let m = v.iter().sum::<f64>() / v.len() as f64;
+    (
+        m,
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len() as f64).sqrt(),
+    )
+}
+
+fn main() {
+    let (mut dataset, mut json) = (None::<PathBuf>, None::<PathBuf>);
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut v = || {
+            args.next()
+                .unwrap_or_else(|| fail(&format!("{a} needs a value")))
+        };
+        match a.as_str() {
+            "--dataset" => dataset = Some(v().into()),
+            "--json" => json = Some(v().into()),
+            other => fail(&format!("unknown argument {other}")),
+        }
+    }
+    let (train, test) = match &dataset {
+        Some(dir) => (
+            read_split(dir, Split::Train).unwrap_or_else(|e| fail(&e.to_string())),
+            read_split(dir, Split::Test).unwrap_or_else(|e| fail(&e.to_string())),
+        ),
+        None => generate(300, 128),
+    };
+    if train.is_empty() || test.is_empty() {
+        fail("the data set needs train and test samples");
+    }
+    println!(
+        "{} training and {} test pairs (synthetic unless --dataset is given).",
+        train.len(),
+        test.len()
+    );
+    let mean = mean_back(&train);
+    type Predictor<'a> = Box<dyn Fn(&Sample) -> RgbaImage + 'a>;
+    let methods: Vec<(&str, Predictor)> = vec![
+        ("copy front", Box::new(|s: &Sample| s.front.clone())),
+        (
+            "mirrored front",
+            Box::new(|s: &Sample| masked(&mirrored(&s.front), &mirrored(&s.mask))),
+        ),
+        (
+            "mean training back",
+            Box::new(|s: &Sample| masked(&mean, &mirrored(&s.mask))),
+        ),
+    ];
+    let mut rows = Vec::new();
+    let mut grid = RgbaImage::new(128 * (methods.len() as u32 + 2), 128 * 4);
+    for (name, predict) in &methods {
+        let mut values: [Vec<f64>; 4] = Default::default();
+        for (k, s) in test.iter().enumerate() {
+            let pred = predict(s);
+            let (truth, guess) = (Planes::rgb(&s.back), Planes::rgb(&pred));
+            values[0].push(psnr(&truth, &guess).expect("same size"));
+            values[1].push(ssim(&truth, &guess).expect("same size"));
+            values[2].push(mse(&truth, &guess).expect("same size"));
+            values[3].push(vifp(&truth, &guess).expect("same size"));
+            if k < 4 && s.front.width() == 128 {
+                let col = 2 + rows.len() as u32;
+                image::imageops::overlay(&mut grid, &pred, i64::from(col * 128), k as i64 * 128);
+                image::imageops::overlay(&mut grid, &s.front, 0, k as i64 * 128);
+                image::imageops::overlay(&mut grid, &s.back, 128, k as i64 * 128);
+            }
+        }
+        rows.push(Row {
+            method: name,
+            values,
+        });
+    }
+    println!("\n| method | PSNR (dB) | SSIM | MSE | VIFp |\n|---|---|---|---|---|");
+    for r in &rows {
+        let f = |i: usize, d: usize| {
+            let (m, s) = mean_std(&r.values[i]);
+            format!("{m:.d$} ± {s:.d$}")
+        };
+        println!(
+            "| {} | {} | {} | {} | {} |",
+            r.method,
+            f(0, 2),
+            f(1, 3),
+            f(2, 1),
+            f(3, 3)
+        );
+    }
+    std::fs::create_dir_all("out").unwrap_or_else(|e| fail(&e.to_string()));
+    manikin::io::image::write_png("out/back_texture_eval.png", &grid)
+        .unwrap_or_else(|e| fail(&e.to_string()));
+    println!("\nwrote out/back_texture_eval.png (columns: front, true back, then each method; 4 test pairs)");
+    if let Some(path) = json {
+        let table: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|r| {
+                let ms = |i: usize| {
+                    let (m, s) = mean_std(&r.values[i]);
+                    serde_json::json!({ "mean": m, "std": s })
+                };
+                serde_json::json!({ "method": r.method, "psnr_db": ms(0), "ssim": ms(1), "mse": ms(2), "vifp": ms(3) })
+            })
+            .collect();
+        let doc = serde_json::json!({ "test_pairs": test.len(), "train_pairs": train.len(), "synthetic": dataset.is_none(), "methods": table });
+        manikin::io::write_atomic(
+            &path,
+            serde_json::to_string_pretty(&doc).unwrap().as_bytes(),
+        )
+        .unwrap_or_else(|e| fail(&e.to_string()));
+        println!("wrote {}", path.display());
+    }
+}
