@@ -70,8 +70,8 @@ fn mean_back(train: &[Sample]) -> RgbaImage {
     let mut acc = vec![[0.0f64; 3]; (w * h) as usize];
     for s in train {
         for (a, p) in acc.iter_mut().zip(s.back.pixels()) {
-            for c in 0..3 {
-                a[c] += f64::from(p.0[c]);
+            for (x, &v) in a.iter_mut().zip(&p.0[..3]) {
+                *x += f64::from(v);
             }
         }
     }
