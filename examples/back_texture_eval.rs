@@ -17,8 +17,8 @@ use std::process::exit;
 
 use manikin::io::{Rgba, RgbaImage};
 use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin_texgan::dataset::{read_split, render_pair, Outfit, Sample, Split};
-use manikin_texgan::metrics::{mse, psnr, ssim, vifp, Planes};
+use manikin::texgan::dataset::{read_split, render_pair, Outfit, Sample, Split};
+use manikin::texgan::metrics::{mse, psnr, ssim, vifp, Planes};
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");

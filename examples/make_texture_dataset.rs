@@ -14,7 +14,7 @@ use std::path::PathBuf;
 use std::process::exit;
 
 use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin_texgan::dataset::{render_pair, write_pair, Outfit, Split};
+use manikin::texgan::dataset::{render_pair, write_pair, Outfit, Split};
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");

@@ -11,9 +11,10 @@
 //! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
 //! | [`io`] | `manikin-io` | npz, glTF 2.0/GLB (skinned, morphs, textures, animation), BVH, OBJ, PNG/EXR, OpenPose JSON |
 //! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
+//! | [`texgan`] | `manikin-texgan` | back textures: image metrics, the synthetic front/back data set, texture atlas baking (the GAN is next) |
 //! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
 //!
-//! The back-texture GAN and the end-to-end pipeline join as their crates land (see
+//! The back-texture GAN and the end-to-end pipeline join as they land (see
 //! `ARCHITECTURE.md`).
 //!
 //! # Example: fit a trajectory to 1 mm with as few control points as possible
@@ -32,6 +33,7 @@
 //! * `io` (default): the [`io`] module.
 //! * `smplx` (default): the [`smplx`] module.
 //! * `animate` (default): the [`animate`] module.
+//! * `texgan` (default): the [`texgan`] module.
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
 
 #![warn(missing_docs)]
@@ -44,6 +46,8 @@ pub use manikin_bspline as bspline;
 pub use manikin_io as io;
 #[cfg(feature = "smplx")]
 pub use manikin_smplx as smplx;
+#[cfg(feature = "texgan")]
+pub use manikin_texgan as texgan;
 
 /// The README's library example, compiled and run as a doctest so it stays true.
 #[cfg(doctest)]

@@ -3,10 +3,10 @@
 
 use glam::{Vec2, Vec3};
 use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin_texgan::atlas::{bake, Projected};
-use manikin_texgan::dataset::{render_pair, Outfit};
-use manikin_texgan::metrics::{psnr, Planes};
-use manikin_texgan::render::{render, View};
+use manikin::texgan::atlas::{bake, Projected};
+use manikin::texgan::dataset::{render_pair, Outfit};
+use manikin::texgan::metrics::{psnr, Planes};
+use manikin::texgan::render::{render, View};
 
 #[test]
 fn the_baked_atlas_reproduces_both_views() {
