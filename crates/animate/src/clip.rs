@@ -1,6 +1,6 @@
 //! Skeletons (named joints, parents, rest offsets) and clips (per-frame local rotations plus root position).
 
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DQuat, DVec3};
 use manikin_io::bvh::Bvh;
 
 use crate::error::{shape_error, value_error};
@@ -289,33 +289,10 @@ impl Clip {
 /// The rotation that best turns each `a` onto its `b` (unit directions weighted equally), or `None` when the
 /// directions do not fix a rotation (all parallel).
 pub(crate) fn kabsch_rotation(pairs: &[(DVec3, DVec3)]) -> Option<DQuat> {
-    let mut h = nalgebra::Matrix3::<f64>::zeros();
-    for (a, b) in pairs {
-        let (a, b) = (a.normalize(), b.normalize());
-        h += nalgebra::Vector3::new(a.x, a.y, a.z)
-            * nalgebra::Vector3::new(b.x, b.y, b.z).transpose();
-    }
-    let svd = h.svd(true, true);
-    let sv = &svd.singular_values;
-    if sv[1] < 1e-9 * sv[0].max(1e-300) {
-        return None;
-    }
-    let (u, vt) = (svd.u?, svd.v_t?);
-    let mut d = nalgebra::Matrix3::identity();
-    if (vt.transpose() * u.transpose()).determinant() < 0.0 {
-        d[(2, 2)] = -1.0;
-    }
-    let r = vt.transpose() * d * u.transpose();
-    let m = DMat3::from_cols_array(&[
-        r[(0, 0)],
-        r[(1, 0)],
-        r[(2, 0)],
-        r[(0, 1)],
-        r[(1, 1)],
-        r[(2, 1)],
-        r[(0, 2)],
-        r[(1, 2)],
-        r[(2, 2)],
-    ]);
-    Some(DQuat::from_mat3(&m).normalize())
+    manikin_smplx::rotation::best_rotation(
+        pairs
+            .iter()
+            .map(|(a, b)| (a.normalize(), b.normalize(), 1.0)),
+    )
+    .map(|(m, _)| DQuat::from_mat3(&m).normalize())
 }

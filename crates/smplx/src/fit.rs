@@ -14,7 +14,7 @@ use crate::joints::{
     OPENPOSE_RIGHT_HAND,
 };
 use crate::model::{Model, CONTOUR_POINTS};
-use crate::rotation::{axis_angle, rodrigues_with_jacobian};
+use crate::rotation::{axis_angle, rodrigues_with_jacobian, similarity};
 use crate::{Error, Params, Result};
 
 /// A 3-D keypoint target: output keypoint index (see [`crate::joints::keypoint_name`]), position, weight.
@@ -893,46 +893,6 @@ fn is_rigid_keypoint(model: &Model, k: usize) -> bool {
     TORSO.contains(&k)
         || (nj..nj + 5).contains(&k) && model.kind().has_face()
         || k >= nj + model.vertex_joint_ids().len()
-}
-
-/// Rotation, scale and translation that best map `src` onto `dst` in the least-squares sense (Kabsch–Umeyama;
-/// `with_scale = false` keeps the scale at 1).
-fn similarity(src: &[DVec3], dst: &[DVec3], with_scale: bool) -> (DMat3, f64, DVec3) {
-    let n = src.len() as f64;
-    let (cs, cd) = (src.iter().sum::<DVec3>() / n, dst.iter().sum::<DVec3>() / n);
-    let mut h = nalgebra::Matrix3::<f64>::zeros();
-    let mut var = 0.0;
-    for (s, d) in src.iter().zip(dst) {
-        let (a, b) = (*s - cs, *d - cd);
-        var += a.length_squared();
-        h += nalgebra::Vector3::new(a.x, a.y, a.z)
-            * nalgebra::Vector3::new(b.x, b.y, b.z).transpose();
-    }
-    let svd = h.svd(true, true);
-    let (u, vt) = (svd.u.expect("u"), svd.v_t.expect("v"));
-    let mut d = nalgebra::Matrix3::identity();
-    if (vt.transpose() * u.transpose()).determinant() < 0.0 {
-        d[(2, 2)] = -1.0;
-    }
-    let r = vt.transpose() * d * u.transpose();
-    let m = DMat3::from_cols_array(&[
-        r[(0, 0)],
-        r[(1, 0)],
-        r[(2, 0)],
-        r[(0, 1)],
-        r[(1, 1)],
-        r[(2, 1)],
-        r[(0, 2)],
-        r[(1, 2)],
-        r[(2, 2)],
-    ]);
-    let sv = &svd.singular_values;
-    let scale = if with_scale && var > 0.0 {
-        (sv[0] + sv[1] + d[(2, 2)] * sv[2]) / var
-    } else {
-        1.0
-    };
-    (m, scale, cd - m * cs * scale)
 }
 
 /// Mean distance between corresponding points after the best similarity transform of `fitted` onto `truth`

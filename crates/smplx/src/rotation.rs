@@ -54,9 +54,72 @@ pub fn rodrigues_with_jacobian(r: [f64; 3]) -> (DMat3, [DMat3; 3]) {
     (rot, d)
 }
 
+/// The rotation `R` minimising `Σ w‖R·a − b‖²` over weighted pairs `(a, b, w)` (Kabsch, no centring), or
+/// `None` when the pairs do not fix a rotation (all `a` parallel). Also returns the singular values' sum
+/// with the reflection sign applied (the trace of `R·H`, for the Umeyama scale).
+pub fn best_rotation(pairs: impl IntoIterator<Item = (DVec3, DVec3, f64)>) -> Option<(DMat3, f64)> {
+    let mut h = nalgebra::Matrix3::<f64>::zeros();
+    for (a, b, w) in pairs {
+        h += nalgebra::Vector3::new(a.x, a.y, a.z)
+            * nalgebra::Vector3::new(b.x, b.y, b.z).transpose()
+            * w;
+    }
+    let svd = h.svd(true, true);
+    let sv = svd.singular_values;
+    if sv[1] <= 1e-12 * sv[0].max(1e-300) {
+        return None;
+    }
+    let (u, vt) = (svd.u?, svd.v_t?);
+    let mut d = nalgebra::Matrix3::identity();
+    if (vt.transpose() * u.transpose()).determinant() < 0.0 {
+        d[(2, 2)] = -1.0;
+    }
+    let r = vt.transpose() * d * u.transpose();
+    let m = DMat3::from_cols_array(&std::array::from_fn(|i| r[(i % 3, i / 3)]));
+    Some((m, sv[0] + sv[1] + d[(2, 2)] * sv[2]))
+}
+
+/// Rotation, scale and translation that best map points `src` onto `dst` (Kabsch–Umeyama; `with_scale =
+/// false` keeps the scale at 1): `dst ≈ s·R·src + t`. Identity when the points do not fix a rotation.
+pub fn similarity(src: &[DVec3], dst: &[DVec3], with_scale: bool) -> (DMat3, f64, DVec3) {
+    let n = src.len().max(1) as f64;
+    let (cs, cd) = (src.iter().sum::<DVec3>() / n, dst.iter().sum::<DVec3>() / n);
+    let var: f64 = src.iter().map(|s| (*s - cs).length_squared()).sum();
+    let (r, trace) = best_rotation(src.iter().zip(dst).map(|(s, d)| (*s - cs, *d - cd, 1.0)))
+        .unwrap_or((DMat3::IDENTITY, var));
+    let scale = if with_scale && var > 0.0 {
+        trace / var
+    } else {
+        1.0
+    };
+    (r, scale, cd - r * cs * scale)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn similarity_recovers_a_rigid_motion_with_scale() {
+        let r = rodrigues([0.3, -1.1, 0.4]);
+        let src: Vec<DVec3> = (0..7)
+            .map(|i| DVec3::new(i as f64, (i * i) as f64 * 0.1, (i as f64).sin()))
+            .collect();
+        let dst: Vec<DVec3> = src
+            .iter()
+            .map(|p| r * *p * 1.7 + DVec3::new(1.0, 2.0, 3.0))
+            .collect();
+        let (rr, s, t) = similarity(&src, &dst, true);
+        // nalgebra's SVD converges to about 1e-9 here.
+        assert!(
+            (s - 1.7).abs() < 1e-7 && (t - DVec3::new(1.0, 2.0, 3.0)).length() < 1e-7,
+            "{s} {t}"
+        );
+        assert!((rr - r).to_cols_array().iter().all(|x| x.abs() < 1e-7));
+        assert!(
+            best_rotation([(DVec3::X, DVec3::Y, 1.0), (DVec3::X * 2.0, DVec3::Y, 1.0)]).is_none()
+        );
+    }
 
     #[test]
     fn zero_is_identity_exactly() {

@@ -6,7 +6,7 @@
 use glam::{Vec2, Vec3};
 use manikin_io::{Rgba, RgbaImage};
 
-use crate::render::{render, Frame, View};
+use crate::render::{raster, render, Frame, View};
 use crate::{Error, Result};
 
 /// An image seen from one side, with the orthographic frame it was taken in.
@@ -98,65 +98,45 @@ pub fn bake(
                 vt[i as usize][1] * height as f32,
             )
         });
-        let area = (q[1] - q[0]).perp_dot(q[2] - q[0]);
-        if area.abs() < 1e-12 {
-            continue;
-        }
-        let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
-        let hi = q[0]
-            .max(q[1])
-            .max(q[2])
-            .ceil()
-            .min(Vec2::new(w as f32 - 1.0, h as f32 - 1.0));
-        for y in lo.y as usize..=hi.y as usize {
-            for x in lo.x as usize..=hi.x as usize {
-                let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                let b0 = (q[1] - c).perp_dot(q[2] - c) / area;
-                let b1 = (q[2] - c).perp_dot(q[0] - c) / area;
-                let b2 = 1.0 - b0 - b1;
-                // Texels a little outside the triangle too, so UV-island borders get colour (no dark seams).
-                let slack = -0.05;
-                if b0 < slack || b1 < slack || b2 < slack {
+        // Texels a little outside the triangle too, so UV-island borders get colour (no dark seams).
+        raster(q, w, h, 0.05, |x, y, [b0, b1, b2]| {
+            let at = p[0] * b0 + p[1] * b1 + p[2] * b2;
+            let (mut acc, mut wsum) = (Vec3::ZERO, 0.0f32);
+            for (v, d) in views.iter().zip(&depth) {
+                let facing = match v.view {
+                    View::Front => n.z,
+                    View::Back => -n.z,
+                };
+                if facing <= 0.0 {
                     continue;
                 }
-                let at = p[0] * b0 + p[1] * b1 + p[2] * b2;
-                let (mut acc, mut wsum) = (Vec3::ZERO, 0.0f32);
-                for (v, d) in views.iter().zip(&depth) {
-                    let facing = match v.view {
-                        View::Front => n.z,
-                        View::Back => -n.z,
-                    };
-                    if facing <= 0.0 {
-                        continue;
-                    }
-                    let px = v.frame.project(at, v.view);
-                    let (ix, iy) = (px.x.floor() as i64, px.y.floor() as i64);
-                    let size = v.frame.size as i64;
-                    if ix < 0 || iy < 0 || ix >= size || iy >= size {
-                        continue;
-                    }
-                    let nearest = d[(iy * size + ix) as usize];
-                    let tolerance = 2.0 * v.frame.span / v.frame.size as f32;
-                    if Frame::depth(at, v.view) < nearest - tolerance {
-                        continue; // hidden behind nearer surface
-                    }
-                    if let Some(c) = sample(v.image, px) {
-                        let weight = facing * facing;
-                        acc += c * weight;
-                        wsum += weight;
-                    }
+                let px = v.frame.project(at, v.view);
+                let (ix, iy) = (px.x.floor() as i64, px.y.floor() as i64);
+                let size = v.frame.size as i64;
+                if ix < 0 || iy < 0 || ix >= size || iy >= size {
+                    continue;
                 }
-                let i = y * w + x;
-                if wsum > 0.0 {
-                    if state[i] < 2 {
-                        colour[i] = acc / wsum;
-                        state[i] = 2;
-                    }
-                } else if state[i] == 0 {
-                    state[i] = 1;
+                let nearest = d[(iy * size + ix) as usize];
+                let tolerance = 2.0 * v.frame.span / v.frame.size as f32;
+                if Frame::depth(at, v.view) < nearest - tolerance {
+                    continue; // hidden behind a nearer surface
+                }
+                if let Some(c) = sample(v.image, px) {
+                    let weight = facing * facing;
+                    acc += c * weight;
+                    wsum += weight;
                 }
             }
-        }
+            let i = y * w + x;
+            if wsum > 0.0 {
+                if state[i] < 2 {
+                    colour[i] = acc / wsum;
+                    state[i] = 2;
+                }
+            } else if state[i] == 0 {
+                state[i] = 1;
+            }
+        });
     }
     let inside = state.iter().filter(|&&s| s > 0).count();
     let seen = state.iter().filter(|&&s| s == 2).count();

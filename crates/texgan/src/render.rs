@@ -77,6 +77,41 @@ pub struct Rendered {
     pub depth: Vec<f32>,
 }
 
+/// Calls `f(x, y, barycentrics)` for every pixel of a `w × h` grid whose centre lies in the 2-D triangle `q`
+/// (barycentrics down to `−slack` count as inside, to grow the triangle a little).
+pub(crate) fn raster(
+    q: [Vec2; 3],
+    w: usize,
+    h: usize,
+    slack: f32,
+    mut f: impl FnMut(usize, usize, [f32; 3]),
+) {
+    let area = (q[1] - q[0]).perp_dot(q[2] - q[0]);
+    if area.abs() < 1e-12 || w == 0 || h == 0 {
+        return;
+    }
+    let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
+    let hi = q[0]
+        .max(q[1])
+        .max(q[2])
+        .ceil()
+        .min(Vec2::new(w as f32 - 1.0, h as f32 - 1.0));
+    if lo.x > hi.x || lo.y > hi.y {
+        return;
+    }
+    for y in lo.y as usize..=hi.y as usize {
+        for x in lo.x as usize..=hi.x as usize {
+            let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+            let b0 = (q[1] - c).perp_dot(q[2] - c) / area;
+            let b1 = (q[2] - c).perp_dot(q[0] - c) / area;
+            let b2 = 1.0 - b0 - b1;
+            if b0 >= -slack && b1 >= -slack && b2 >= -slack {
+                f(x, y, [b0, b1, b2]);
+            }
+        }
+    }
+}
+
 /// Renders `positions`/`triangles` seen from `view` in `frame`; `colour(triangle, barycentrics)` gives each
 /// visible surface point's albedo (RGB 0–1), Lambert-shaded when `lit` (unlit: the colour as given, e.g. for
 /// an already shaded texture).
@@ -99,33 +134,14 @@ pub fn render(
     for (t, tri) in triangles.iter().enumerate() {
         let p = tri.map(|i| positions[i as usize]);
         let q = p.map(|v| frame.project(v, view));
-        let area = (q[1] - q[0]).perp_dot(q[2] - q[0]);
-        if area.abs() < 1e-12 {
-            continue;
-        }
-        let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
-        let hi = q[0]
-            .max(q[1])
-            .max(q[2])
-            .ceil()
-            .min(Vec2::splat(n as f32 - 1.0));
-        for y in lo.y as usize..=hi.y as usize {
-            for x in lo.x as usize..=hi.x as usize {
-                let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                let w0 = (q[1] - c).perp_dot(q[2] - c) / area;
-                let w1 = (q[2] - c).perp_dot(q[0] - c) / area;
-                let w2 = 1.0 - w0 - w1;
-                if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
-                    continue;
-                }
-                let z = toward * (w0 * p[0].z + w1 * p[1].z + w2 * p[2].z);
-                let i = y * n + x;
-                if z > depth[i] {
-                    depth[i] = z;
-                    hits[i] = (t as u32, [w0, w1, w2]);
-                }
+        raster(q, n, n, 0.0, |x, y, [w0, w1, w2]| {
+            let z = toward * (w0 * p[0].z + w1 * p[1].z + w2 * p[2].z);
+            let i = y * n + x;
+            if z > depth[i] {
+                depth[i] = z;
+                hits[i] = (t as u32, [w0, w1, w2]);
             }
-        }
+        });
     }
     let light = Vec3::new(0.3 * toward, 0.5, 0.8 * toward).normalize();
     let mut image = RgbaImage::new(frame.size, frame.size);
