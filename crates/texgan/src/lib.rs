@@ -4,14 +4,21 @@
 //!
 //! [`atlas::bake`] projects a front and a back view onto a mesh's UV layout, seam-free at the silhouette.
 //!
-//! The conditional GAN (U-Net generator, PatchGAN discriminator) joins this crate next.
+//! With the `gan` feature (default): [`gan`] — the pix2pix-style conditional GAN in burn (U-Net generator
+//! G(front, mask) → back, conditional PatchGAN, feature matching + L1 + adversarial loss) — and [`train`], the
+//! seeded training loop whose checkpoints resume to bit-identical weights. Training runs, baselines and shipped
+//! weights are not there yet.
 
 #![warn(missing_docs)]
 
 pub mod atlas;
 pub mod dataset;
 mod error;
+#[cfg(feature = "gan")]
+pub mod gan;
 pub mod metrics;
 pub mod render;
+#[cfg(feature = "gan")]
+pub mod train;
 
 pub use error::{Error, Result};

@@ -1,0 +1,393 @@
+//! The conditional GAN (pix2pix style, in burn): a U-Net generator G(front, mask) → back and a conditional
+//! PatchGAN discriminator on (front, back) pairs; loss = λ_fm·feature matching (the perceptual term without
+//! downloadable weights) + λ_L1·L1 + adversarial (BCE with logits).
+
+use burn::module::Module;
+use burn::nn::conv::{Conv2d, Conv2dConfig, ConvTranspose2d, ConvTranspose2dConfig};
+use burn::nn::{BatchNorm, BatchNormConfig, Dropout, DropoutConfig, PaddingConfig2d};
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::tensor::{activation, Device, Tensor, TensorData};
+use manikin_io::RgbaImage;
+
+fn down(cin: usize, cout: usize, device: &Device) -> Conv2d {
+    Conv2dConfig::new([cin, cout], [4, 4])
+        .with_stride([2, 2])
+        .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
+        .init(device)
+}
+
+fn up(cin: usize, cout: usize, device: &Device) -> ConvTranspose2d {
+    ConvTranspose2dConfig::new([cin, cout], [4, 4])
+        .with_stride([2, 2])
+        .with_padding([1, 1])
+        .init(device)
+}
+
+/// One encoder level: conv 4×4 stride 2, batch norm except at the outermost and innermost levels.
+#[derive(Module, Debug)]
+pub struct DownBlock {
+    conv: Conv2d,
+    norm: Option<BatchNorm>,
+}
+
+/// One decoder level: transposed conv 4×4 stride 2, batch norm, dropout on the innermost three.
+#[derive(Module, Debug)]
+pub struct UpBlock {
+    conv: ConvTranspose2d,
+    norm: BatchNorm,
+    dropout: Option<Dropout>,
+}
+
+/// U-Net generator with skip connections: `depth` levels (7 for 128², 8 for 256²), `width` filters at the top.
+#[derive(Module, Debug)]
+pub struct Generator {
+    downs: Vec<DownBlock>,
+    ups: Vec<UpBlock>,
+    out: ConvTranspose2d,
+}
+
+impl Generator {
+    /// A generator for images of side `2^depth`; input 4 channels (RGB + mask), output RGB in [−1, 1].
+    pub fn new(depth: usize, width: usize, device: &Device) -> Self {
+        assert!(depth >= 3, "at least three levels");
+        let ch = |i: usize| width << i.min(3);
+        let mut downs = Vec::with_capacity(depth);
+        for i in 0..depth {
+            let cin = if i == 0 { 4 } else { ch(i - 1) };
+            let norm = (i > 0 && i < depth - 1).then(|| BatchNormConfig::new(ch(i)).init(device));
+            downs.push(DownBlock {
+                conv: down(cin, ch(i), device),
+                norm,
+            });
+        }
+        // Decoder levels from the innermost out, each followed by concatenation with its encoder twin.
+        let mut ups = Vec::with_capacity(depth - 1);
+        for k in 0..depth - 1 {
+            let level = depth - 2 - k; // the encoder level whose output this matches
+            let cin = if k == 0 {
+                ch(depth - 1)
+            } else {
+                2 * ch(level + 1)
+            };
+            ups.push(UpBlock {
+                conv: up(cin, ch(level), device),
+                norm: BatchNormConfig::new(ch(level)).init(device),
+                dropout: (k < 3 && depth > 5).then(|| DropoutConfig::new(0.5).init()),
+            });
+        }
+        Self {
+            downs,
+            ups,
+            out: up(2 * ch(0), 3, device),
+        }
+    }
+
+    fn norms(&self) -> impl Iterator<Item = &BatchNorm> {
+        self.downs
+            .iter()
+            .filter_map(|d| d.norm.as_ref())
+            .chain(self.ups.iter().map(|u| &u.norm))
+    }
+
+    /// The predicted back (RGB in [−1, 1]) of `front` ([B, 3, H, W] in [−1, 1]) with `mask` ([B, 1, H, W] in {0, 1}).
+    pub fn forward(&self, front: Tensor<4>, mask: Tensor<4>) -> Tensor<4> {
+        let mut x = Tensor::cat(vec![front, mask], 1);
+        let mut skips = Vec::with_capacity(self.downs.len());
+        for (i, d) in self.downs.iter().enumerate() {
+            if i > 0 {
+                x = activation::leaky_relu(x, 0.2);
+            }
+            x = d.conv.forward(x);
+            if let Some(n) = &d.norm {
+                x = n.forward(x);
+            }
+            skips.push(x.clone());
+        }
+        let depth = self.downs.len();
+        for (k, u) in self.ups.iter().enumerate() {
+            x = u.conv.forward(activation::relu(x));
+            x = u.norm.forward(x);
+            if let Some(dr) = &u.dropout {
+                x = dr.forward(x);
+            }
+            x = Tensor::cat(vec![x, skips[depth - 2 - k].clone()], 1);
+        }
+        activation::tanh(self.out.forward(activation::relu(x)))
+    }
+}
+
+/// Conditional PatchGAN (70×70 receptive field at 3 + 2 layers) on (front, back) pairs, returning its
+/// intermediate features too (for feature matching).
+#[derive(Module, Debug)]
+pub struct Discriminator {
+    convs: Vec<Conv2d>,
+    norms: Vec<Option<BatchNorm>>,
+}
+
+impl Discriminator {
+    /// A discriminator with `width` filters in its first layer.
+    pub fn new(width: usize, device: &Device) -> Self {
+        let pad = || PaddingConfig2d::Explicit(1, 1, 1, 1);
+        let spec = [
+            (6, width, 2, false),
+            (width, 2 * width, 2, true),
+            (2 * width, 4 * width, 2, true),
+            (4 * width, 8 * width, 1, true),
+            (8 * width, 1, 1, false),
+        ];
+        let convs = spec
+            .iter()
+            .map(|&(i, o, s, _)| {
+                Conv2dConfig::new([i, o], [4, 4])
+                    .with_stride([s, s])
+                    .with_padding(pad())
+                    .init(device)
+            })
+            .collect();
+        let norms = spec
+            .iter()
+            .map(|&(_, o, _, n)| n.then(|| BatchNormConfig::new(o).init(device)))
+            .collect();
+        Self { convs, norms }
+    }
+
+    /// Patch logits and the activations after each hidden layer.
+    pub fn forward(&self, front: Tensor<4>, back: Tensor<4>) -> (Tensor<4>, Vec<Tensor<4>>) {
+        let mut x = Tensor::cat(vec![front, back], 1);
+        let mut features = Vec::new();
+        let last = self.convs.len() - 1;
+        for (i, (c, n)) in self.convs.iter().zip(&self.norms).enumerate() {
+            x = c.forward(x);
+            if i == last {
+                break;
+            }
+            if let Some(n) = n {
+                x = n.forward(x);
+            }
+            x = activation::leaky_relu(x, 0.2);
+            features.push(x.clone());
+        }
+        (x, features)
+    }
+}
+
+/// Binary cross-entropy of logits against a constant label.
+fn bce(logits: Tensor<4>, label: f32) -> Tensor<1> {
+    let pos = activation::log_sigmoid(logits.clone());
+    let neg = activation::log_sigmoid(logits.neg());
+    (pos * label + neg * (1.0 - label)).neg().mean()
+}
+
+/// Loss weights and optimiser settings.
+#[derive(Clone, Debug)]
+pub struct TrainConfig {
+    /// Adam learning rate (both networks).
+    pub lr: f64,
+    /// Weight of the L1 pixel term.
+    pub l1: f32,
+    /// Weight of discriminator feature matching (the perceptual term).
+    pub feature_matching: f32,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            lr: 2e-4,
+            l1: 100.0,
+            feature_matching: 10.0,
+        }
+    }
+}
+
+/// Both networks and their optimisers.
+pub struct Trainer {
+    /// The generator.
+    pub g: Generator,
+    /// The discriminator.
+    pub d: Discriminator,
+    opt_g: ModuleOptimizer,
+    opt_d: ModuleOptimizer,
+    config: TrainConfig,
+}
+
+/// Losses of one step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepLosses {
+    /// Discriminator loss.
+    pub d: f32,
+    /// Generator adversarial term.
+    pub g_adv: f32,
+    /// Generator L1 term (unweighted, on [−1, 1] images).
+    pub l1: f32,
+    /// Feature-matching term (unweighted).
+    pub fm: f32,
+}
+
+impl Trainer {
+    /// Fresh networks (`depth` U-Net levels, `width` filters) on `device` (an autodiff device for training).
+    pub fn new(depth: usize, width: usize, config: TrainConfig, device: &Device) -> Self {
+        let adam = || {
+            AdamConfig::new()
+                .with_beta_1(0.5)
+                .with_beta_2(0.999)
+                .with_epsilon(1e-8)
+                .init()
+        };
+        Self {
+            g: Generator::new(depth, width, device),
+            d: Discriminator::new(width, device),
+            opt_g: adam(),
+            opt_d: adam(),
+            config,
+        }
+    }
+
+    /// Writes both optimisers' state into `dir` (`opt_g.bpk`, `opt_d.bpk`).
+    pub fn save_optimizers(&self, dir: &std::path::Path) -> crate::Result<()> {
+        let err =
+            |e: burn::store::RecordError| crate::Error::Input(format!("{}: {e}", dir.display()));
+        self.opt_g.save(dir.join("opt_g")).map_err(err)?;
+        self.opt_d.save(dir.join("opt_d")).map_err(err)
+    }
+
+    /// Reads both optimisers' state from `dir`.
+    pub fn load_optimizers(&mut self, dir: &std::path::Path) -> crate::Result<()> {
+        let err =
+            |e: burn::store::RecordError| crate::Error::Input(format!("{}: {e}", dir.display()));
+        let fresh = || {
+            AdamConfig::new()
+                .with_beta_1(0.5)
+                .with_beta_2(0.999)
+                .with_epsilon(1e-8)
+                .init()
+        };
+        self.opt_g = fresh().load(dir.join("opt_g")).map_err(err)?;
+        self.opt_d = fresh().load(dir.join("opt_d")).map_err(err)?;
+        Ok(())
+    }
+
+    /// One pix2pix step on a batch: D on real and detached fake pairs, then G on a fresh D pass.
+    pub fn step(&mut self, front: Tensor<4>, mask: Tensor<4>, back: Tensor<4>) -> StepLosses {
+        let fake = self.g.forward(front.clone(), mask.clone());
+        let (real_logits, real_features) = self.d.forward(front.clone(), back.clone());
+        let (fake_logits, _) = self.d.forward(front.clone(), fake.clone().detach());
+        let loss_d = (bce(real_logits, 1.0) + bce(fake_logits, 0.0)) * 0.5;
+        let d_value = loss_d.clone().into_scalar::<f32>();
+        let grads = GradientsParams::from_grads(loss_d.backward(), &self.d);
+        self.d = self.opt_d.step(self.config.lr, self.d.clone(), grads);
+
+        let (logits, features) = self.d.forward(front, fake.clone());
+        let adv = bce(logits, 1.0);
+        let l1 = (fake - back).abs().mean();
+        let fm = features
+            .into_iter()
+            .zip(real_features)
+            .map(|(f, r)| (f - r.detach()).abs().mean())
+            .reduce(|a, b| a + b)
+            .expect("hidden layers");
+        let (adv_v, l1_v, fm_v) = (
+            adv.clone().into_scalar::<f32>(),
+            l1.clone().into_scalar::<f32>(),
+            fm.clone().into_scalar::<f32>(),
+        );
+        let loss_g = adv + l1 * self.config.l1 + fm * self.config.feature_matching;
+        let grads = GradientsParams::from_grads(loss_g.backward(), &self.g);
+        self.g = self.opt_g.step(self.config.lr, self.g.clone(), grads);
+        // Batch norm keeps its latest running statistics per thread until read with a sync; fold them in now
+        // so evaluation and checkpoints see the same values.
+        for n in self.g.norms().chain(self.d.norms.iter().flatten()) {
+            n.running_mean.value_sync();
+            n.running_var.value_sync();
+        }
+        StepLosses {
+            d: d_value,
+            g_adv: adv_v,
+            l1: l1_v,
+            fm: fm_v,
+        }
+    }
+}
+
+/// A batch of RGBA images as a `[B, 3, H, W]` tensor in [−1, 1] (or `[B, 1, H, W]` in {0, 1} for masks).
+pub fn to_tensor(images: &[&RgbaImage], mask: bool, device: &Device) -> Tensor<4> {
+    let (w, h) = images[0].dimensions();
+    let (w, h) = (w as usize, h as usize);
+    let c = if mask { 1 } else { 3 };
+    let mut data = Vec::with_capacity(images.len() * c * w * h);
+    for img in images {
+        for ch in 0..c {
+            data.extend(img.pixels().map(|p| {
+                let v = f32::from(p.0[ch]) / 255.0;
+                if mask {
+                    v.round()
+                } else {
+                    v * 2.0 - 1.0
+                }
+            }));
+        }
+    }
+    Tensor::from_data(TensorData::new(data, [images.len(), c, h, w]), device)
+}
+
+/// The first image of a `[B, 3, H, W]` tensor in [−1, 1] as RGBA.
+pub fn to_image(t: Tensor<4>) -> RgbaImage {
+    let dims = t.dims();
+    let (h, w) = (dims[2], dims[3]);
+    let v: Vec<f32> = t.into_data().try_to_vec::<f32>().expect("f32 data");
+    let mut img = RgbaImage::new(w as u32, h as u32);
+    for y in 0..h {
+        for x in 0..w {
+            let px = |c: usize| {
+                (((v[c * h * w + y * w + x] + 1.0) * 0.5).clamp(0.0, 1.0) * 255.0).round() as u8
+            };
+            img.put_pixel(
+                x as u32,
+                y as u32,
+                manikin_io::Rgba([px(0), px(1), px(2), 255]),
+            );
+        }
+    }
+    img
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_few_steps_fit_one_pair() {
+        let device = Device::flex().autodiff();
+        device.seed(7);
+        let size = 32u32;
+        let front = RgbaImage::from_fn(size, size, |x, y| {
+            manikin_io::Rgba([(x * 8) as u8, (y * 8) as u8, 128, 255])
+        });
+        let back = RgbaImage::from_fn(size, size, |x, y| {
+            manikin_io::Rgba([255 - (x * 8) as u8, (y * 4) as u8, 60, 255])
+        });
+        let mask = RgbaImage::from_fn(size, size, |_, _| manikin_io::Rgba([255, 255, 255, 255]));
+        let (f, m, b) = (
+            to_tensor(&[&front], false, &device),
+            to_tensor(&[&mask], true, &device),
+            to_tensor(&[&back], false, &device),
+        );
+        let mut t = Trainer::new(
+            5,
+            8,
+            TrainConfig {
+                lr: 1e-3,
+                ..TrainConfig::default()
+            },
+            &device,
+        );
+        let first = t.step(f.clone(), m.clone(), b.clone());
+        let mut last = first;
+        for _ in 0..60 {
+            last = t.step(f.clone(), m.clone(), b.clone());
+        }
+        assert!(first.l1.is_finite() && last.d.is_finite());
+        assert!(last.l1 < 0.5 * first.l1, "L1 {} → {}", first.l1, last.l1);
+        let out = to_image(t.g.forward(f, m));
+        assert_eq!(out.dimensions(), (size, size));
+    }
+}
