@@ -1,0 +1,220 @@
+//! Trains the back-texture GAN on the **synthetic** front/back data set (or a user's `DATASET/{train,val,test}`
+//! folders), with a progress bar, periodic validation PSNR/SSIM, sample grids, a loss curve and checkpoints that
+//! resume after an interruption (run the same command again).
+//!
+//! ```text
+//! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 2000] [--batch 4] \
+//!     [--seed 1] [--size 128]
+//! ```
+//! Writes `OUT/checkpoint/` (every 100 steps), `OUT/samples_STEP.png` (validation fronts, true backs,
+//! predictions), `OUT/losses.png` and `OUT/generator.bpk` at the end.
+
+use std::path::PathBuf;
+use std::process::exit;
+
+use burn::module::Module;
+use burn::tensor::Device;
+use indicatif::{ProgressBar, ProgressStyle};
+use manikin::smplx::{builtin, LoadOptions, Params};
+use manikin::texgan::dataset::{read_split, render_pair, Outfit, Sample, Split};
+use manikin::texgan::gan::{to_image, to_tensor, TrainConfig};
+use manikin::texgan::metrics::{psnr, ssim, Planes};
+use manikin::texgan::train::{train, TrainOptions};
+use plotters::prelude::*;
+
+fn fail(msg: &str) -> ! {
+    eprintln!("error: {msg}");
+    exit(1)
+}
+
+fn synthetic(count: u32, size: u32) -> (Vec<Sample>, Vec<Sample>) {
+    let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
+    let rest = model.template();
+    let (mut train, mut val) = (Vec::new(), Vec::new());
+    for i in 0..count {
+        let p = builtin::sample_params(&model, u64::from(i) + 1000);
+        let body = model
+            .forward(&Params {
+                global_orient: [0.0; 3],
+                ..p
+            })
+            .unwrap_or_else(|e| fail(&e.to_string()));
+        let garment = i / 2;
+        let pair = render_pair(
+            &body.vertices,
+            &rest,
+            model.faces(),
+            &Outfit::new(garment, i),
+            size,
+        )
+        .unwrap_or_else(|e| fail(&e.to_string()));
+        let s = Sample {
+            name: format!("{i:05}"),
+            front: pair.front,
+            back: pair.back,
+            mask: pair.mask,
+        };
+        match Split::of_garment(garment) {
+            Split::Train => train.push(s),
+            Split::Val => val.push(s),
+            Split::Test => {}
+        }
+    }
+    (train, val)
+}
+
+fn plot_losses(
+    path: &std::path::Path,
+    history: &[(usize, f32, f32)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let root = BitMapBackend::new(path, (800, 400)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let top = history
+        .iter()
+        .map(|h| h.1.max(h.2))
+        .fold(0.0f32, f32::max)
+        .max(1e-3)
+        * 1.1;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("GAN losses", ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0usize..history.last().map_or(1, |h| h.0 + 1), 0f32..top)?;
+    chart.configure_mesh().x_desc("step").draw()?;
+    chart
+        .draw_series(LineSeries::new(history.iter().map(|h| (h.0, h.1)), &BLUE))?
+        .label("D")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+    chart
+        .draw_series(LineSeries::new(history.iter().map(|h| (h.0, h.2)), &RED))?
+        .label("G L1")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], RED));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+fn main() {
+    let (mut dataset, mut out, mut steps, mut batch, mut seed, mut size) = (
+        None::<PathBuf>,
+        PathBuf::from("out/gan"),
+        2000usize,
+        4usize,
+        1u64,
+        128u32,
+    );
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut v = || {
+            args.next()
+                .unwrap_or_else(|| fail(&format!("{a} needs a value")))
+        };
+        match a.as_str() {
+            "--dataset" => dataset = Some(v().into()),
+            "--out" => out = v().into(),
+            "--steps" => {
+                steps = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--steps needs a number"))
+            }
+            "--batch" => {
+                batch = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--batch needs a number"))
+            }
+            "--seed" => {
+                seed = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--seed needs a number"))
+            }
+            "--size" => {
+                size = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--size needs a number"))
+            }
+            other => fail(&format!("unknown argument {other}")),
+        }
+    }
+    let (train_set, val) = match &dataset {
+        Some(dir) => (
+            read_split(dir, Split::Train).unwrap_or_else(|e| fail(&e.to_string())),
+            read_split(dir, Split::Val).unwrap_or_else(|e| fail(&e.to_string())),
+        ),
+        None => synthetic(300, size),
+    };
+    let side = train_set
+        .first()
+        .map_or_else(|| fail("no training pairs"), |s| s.front.width());
+    let depth = (side as f64).log2().round() as usize;
+    if 1u32 << depth != side {
+        fail(&format!("images must be square powers of two, got {side}"));
+    }
+    std::fs::create_dir_all(&out).unwrap_or_else(|e| fail(&e.to_string()));
+    println!(
+        "{} training pairs, {} validation pairs, {side}² (U-Net depth {depth})",
+        train_set.len(),
+        val.len()
+    );
+    let bar = ProgressBar::new(steps as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left · {msg}")
+            .expect("template"),
+    );
+    let options = TrainOptions {
+        steps,
+        batch,
+        seed,
+        checkpoint_every: 100,
+        dir: out.clone(),
+        depth,
+        width: 32,
+        config: TrainConfig::default(),
+    };
+    let mut history = Vec::new();
+    let trainer = train(&train_set, &options, |step, l| {
+        bar.set_position(step as u64 + 1);
+        bar.set_message(format!(
+            "D {:.3}  G adv {:.3}  L1 {:.3}  FM {:.3}",
+            l.d, l.g_adv, l.l1, l.fm
+        ));
+        history.push((step, l.d, l.l1));
+    })
+    .unwrap_or_else(|e| fail(&e.to_string()));
+    bar.finish();
+    let g = trainer.g.clone().valid();
+    let device = Device::flex();
+    let (mut p, mut s) = (0.0, 0.0);
+    let shown = val.len().min(6) as u32;
+    let mut grid = manikin::io::RgbaImage::new(side * shown.max(1), side * 3);
+    for (k, v) in val.iter().enumerate() {
+        let pred = to_image(g.forward(
+            to_tensor(&[&v.front], false, &device),
+            to_tensor(&[&v.mask], true, &device),
+        ));
+        p += psnr(&Planes::rgb(&v.back), &Planes::rgb(&pred)).unwrap_or(0.0);
+        s += ssim(&Planes::rgb(&v.back), &Planes::rgb(&pred)).unwrap_or(0.0);
+        if (k as u32) < shown {
+            let x = i64::from(k as u32 * side);
+            image::imageops::overlay(&mut grid, &v.front, x, 0);
+            image::imageops::overlay(&mut grid, &v.back, x, i64::from(side));
+            image::imageops::overlay(&mut grid, &pred, x, i64::from(2 * side));
+        }
+    }
+    let n = val.len().max(1) as f64;
+    println!("validation: PSNR {:.2} dB, SSIM {:.3}", p / n, s / n);
+    manikin::io::image::write_png(out.join(format!("samples_{steps}.png")), &grid)
+        .unwrap_or_else(|e| fail(&e.to_string()));
+    plot_losses(&out.join("losses.png"), &history).unwrap_or_else(|e| fail(&e.to_string()));
+    trainer
+        .g
+        .save_file(out.join("generator"))
+        .unwrap_or_else(|e| fail(&e.to_string()));
+    println!(
+        "wrote {}/generator.bpk, samples and losses.png",
+        out.display()
+    );
+}
