@@ -2,23 +2,28 @@
 //! the front view and its mask; the table gives PSNR, SSIM, MSE (0–255) and VIFp (sewar's per-channel
 //! convention), mean ± standard deviation over the test split (garments unseen in training).
 //!
-//! Methods so far are the non-learned baselines: the front copied as the back, the front mirrored (the back
-//! view is seen from behind, so a mirrored front matches its silhouette), and the mean training back
-//! (masked to the silhouette). The conditional GAN joins this table when it lands.
+//! Methods: the non-learned baselines — the front copied as the back, the front mirrored (the back view is seen
+//! from behind, so a mirrored front matches its silhouette), the mean training back (masked to the
+//! silhouette) — and the conditional GAN (the shipped weights, or `--generator DIR/generator` from
+//! `train_back_gan`).
 //!
 //! ```text
 //! cargo run --release --example back_texture_eval                     # table + out/back_texture_eval.png
 //! cargo run --release --example back_texture_eval -- --dataset DIR --json out/back_texture_eval.json
 //! ```
-//! Without `--dataset`, a data set of 300 bodies at 128² is generated in memory (like `make_texture_dataset`).
+//! Without `--dataset`, a data set of 1,000 bodies at 128² is generated in memory (like `make_texture_dataset`;
+//! 700 train, 100 test pairs).
 
 use std::path::PathBuf;
 use std::process::exit;
 
 use manikin::io::{Rgba, RgbaImage};
-use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin::texgan::dataset::{read_split, render_pair, Outfit, Sample, Split};
+use manikin::smplx::{builtin, LoadOptions};
+use manikin::texgan::burn::tensor::Device;
+use manikin::texgan::dataset::{masked, read_split, Sample, Split};
+use manikin::texgan::gan::{predict_back, shipped, GeneratorConfig};
 use manikin::texgan::metrics::{mse, psnr, ssim, vifp, Planes};
+use manikin::texture::synthetic_split;
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");
@@ -27,38 +32,10 @@ fn fail(msg: &str) -> ! {
 
 fn generate(count: u32, size: u32) -> (Vec<Sample>, Vec<Sample>) {
     let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
-    let rest = model.template();
-    let (mut train, mut test) = (Vec::new(), Vec::new());
-    for i in 0..count {
-        let p = builtin::sample_params(&model, u64::from(i) + 1000);
-        let body = model
-            .forward(&Params {
-                global_orient: [0.0; 3],
-                ..p
-            })
-            .unwrap_or_else(|e| fail(&e.to_string()));
-        let garment = i / 2;
-        let pair = render_pair(
-            &body.vertices,
-            &rest,
-            model.faces(),
-            &Outfit::new(garment, i),
-            size,
-        )
-        .unwrap_or_else(|e| fail(&e.to_string()));
-        let s = Sample {
-            name: format!("{i:05}"),
-            front: pair.front,
-            back: pair.back,
-            mask: pair.mask,
-        };
-        match Split::of_garment(garment) {
-            Split::Train => train.push(s),
-            Split::Test => test.push(s),
-            Split::Val => {}
-        }
-    }
-    (train, test)
+    let split = |which| {
+        synthetic_split(&model, count, size, which).unwrap_or_else(|e| fail(&e.to_string()))
+    };
+    (split(Split::Train), split(Split::Test))
 }
 
 fn mirrored(img: &RgbaImage) -> RgbaImage {
@@ -87,17 +64,6 @@ fn mean_back(train: &[Sample]) -> RgbaImage {
     out
 }
 
-/// `img` kept inside `mask`, background transparent black: a prediction only paints the body.
-fn masked(img: &RgbaImage, mask: &RgbaImage) -> RgbaImage {
-    let mut out = img.clone();
-    for (p, m) in out.pixels_mut().zip(mask.pixels()) {
-        if m.0[0] == 0 {
-            *p = Rgba([0, 0, 0, 0]);
-        }
-    }
-    out
-}
-
 struct Row {
     method: &'static str,
     values: [Vec<f64>; 4],
@@ -112,7 +78,8 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
 }
 
 fn main() {
-    let (mut dataset, mut json) = (None::<PathBuf>, None::<PathBuf>);
+    let (mut dataset, mut json, mut generator) =
+        (None::<PathBuf>, None::<PathBuf>, None::<PathBuf>);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -122,6 +89,7 @@ fn main() {
         match a.as_str() {
             "--dataset" => dataset = Some(v().into()),
             "--json" => json = Some(v().into()),
+            "--generator" => generator = Some(v().into()),
             other => fail(&format!("unknown argument {other}")),
         }
     }
@@ -130,7 +98,7 @@ fn main() {
             read_split(dir, Split::Train).unwrap_or_else(|e| fail(&e.to_string())),
             read_split(dir, Split::Test).unwrap_or_else(|e| fail(&e.to_string())),
         ),
-        None => generate(300, 128),
+        None => generate(1000, 128),
     };
     if train.is_empty() || test.is_empty() {
         fail("the data set needs train and test samples");
@@ -141,6 +109,12 @@ fn main() {
         test.len()
     );
     let mean = mean_back(&train);
+    let device = Device::flex();
+    let g = match &generator {
+        Some(path) => GeneratorConfig::load(path, &device).map(|(_, g)| g),
+        None => shipped(&device),
+    }
+    .unwrap_or_else(|e| fail(&e.to_string()));
     type Predictor<'a> = Box<dyn Fn(&Sample) -> RgbaImage + 'a>;
     let methods: Vec<(&str, Predictor)> = vec![
         ("copy front", Box::new(|s: &Sample| s.front.clone())),
@@ -151,6 +125,12 @@ fn main() {
         (
             "mean training back",
             Box::new(|s: &Sample| masked(&mean, &mirrored(&s.mask))),
+        ),
+        (
+            "GAN (ours)",
+            Box::new(|s: &Sample| {
+                predict_back(&g, &s.front, &s.mask).unwrap_or_else(|e| fail(&e.to_string()))
+            }),
         ),
     ];
     let mut rows = Vec::new();

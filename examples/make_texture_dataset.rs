@@ -13,8 +13,9 @@
 use std::path::PathBuf;
 use std::process::exit;
 
-use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin::texgan::dataset::{render_pair, write_pair, Outfit, Split};
+use manikin::smplx::{builtin, LoadOptions};
+use manikin::texgan::dataset::write_pair;
+use manikin::texture::synthetic_pair;
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");
@@ -45,31 +46,18 @@ fn main() {
         }
     }
     let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
-    let rest = model.template();
     let preview_n = count.min(8);
     let mut preview = image::RgbaImage::new(size * preview_n, size * 2);
     let mut per_split = [0u32; 3];
     for i in 0..count {
-        let p = builtin::sample_params(&model, u64::from(i) + 1000);
-        // Facing the camera: the data set is about texture, not orientation.
-        let body = model
-            .forward(&Params {
-                global_orient: [0.0; 3],
-                ..p
-            })
-            .unwrap_or_else(|e| fail(&e.to_string()));
-        let garment = i / 2;
-        let outfit = Outfit::new(garment, i);
-        let pair = render_pair(&body.vertices, &rest, model.faces(), &outfit, size)
-            .unwrap_or_else(|e| fail(&e.to_string()));
-        let split = Split::of_garment(garment);
-        per_split[split as usize] += 1;
-        write_pair(&out, split, &format!("{i:05}"), &pair).unwrap_or_else(|e| fail(&e.to_string()));
+        let p = synthetic_pair(&model, i, size).unwrap_or_else(|e| fail(&e.to_string()));
+        per_split[p.split as usize] += 1;
+        write_pair(&out, p.split, &p.name, &p.pair).unwrap_or_else(|e| fail(&e.to_string()));
         if i < preview_n {
-            image::imageops::overlay(&mut preview, &pair.front, i64::from(i * size), 0);
+            image::imageops::overlay(&mut preview, &p.pair.front, i64::from(i * size), 0);
             image::imageops::overlay(
                 &mut preview,
-                &pair.back,
+                &p.pair.back,
                 i64::from(i * size),
                 i64::from(size),
             );

@@ -4,22 +4,24 @@
 //!
 //! ```text
 //! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 2000] [--batch 4] \
-//!     [--seed 1] [--size 128]
+//!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250]
 //! ```
 //! Writes `OUT/checkpoint/` (every 100 steps), `OUT/samples_STEP.png` (validation fronts, true backs,
 //! predictions), `OUT/losses.png` and `OUT/generator.bpk` at the end.
 
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::process::exit;
 
 use burn::module::Module;
 use burn::tensor::Device;
 use indicatif::{ProgressBar, ProgressStyle};
-use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin::texgan::dataset::{read_split, render_pair, Outfit, Sample, Split};
-use manikin::texgan::gan::{to_image, to_tensor, TrainConfig};
+use manikin::smplx::{builtin, LoadOptions};
+use manikin::texgan::dataset::{masked, read_split, Sample, Split};
+use manikin::texgan::gan::{to_image, to_tensor, Generator, GeneratorConfig, TrainConfig};
 use manikin::texgan::metrics::{psnr, ssim, Planes};
 use manikin::texgan::train::{train, TrainOptions};
+use manikin::texture::synthetic_split;
 use plotters::prelude::*;
 
 fn fail(msg: &str) -> ! {
@@ -29,38 +31,37 @@ fn fail(msg: &str) -> ! {
 
 fn synthetic(count: u32, size: u32) -> (Vec<Sample>, Vec<Sample>) {
     let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
-    let rest = model.template();
-    let (mut train, mut val) = (Vec::new(), Vec::new());
-    for i in 0..count {
-        let p = builtin::sample_params(&model, u64::from(i) + 1000);
-        let body = model
-            .forward(&Params {
-                global_orient: [0.0; 3],
-                ..p
-            })
-            .unwrap_or_else(|e| fail(&e.to_string()));
-        let garment = i / 2;
-        let pair = render_pair(
-            &body.vertices,
-            &rest,
-            model.faces(),
-            &Outfit::new(garment, i),
-            size,
-        )
-        .unwrap_or_else(|e| fail(&e.to_string()));
-        let s = Sample {
-            name: format!("{i:05}"),
-            front: pair.front,
-            back: pair.back,
-            mask: pair.mask,
-        };
-        match Split::of_garment(garment) {
-            Split::Train => train.push(s),
-            Split::Val => val.push(s),
-            Split::Test => {}
+    let split = |which| {
+        synthetic_split(&model, count, size, which).unwrap_or_else(|e| fail(&e.to_string()))
+    };
+    (split(Split::Train), split(Split::Val))
+}
+
+/// Mean PSNR and SSIM of the generator on `val`, and a grid of the first six (fronts, true backs, predictions).
+fn validate(g: &Generator, val: &[Sample], side: u32) -> (f64, f64, manikin::io::RgbaImage) {
+    let device = Device::flex();
+    let (mut p, mut s) = (0.0, 0.0);
+    let shown = val.len().min(6) as u32;
+    let mut grid = manikin::io::RgbaImage::new(side * shown.max(1), side * 3);
+    for (k, v) in val.iter().enumerate() {
+        let pred = masked(
+            &to_image(g.forward(
+                to_tensor(&[&v.front], false, &device),
+                to_tensor(&[&v.mask], true, &device),
+            )),
+            &image::imageops::flip_horizontal(&v.mask),
+        );
+        p += psnr(&Planes::rgb(&v.back), &Planes::rgb(&pred)).unwrap_or(0.0);
+        s += ssim(&Planes::rgb(&v.back), &Planes::rgb(&pred)).unwrap_or(0.0);
+        if (k as u32) < shown {
+            let x = i64::from(k as u32 * side);
+            image::imageops::overlay(&mut grid, &v.front, x, 0);
+            image::imageops::overlay(&mut grid, &v.back, x, i64::from(side));
+            image::imageops::overlay(&mut grid, &pred, x, i64::from(2 * side));
         }
     }
-    (train, val)
+    let n = val.len().max(1) as f64;
+    (p / n, s / n, grid)
 }
 
 fn plot_losses(
@@ -99,14 +100,17 @@ fn plot_losses(
 }
 
 fn main() {
-    let (mut dataset, mut out, mut steps, mut batch, mut seed, mut size) = (
+    let (mut dataset, mut out, mut steps, mut batch, mut seed, mut size, mut width, mut every) = (
         None::<PathBuf>,
         PathBuf::from("out/gan"),
         2000usize,
         4usize,
         1u64,
         128u32,
+        16usize,
+        250usize,
     );
+    let mut count = 1000u32;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -131,6 +135,21 @@ fn main() {
                     .parse()
                     .unwrap_or_else(|_| fail("--seed needs a number"))
             }
+            "--count" => {
+                count = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--count needs a number"))
+            }
+            "--width" => {
+                width = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--width needs a number"))
+            }
+            "--validate-every" => {
+                every = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--validate-every needs a number"))
+            }
             "--size" => {
                 size = v()
                     .parse()
@@ -144,7 +163,7 @@ fn main() {
             read_split(dir, Split::Train).unwrap_or_else(|e| fail(&e.to_string())),
             read_split(dir, Split::Val).unwrap_or_else(|e| fail(&e.to_string())),
         ),
-        None => synthetic(300, size),
+        None => synthetic(count, size),
     };
     let side = train_set
         .first()
@@ -171,50 +190,41 @@ fn main() {
         checkpoint_every: 100,
         dir: out.clone(),
         depth,
-        width: 32,
+        width,
         config: TrainConfig::default(),
     };
     let mut history = Vec::new();
-    let trainer = train(&train_set, &options, |step, l| {
+    let mut curve = Vec::new();
+    let trainer = train(&train_set, &options, |step, l, t| {
         bar.set_position(step as u64 + 1);
+        history.push((step, l.d, l.l1));
+        if every > 0 && ((step + 1) % every == 0 || step + 1 == steps) {
+            let (p, s, grid) = validate(&t.g.clone().valid(), &val, side);
+            curve.push((step + 1, p, s));
+            bar.suspend(|| println!("step {}: validation PSNR {p:.2} dB, SSIM {s:.3}", step + 1));
+            if let Err(e) =
+                manikin::io::image::write_png(out.join(format!("samples_{}.png", step + 1)), &grid)
+            {
+                bar.suspend(|| eprintln!("could not write the sample grid: {e}"));
+            }
+        }
         bar.set_message(format!(
             "D {:.3}  G adv {:.3}  L1 {:.3}  FM {:.3}",
             l.d, l.g_adv, l.l1, l.fm
         ));
-        history.push((step, l.d, l.l1));
+        ControlFlow::Continue(())
     })
     .unwrap_or_else(|e| fail(&e.to_string()));
     bar.finish();
-    let g = trainer.g.clone().valid();
-    let device = Device::flex();
-    let (mut p, mut s) = (0.0, 0.0);
-    let shown = val.len().min(6) as u32;
-    let mut grid = manikin::io::RgbaImage::new(side * shown.max(1), side * 3);
-    for (k, v) in val.iter().enumerate() {
-        let pred = to_image(g.forward(
-            to_tensor(&[&v.front], false, &device),
-            to_tensor(&[&v.mask], true, &device),
-        ));
-        p += psnr(&Planes::rgb(&v.back), &Planes::rgb(&pred)).unwrap_or(0.0);
-        s += ssim(&Planes::rgb(&v.back), &Planes::rgb(&pred)).unwrap_or(0.0);
-        if (k as u32) < shown {
-            let x = i64::from(k as u32 * side);
-            image::imageops::overlay(&mut grid, &v.front, x, 0);
-            image::imageops::overlay(&mut grid, &v.back, x, i64::from(side));
-            image::imageops::overlay(&mut grid, &pred, x, i64::from(2 * side));
-        }
-    }
-    let n = val.len().max(1) as f64;
-    println!("validation: PSNR {:.2} dB, SSIM {:.3}", p / n, s / n);
-    manikin::io::image::write_png(out.join(format!("samples_{steps}.png")), &grid)
-        .unwrap_or_else(|e| fail(&e.to_string()));
+    let (p, s, _) = validate(&trainer.g.clone().valid(), &val, side);
+    println!("validation: PSNR {p:.2} dB, SSIM {s:.3}");
     plot_losses(&out.join("losses.png"), &history).unwrap_or_else(|e| fail(&e.to_string()));
-    trainer
-        .g
-        .save_file(out.join("generator"))
+    let config = GeneratorConfig { depth, width };
+    config
+        .save(&trainer.g, &out.join("generator"))
         .unwrap_or_else(|e| fail(&e.to_string()));
     println!(
-        "wrote {}/generator.bpk, samples and losses.png",
+        "wrote {}/generator.bpk (+ generator.json), samples_STEP.png and losses.png; validation curve {curve:?}",
         out.display()
     );
 }

@@ -49,6 +49,15 @@ pub use manikin_smplx as smplx;
 #[cfg(feature = "texgan")]
 pub use manikin_texgan as texgan;
 
+mod error;
+pub use error::{Error, Result};
+#[cfg(feature = "pipeline")]
+pub mod pipeline;
+#[cfg(all(feature = "smplx", feature = "bspline"))]
+pub mod stitch;
+#[cfg(all(feature = "smplx", feature = "texgan"))]
+pub mod texture;
+
 /// The README's library example, compiled and run as a doctest so it stays true.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]

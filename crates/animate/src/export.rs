@@ -27,6 +27,21 @@ pub struct ExportOptions {
     pub clip_name: String,
 }
 
+/// A skinned mesh in its skeleton's rest pose, as plain data (what [`gltf_skinned`] exports).
+#[derive(Clone, Copy, Debug)]
+pub struct SkinnedMesh<'a> {
+    /// Rest positions.
+    pub positions: &'a [[f32; 3]],
+    /// Triangles.
+    pub triangles: &'a [[u32; 3]],
+    /// Texture coordinates per corner: `(vt, ft)`, one UV triangle per triangle (`None`: no UVs).
+    pub uv: Option<(&'a [[f32; 2]], &'a [[u32; 3]])>,
+    /// Dense skin weights, `positions.len() × joints` (reduced to the top four per vertex on export).
+    pub weights: &'a [f32],
+    /// Morph targets: a name and one offset per vertex.
+    pub morphs: &'a [(String, Vec<[f32; 3]>)],
+}
+
 /// The glTF model of `model` with `options.betas`, animated by `clip` (on [`Skeleton::smplx`] of the same betas).
 ///
 /// The mesh is the shaped rest mesh (all joints at identity: flat hands, T-pose) split at UV seams when the
@@ -49,16 +64,67 @@ pub fn gltf_model(
             dense[v * nj + j] = w;
         }
     }
-    let (mesh, origin) = match model.uv() {
-        Some(uv) => Mesh::split_uv_seams(&positions, model.faces(), &uv.vt, &uv.ft)?,
+    let expression_names = manikin_smplx::builtin::EXPRESSIONS;
+    let morphs: Vec<(String, Vec<[f32; 3]>)> = (0..options.expressions.min(model.num_expression()))
+        .map(|e| {
+            let dir = model
+                .blend_direction(model.num_betas() + e)
+                .expect("in range");
+            (
+                expression_names
+                    .get(e)
+                    .map_or(format!("expression{e}"), |n| n.replace(' ', "_")),
+                dir.iter().map(|d| d.to_array()).collect(),
+            )
+        })
+        .collect();
+    let mesh = SkinnedMesh {
+        positions: &positions,
+        triangles: model.faces(),
+        uv: model.uv().map(|uv| (&uv.vt[..], &uv.ft[..])),
+        weights: &dense,
+        morphs: &morphs,
+    };
+    gltf_skinned(&skeleton, &mesh, clip, options)
+}
+
+/// The glTF model of a skinned `mesh` on `skeleton` (its rest pose), animated by `clip`; `options.betas` and
+/// `options.expressions` are not used (the mesh carries its shape and morphs).
+pub fn gltf_skinned(
+    skeleton: &Skeleton,
+    mesh: &SkinnedMesh,
+    clip: Option<&Clip>,
+    options: &ExportOptions,
+) -> Result<GltfModel> {
+    let nj = skeleton.len();
+    let nv = mesh.positions.len();
+    if mesh.weights.len() != nv * nj
+        || mesh.morphs.iter().any(|m| m.1.len() != nv)
+        || mesh.triangles.iter().flatten().any(|&i| i as usize >= nv)
+    {
+        return Err(crate::Error::Shape {
+            what: "skinned mesh (weights, morph offsets, triangle indices)".into(),
+            expected: format!(
+                "{} weights ({nv} vertices × {nj} joints), {nv} offsets per morph, indices < {nv}",
+                nv * nj
+            ),
+            got: format!(
+                "{} weights, morphs of {:?} offsets",
+                mesh.weights.len(),
+                mesh.morphs.iter().map(|m| m.1.len()).collect::<Vec<_>>()
+            ),
+        });
+    }
+    let (geometry, origin) = match mesh.uv {
+        Some((vt, ft)) => Mesh::split_uv_seams(mesh.positions, mesh.triangles, vt, ft)?,
         None => (
             Mesh {
-                positions: positions.clone(),
+                positions: mesh.positions.to_vec(),
                 normals: None,
                 uvs: None,
-                triangles: model.faces().to_vec(),
+                triangles: mesh.triangles.to_vec(),
             },
-            (0..positions.len() as u32).collect(),
+            (0..nv as u32).collect(),
         ),
     };
     let remap = |v: &[f32], stride: usize| -> Vec<f32> {
@@ -71,28 +137,23 @@ pub fn gltf_model(
             })
             .collect()
     };
-    let skin = top4_weights(&remap(&dense, nj), nj)?;
-    let normals = manikin_io::vertex_normals(&mesh.positions, &mesh.triangles)
+    let skin = top4_weights(&remap(mesh.weights, nj), nj)?;
+    let normals = manikin_io::vertex_normals(&geometry.positions, &geometry.triangles)
         .into_iter()
         .map(|n| n.to_array())
         .collect();
-    let mesh = Mesh {
+    let geometry = Mesh {
         normals: Some(normals),
-        ..mesh
+        ..geometry
     };
-    let mut morphs = Vec::new();
-    let expression_names = manikin_smplx::builtin::EXPRESSIONS;
-    for e in 0..options.expressions.min(model.num_expression()) {
-        let dir = model
-            .blend_direction(model.num_betas() + e)
-            .expect("in range");
-        morphs.push(MorphTarget {
-            name: expression_names
-                .get(e)
-                .map_or(format!("expression{e}"), |n| n.replace(' ', "_")),
-            positions: origin.iter().map(|&o| dir[o as usize].to_array()).collect(),
-        });
-    }
+    let morphs = mesh
+        .morphs
+        .iter()
+        .map(|(name, offsets)| MorphTarget {
+            name: name.clone(),
+            positions: origin.iter().map(|&o| offsets[o as usize]).collect(),
+        })
+        .collect();
     let joints = (0..nj)
         .map(|j| Joint {
             name: skeleton.names[j].clone(),
@@ -119,7 +180,7 @@ pub fn gltf_model(
         } else {
             options.name.clone()
         },
-        mesh,
+        mesh: geometry,
         skeleton: joints,
         skin: Some(skin),
         morphs,

@@ -6,7 +6,7 @@
 //! | skeletons and clips | [`Skeleton`] (from BVH, from SMPL-X), [`Clip`] (from BVH, from positions-only tracks) |
 //! | retargeting | [`Retarget`], [`JointMap`] (conventions detected by name, or a user map) |
 //! | motion curves | [`MotionCurves`] (smooth, resample, time-warp, loop, compress, keyframes), [`blend`], [`smooth`] |
-//! | export | [`gltf_model`]: skinned, animated, expression morph targets |
+//! | export | [`gltf_model`], [`gltf_skinned`] (any skinned mesh): skinned, animated, expression morph targets |
 //! | motion library (synthetic) | [`library::record`], [`library::dataset`]: the ten UTKinect actions, Kinect tracks and BVH |
 //! | action matching | [`classify::evaluate`] (DTW and covariance 1-NN, leave one subject out), [`utkinect::load`] |
 //!
@@ -26,7 +26,7 @@ pub mod utkinect;
 pub use clip::{Clip, Skeleton};
 pub use curves::{angle_between, blend, largest_step_deg, smooth, Compressed, Fit, MotionCurves};
 pub use error::{Error, Result};
-pub use export::{gltf_clip, gltf_model, ExportOptions};
+pub use export::{gltf_clip, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh};
 pub use retarget::{
     normalize, Convention, JointMap, Quality, Retarget, Units, CONVENTIONS, REQUIRED,
 };

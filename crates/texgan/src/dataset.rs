@@ -228,6 +228,17 @@ pub fn render_pair(
     })
 }
 
+/// `img` kept inside `mask` (255 inside), the background transparent black: a prediction only paints the body.
+pub fn masked(img: &RgbaImage, mask: &RgbaImage) -> RgbaImage {
+    let mut out = img.clone();
+    for (p, m) in out.pixels_mut().zip(mask.pixels()) {
+        if m.0[0] == 0 {
+            *p = manikin_io::Rgba([0, 0, 0, 0]);
+        }
+    }
+    out
+}
+
 /// A data-set split.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Split {

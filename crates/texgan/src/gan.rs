@@ -1,13 +1,36 @@
 //! The conditional GAN (pix2pix style, in burn): a U-Net generator G(front, mask) → back and a conditional
 //! PatchGAN discriminator on (front, back) pairs; loss = λ_fm·feature matching (the perceptual term without
 //! downloadable weights) + λ_L1·L1 + adversarial (BCE with logits).
+//!
+//! Both networks work in the back view's frame: a view from behind sees the body mirrored, so the front is
+//! flipped left–right first, and the generator predicts a correction of that mirrored front (in logit space,
+//! its last layer starting at zero) rather than the whole back — it starts at the mirrored-front baseline and
+//! learns what differs (prints, face against hair, shading).
 
 use burn::module::Module;
 use burn::nn::conv::{Conv2d, Conv2dConfig, ConvTranspose2d, ConvTranspose2dConfig};
+use burn::nn::Initializer;
 use burn::nn::{BatchNorm, BatchNormConfig, Dropout, DropoutConfig, PaddingConfig2d};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{activation, Device, Tensor, TensorData};
 use manikin_io::RgbaImage;
+
+/// burn's CPU backend keeps one random generator per process; whoever seeds it holds this lock until done
+/// drawing, so two trainings (or tests) in one process cannot interleave their draws.
+static BACKEND_RNG: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Runs `f` with burn's random generator seeded with `seed` and no other thread drawing from it meanwhile
+/// (initialisation and dropout inside `f` are then a function of `seed` alone).
+pub fn with_seed<R>(device: &Device, seed: u64, f: impl FnOnce() -> R) -> R {
+    let _guard = BACKEND_RNG.lock().unwrap_or_else(|p| p.into_inner());
+    device.seed(seed);
+    f()
+}
+
+/// Left–right mirror of `[B, C, H, W]` images: the front as seen from behind.
+pub fn mirror(x: Tensor<4>) -> Tensor<4> {
+    x.flip([3])
+}
 
 fn down(cin: usize, cout: usize, device: &Device) -> Conv2d {
     Conv2dConfig::new([cin, cout], [4, 4])
@@ -47,7 +70,7 @@ pub struct Generator {
 }
 
 impl Generator {
-    /// A generator for images of side `2^depth`; input 4 channels (RGB + mask), output RGB in [−1, 1].
+    /// A generator for images of side `2^depth`; input 4 channels (RGB + mask, mirrored), output RGB in [−1, 1].
     pub fn new(depth: usize, width: usize, device: &Device) -> Self {
         assert!(depth >= 3, "at least three levels");
         let ch = |i: usize| width << i.min(3);
@@ -78,7 +101,12 @@ impl Generator {
         Self {
             downs,
             ups,
-            out: up(2 * ch(0), 3, device),
+            // Zero at the start: the untrained generator returns the mirrored front.
+            out: ConvTranspose2dConfig::new([2 * ch(0), 3], [4, 4])
+                .with_stride([2, 2])
+                .with_padding([1, 1])
+                .with_initializer(Initializer::Zeros)
+                .init(device),
         }
     }
 
@@ -91,7 +119,11 @@ impl Generator {
 
     /// The predicted back (RGB in [−1, 1]) of `front` ([B, 3, H, W] in [−1, 1]) with `mask` ([B, 1, H, W] in {0, 1}).
     pub fn forward(&self, front: Tensor<4>, mask: Tensor<4>) -> Tensor<4> {
-        let mut x = Tensor::cat(vec![front, mask], 1);
+        let mirrored = mirror(front);
+        // atanh of the mirrored front (pulled off ±1), so a zero correction returns it unchanged.
+        let y = mirrored.clone() * 0.98;
+        let base = ((y.clone() + 1.0) / (y.neg() + 1.0)).log() * 0.5;
+        let mut x = Tensor::cat(vec![mirrored, mirror(mask)], 1);
         let mut skips = Vec::with_capacity(self.downs.len());
         for (i, d) in self.downs.iter().enumerate() {
             if i > 0 {
@@ -112,8 +144,99 @@ impl Generator {
             }
             x = Tensor::cat(vec![x, skips[depth - 2 - k].clone()], 1);
         }
-        activation::tanh(self.out.forward(activation::relu(x)))
+        activation::tanh(base + self.out.forward(activation::relu(x)))
     }
+}
+
+/// The shape of a generator, saved next to its weights (`NAME.json` beside `NAME.bpk`) so a file says what
+/// network it holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct GeneratorConfig {
+    /// U-Net levels (the image side is `2^depth`).
+    pub depth: usize,
+    /// Filters in the first layer.
+    pub width: usize,
+}
+
+impl GeneratorConfig {
+    /// Writes `g` to `path.bpk` and this shape to `path.json`.
+    pub fn save(&self, g: &Generator, path: &std::path::Path) -> crate::Result<()> {
+        let json = serde_json::to_string_pretty(self).expect("plain struct");
+        manikin_io::write_atomic(&path.with_extension("json"), json.as_bytes())?;
+        g.clone()
+            .save_file(path.with_extension("bpk"))
+            .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))
+    }
+
+    /// Reads a generator written by [`GeneratorConfig::save`] (`path` without extension) onto `device`.
+    pub fn load(path: &std::path::Path, device: &Device) -> crate::Result<(Self, Generator)> {
+        let json_path = path.with_extension("json");
+        let text = std::fs::read_to_string(&json_path).map_err(|e| {
+            crate::Error::Io(manikin_io::Error::Io {
+                path: json_path.clone(),
+                source: e,
+            })
+        })?;
+        let config: Self = serde_json::from_str(&text)
+            .map_err(|e| crate::Error::Input(format!("{}: {e}", json_path.display())))?;
+        if !(3..=10).contains(&config.depth) || !(1..=512).contains(&config.width) {
+            return Err(crate::Error::Input(format!(
+                "{}: depth {} / width {} out of range (3..=10, 1..=512)",
+                json_path.display(),
+                config.depth,
+                config.width
+            )));
+        }
+        let g = Generator::new(config.depth, config.width, device)
+            .try_load_file(path.with_extension("bpk"))
+            .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))?;
+        Ok((config, g))
+    }
+}
+
+/// The shape of the [`shipped`] generator.
+pub const SHIPPED: GeneratorConfig = GeneratorConfig {
+    depth: 7,
+    width: 16,
+};
+
+/// The default generator shipped with the crate: 128², trained on the **synthetic** front/back set of the
+/// built-in body (`cargo run --release --example train_back_gan -- --steps 2000`, seed 1; figures in
+/// BENCHMARKS.md). It knows procedural clothes on the built-in body, not real photos.
+pub fn shipped(device: &Device) -> crate::Result<Generator> {
+    static WEIGHTS: &[u8] = include_bytes!("../weights/back_128.bpk");
+    let record = burn::store::ModuleRecord::from_bytes(burn::tensor::Bytes::from_bytes_vec(
+        WEIGHTS.to_vec(),
+    ))
+    .map_err(|e| crate::Error::Input(format!("shipped weights: {e}")))?;
+    Generator::new(SHIPPED.depth, SHIPPED.width, device)
+        .try_load_record(record)
+        .map_err(|e| crate::Error::Input(format!("shipped weights: {e}")))
+}
+
+/// The back predicted by `g` for one `front` and its `mask` (white inside), both `2^depth` square; the result
+/// is painted inside the mirrored mask only (background transparent black).
+pub fn predict_back(
+    g: &Generator,
+    front: &RgbaImage,
+    mask: &RgbaImage,
+) -> crate::Result<RgbaImage> {
+    let side = 1u32 << g.downs.len();
+    if front.dimensions() != (side, side) || mask.dimensions() != (side, side) {
+        return Err(crate::Error::Input(format!(
+            "the generator takes {side}×{side} images, got front {:?} and mask {:?}",
+            front.dimensions(),
+            mask.dimensions()
+        )));
+    }
+    let device = Device::flex();
+    let g = g.clone().valid();
+    let out = to_image(g.forward(
+        to_tensor(&[front], false, &device),
+        to_tensor(&[mask], true, &device),
+    ));
+    let mirrored = RgbaImage::from_fn(side, side, |x, y| *mask.get_pixel(side - 1 - x, y));
+    Ok(crate::dataset::masked(&out, &mirrored))
 }
 
 /// Conditional PatchGAN (70×70 receptive field at 3 + 2 layers) on (front, back) pairs, returning its
@@ -151,9 +274,9 @@ impl Discriminator {
         Self { convs, norms }
     }
 
-    /// Patch logits and the activations after each hidden layer.
+    /// Patch logits and the activations after each hidden layer (the front is mirrored onto the back's frame).
     pub fn forward(&self, front: Tensor<4>, back: Tensor<4>) -> (Tensor<4>, Vec<Tensor<4>>) {
-        let mut x = Tensor::cat(vec![front, back], 1);
+        let mut x = Tensor::cat(vec![mirror(front), back], 1);
         let mut features = Vec::new();
         let last = self.convs.len() - 1;
         for (i, (c, n)) in self.convs.iter().zip(&self.norms).enumerate() {
@@ -266,15 +389,23 @@ impl Trainer {
         Ok(())
     }
 
-    /// One pix2pix step on a batch: D on real and detached fake pairs, then G on a fresh D pass.
-    pub fn step(&mut self, front: Tensor<4>, mask: Tensor<4>, back: Tensor<4>) -> StepLosses {
+    /// One pix2pix step on a batch at learning rate `config.lr · lr_scale`: D on real and detached fake pairs,
+    /// then G on a fresh D pass.
+    pub fn step(
+        &mut self,
+        front: Tensor<4>,
+        mask: Tensor<4>,
+        back: Tensor<4>,
+        lr_scale: f64,
+    ) -> StepLosses {
+        let lr = self.config.lr * lr_scale;
         let fake = self.g.forward(front.clone(), mask.clone());
         let (real_logits, real_features) = self.d.forward(front.clone(), back.clone());
         let (fake_logits, _) = self.d.forward(front.clone(), fake.clone().detach());
         let loss_d = (bce(real_logits, 1.0) + bce(fake_logits, 0.0)) * 0.5;
         let d_value = loss_d.clone().into_scalar::<f32>();
         let grads = GradientsParams::from_grads(loss_d.backward(), &self.d);
-        self.d = self.opt_d.step(self.config.lr, self.d.clone(), grads);
+        self.d = self.opt_d.step(lr, self.d.clone(), grads);
 
         let (logits, features) = self.d.forward(front, fake.clone());
         let adv = bce(logits, 1.0);
@@ -292,7 +423,7 @@ impl Trainer {
         );
         let loss_g = adv + l1 * self.config.l1 + fm * self.config.feature_matching;
         let grads = GradientsParams::from_grads(loss_g.backward(), &self.g);
-        self.g = self.opt_g.step(self.config.lr, self.g.clone(), grads);
+        self.g = self.opt_g.step(lr, self.g.clone(), grads);
         // Batch norm keeps its latest running statistics per thread until read with a sync; fold them in now
         // so evaluation and checkpoints see the same values.
         for n in self.g.norms().chain(self.d.norms.iter().flatten()) {
@@ -357,7 +488,10 @@ mod tests {
     #[test]
     fn a_few_steps_fit_one_pair() {
         let device = Device::flex().autodiff();
-        device.seed(7);
+        with_seed(&device, 7, || fit_one_pair(&device));
+    }
+
+    fn fit_one_pair(device: &Device) {
         let size = 32u32;
         let front = RgbaImage::from_fn(size, size, |x, y| {
             manikin_io::Rgba([(x * 8) as u8, (y * 8) as u8, 128, 255])
@@ -367,9 +501,9 @@ mod tests {
         });
         let mask = RgbaImage::from_fn(size, size, |_, _| manikin_io::Rgba([255, 255, 255, 255]));
         let (f, m, b) = (
-            to_tensor(&[&front], false, &device),
-            to_tensor(&[&mask], true, &device),
-            to_tensor(&[&back], false, &device),
+            to_tensor(&[&front], false, device),
+            to_tensor(&[&mask], true, device),
+            to_tensor(&[&back], false, device),
         );
         let mut t = Trainer::new(
             5,
@@ -378,12 +512,24 @@ mod tests {
                 lr: 1e-3,
                 ..TrainConfig::default()
             },
-            &device,
+            device,
         );
-        let first = t.step(f.clone(), m.clone(), b.clone());
+        let untrained = to_tensor(
+            &[&to_image(t.g.forward(f.clone(), m.clone()))],
+            false,
+            device,
+        );
+        // The front mirrored (and pulled 2 % towards grey), up to 8-bit rounding.
+        let mirrored = mirror(f.clone()) * 0.98;
+        let start = (untrained - mirrored).abs().max().into_scalar::<f32>();
+        assert!(
+            start < 0.005,
+            "untrained G is the mirrored front (off by {start})"
+        );
+        let first = t.step(f.clone(), m.clone(), b.clone(), 1.0);
         let mut last = first;
         for _ in 0..60 {
-            last = t.step(f.clone(), m.clone(), b.clone());
+            last = t.step(f.clone(), m.clone(), b.clone(), 1.0);
         }
         assert!(first.l1.is_finite() && last.d.is_finite());
         assert!(last.l1 < 0.5 * first.l1, "L1 {} → {}", first.l1, last.l1);

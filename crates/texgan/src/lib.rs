@@ -21,4 +21,7 @@ pub mod render;
 #[cfg(feature = "gan")]
 pub mod train;
 
+/// The burn version the networks are built with (for devices, tensors and records).
+#[cfg(feature = "gan")]
+pub use burn;
 pub use error::{Error, Result};

@@ -2,13 +2,16 @@
 //! last checkpoint and ends with the same weights as an uninterrupted run at the same seed (weights, both
 //! optimisers' state and the step are saved; data order and dropout masks are functions of seed and step).
 
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
 use burn::module::Module;
 use burn::tensor::Device;
 
 use crate::dataset::Sample;
-use crate::gan::{to_tensor, Discriminator, Generator, StepLosses, TrainConfig, Trainer};
+use crate::gan::{
+    to_tensor, with_seed, Discriminator, Generator, StepLosses, TrainConfig, Trainer,
+};
 use crate::{Error, Result};
 
 /// How to train.
@@ -85,12 +88,23 @@ fn save_checkpoint(dir: &Path, t: &Trainer, step: usize) -> Result<()> {
     Ok(())
 }
 
-/// Trains on `data`, calling `on_step(step, losses)` after every step; resumes from `options.dir` if a checkpoint
-/// is there.
+/// The pix2pix schedule: the full learning rate for the first half of the run, then linearly down to zero.
+pub fn lr_scale(step: usize, steps: usize) -> f64 {
+    let half = steps / 2;
+    if step < half {
+        1.0
+    } else {
+        (steps - step) as f64 / (steps - half) as f64
+    }
+}
+
+/// Trains on `data`, calling `on_step(step, losses, trainer)` after every step (and after that step's checkpoint, if one
+/// is due); resumes from `options.dir` if a checkpoint is there. `on_step` returning `ControlFlow::Break` stops
+/// at once, as a killed process would: the steps since the last checkpoint are not saved.
 pub fn train(
     data: &[Sample],
     options: &TrainOptions,
-    mut on_step: impl FnMut(usize, StepLosses),
+    mut on_step: impl FnMut(usize, StepLosses, &Trainer) -> ControlFlow<()>,
 ) -> Result<Trainer> {
     if data.is_empty() || options.batch == 0 {
         return Err(Error::Input(
@@ -98,13 +112,14 @@ pub fn train(
         ));
     }
     let device = Device::flex().autodiff();
-    device.seed(options.seed);
-    let mut trainer = Trainer::new(
-        options.depth,
-        options.width,
-        options.config.clone(),
-        &device,
-    );
+    let mut trainer = with_seed(&device, options.seed, || {
+        Trainer::new(
+            options.depth,
+            options.width,
+            options.config.clone(),
+            &device,
+        )
+    });
     let ckpt = options.dir.join("checkpoint");
     let mut start = 0;
     if ckpt.join("step").exists() {
@@ -113,13 +128,20 @@ pub fn train(
             .trim()
             .parse()
             .map_err(|e| record(&ckpt, e))?;
-        trainer.g = Generator::new(options.depth, options.width, &device).load_file(ckpt.join("g"));
-        trainer.d = Discriminator::new(options.width, &device).load_file(ckpt.join("d"));
+        trainer.g = with_seed(&device, options.seed, || {
+            Generator::new(options.depth, options.width, &device)
+        })
+        .try_load_file(ckpt.join("g"))
+        .map_err(|e| record(&ckpt, e))?;
+        trainer.d = with_seed(&device, options.seed, || {
+            Discriminator::new(options.width, &device)
+        })
+        .try_load_file(ckpt.join("d"))
+        .map_err(|e| record(&ckpt, e))?;
         trainer.load_optimizers(&ckpt)?;
         start = step;
     }
     for step in start..options.steps {
-        device.seed(options.seed.wrapping_add(1 + step as u64));
         let idx = batch_indices(data.len(), options.batch, options.seed, step);
         let pick = |f: fn(&Sample) -> &manikin_io::RgbaImage| {
             idx.iter().map(|&i| f(&data[i])).collect::<Vec<_>>()
@@ -127,10 +149,15 @@ pub fn train(
         let front = to_tensor(&pick(|s| &s.front), false, &device);
         let mask = to_tensor(&pick(|s| &s.mask), true, &device);
         let back = to_tensor(&pick(|s| &s.back), false, &device);
-        let losses = trainer.step(front, mask, back);
-        on_step(step, losses);
+        let scale = lr_scale(step, options.steps);
+        let losses = with_seed(&device, options.seed.wrapping_add(1 + step as u64), || {
+            trainer.step(front, mask, back, scale)
+        });
         if options.checkpoint_every > 0 && (step + 1) % options.checkpoint_every == 0 {
             save_checkpoint(&options.dir, &trainer, step + 1)?;
+        }
+        if on_step(step, losses, &trainer).is_break() {
+            break;
         }
     }
     Ok(trainer)
@@ -190,23 +217,38 @@ mod tests {
         let base = std::env::temp_dir().join(format!("texgan_resume_{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&base);
         let d = data();
-        let whole = train(&d, &options(base.join("a"), 6), |_, _| {}).unwrap();
-        let again = train(&d, &options(base.join("c"), 6), |_, _| {}).unwrap();
-        let (a0, c0) = (output(&whole, &d[0]), output(&again, &d[0]));
+        let go = |_, _, _: &Trainer| ControlFlow::Continue(());
+        let whole = train(&d, &options(base.join("a"), 6), go).unwrap();
+        let again = train(&d, &options(base.join("c"), 6), go).unwrap();
         assert_eq!(
-            a0, c0,
+            output(&whole, &d[0]),
+            output(&again, &d[0]),
             "two uninterrupted runs at one seed agree bit for bit"
         );
-        // "Killed" after step 3 (its checkpoint written), then started again with the full step count.
-        let three = train(&d, &options(base.join("b"), 3), |_, _| {}).unwrap();
-        let reloaded = train(&d, &options(base.join("b"), 3), |_, _| {}).unwrap();
+        let reloaded = train(&d, &options(base.join("a"), 6), |s, _, _: &Trainer| {
+            panic!("nothing left to do, yet step {s} ran")
+        })
+        .unwrap();
         assert_eq!(
-            output(&three, &d[0]),
+            output(&whole, &d[0]),
             output(&reloaded, &d[0]),
-            "a checkpoint reloads exactly"
+            "the final checkpoint reloads exactly"
         );
+        // "Killed" after step 4: the checkpoint of step 3 is on disk, step 4's work is lost.
+        let killed = |s: usize, _, _: &Trainer| {
+            if s == 4 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        };
+        train(&d, &options(base.join("b"), 6), killed).unwrap();
         let mut seen = Vec::new();
-        let resumed = train(&d, &options(base.join("b"), 6), |s, _| seen.push(s)).unwrap();
+        let resumed = train(&d, &options(base.join("b"), 6), |s, _, _: &Trainer| {
+            seen.push(s);
+            ControlFlow::Continue(())
+        })
+        .unwrap();
         assert_eq!(seen, vec![3, 4, 5], "resumes after the last checkpoint");
         let (a, b) = (output(&whole, &d[0]), output(&resumed, &d[0]));
         let diff = a
@@ -215,6 +257,32 @@ mod tests {
             .map(|(x, y)| (x - y).abs())
             .fold(0.0f32, f32::max);
         assert!(diff == 0.0, "resumed run differs by {diff}");
+        std::fs::remove_dir_all(&base).ok();
+    }
+
+    #[test]
+    fn the_learning_rate_decays_to_zero_over_the_second_half() {
+        assert_eq!(lr_scale(0, 10), 1.0);
+        assert_eq!(lr_scale(4, 10), 1.0);
+        assert_eq!(lr_scale(5, 10), 1.0);
+        assert!((lr_scale(9, 10) - 0.2).abs() < 1e-12);
+        assert!((0..7).all(|s| lr_scale(s, 7) > 0.0 && lr_scale(s, 7) <= 1.0));
+    }
+
+    #[test]
+    fn a_damaged_checkpoint_is_an_error_not_a_panic() {
+        let base = std::env::temp_dir().join(format!("texgan_damaged_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&base);
+        let d = data();
+        train(&d, &options(base.clone(), 3), |_, _, _| {
+            ControlFlow::Continue(())
+        })
+        .unwrap();
+        std::fs::write(base.join("checkpoint/g.bpk"), b"not a burnpack").unwrap();
+        let err = train(&d, &options(base.clone(), 6), |_, _, _| {
+            ControlFlow::Continue(())
+        });
+        assert!(matches!(err, Err(Error::Input(_))), "{:?}", err.err());
         std::fs::remove_dir_all(&base).ok();
     }
 }

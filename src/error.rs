@@ -1,0 +1,32 @@
+//! One error type for the pipeline: each member crate's error, or bad input found by the facade itself.
+
+/// Errors of the facade.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Reading or writing a file failed.
+    #[cfg(feature = "io")]
+    #[error(transparent)]
+    Io(#[from] manikin_io::Error),
+    /// The body model failed (loading, forward pass, fitting).
+    #[cfg(feature = "smplx")]
+    #[error(transparent)]
+    Smplx(#[from] manikin_smplx::Error),
+    /// Back texture or atlas baking failed.
+    #[cfg(feature = "texgan")]
+    #[error(transparent)]
+    Texgan(#[from] manikin_texgan::Error),
+    /// Retargeting, motion curves or export failed.
+    #[cfg(feature = "animate")]
+    #[error(transparent)]
+    Animate(#[from] manikin_animate::Error),
+    /// Fitting or stitching B-splines failed.
+    #[cfg(feature = "bspline")]
+    #[error(transparent)]
+    Bspline(#[from] manikin_bspline::Error),
+    /// The input does not make sense (says what and why).
+    #[error("{0}")]
+    Input(String),
+}
+
+/// Results of the facade.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

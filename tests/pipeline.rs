@@ -1,0 +1,103 @@
+//! The pipeline on its defaults (synthetic demo input): a watertight stitched body, a textured skinned GLB
+//! with expression morphs and one animation whose bones, read back, follow the retargeted motion.
+
+use manikin::io::gltf::read_glb;
+use manikin::pipeline::{AvatarBuilder, Motion};
+
+#[test]
+fn the_default_avatar_is_watertight_textured_and_animated() {
+    let mut stages = Vec::new();
+    let avatar = AvatarBuilder::default()
+        .build(|s| stages.push(s.name))
+        .expect("defaults run");
+    assert_eq!(
+        stages,
+        ["body", "front", "hands", "back", "texture", "motion", "export"]
+    );
+    let s = &avatar.summary;
+    assert!(s.watertight, "stitched body has no open boundary");
+    assert!(
+        avatar.body.seams.len() == 2 && s.vertices > 13_826,
+        "both hands refined"
+    );
+    for seam in &avatar.body.seams {
+        // No crease: the blend bends at most a little more than the forearm's own facets.
+        assert!(
+            seam.bridge_dihedral <= 1.25 * seam.forearm_dihedral,
+            "{} seam bends {:.1}° vs forearm {:.1}°",
+            seam.side,
+            seam.bridge_dihedral.to_degrees(),
+            seam.forearm_dihedral.to_degrees()
+        );
+    }
+    assert!(s.texture_seen > 0.95, "front and back cover the atlas");
+    assert!(s.synthetic_input);
+
+    let back = read_glb(&avatar.glb().unwrap()).expect("our GLB reads back");
+    assert_eq!(back.skeleton.len(), 55);
+    assert_eq!(back.clips.len(), 1);
+    assert_eq!(back.morphs.len(), 10);
+    let tex = back.texture.as_ref().expect("texture");
+    assert_eq!(tex.dimensions(), (512, 512));
+    // Bone world positions in the file at a few frames = the retargeted clip's forward kinematics.
+    let mut worst = 0.0f64;
+    for f in [0, avatar.clip.frames() / 3, avatar.clip.frames() - 1] {
+        let t = (f as f64 / avatar.clip.fps) as f32;
+        let file = back.pose(&back.clips[0], t);
+        let ours = avatar.clip.positions(&avatar.skeleton, f);
+        for (j, m) in file.iter().enumerate() {
+            let p = m.w_axis.truncate().as_dvec3();
+            worst = worst.max((p - ours[j]).length());
+        }
+    }
+    assert!(worst < 1e-4, "bones read back differ by {worst} m");
+}
+
+#[test]
+fn bad_inputs_get_clear_errors() {
+    // A front image without a mask or transparency.
+    let opaque =
+        manikin::io::RgbaImage::from_pixel(64, 64, manikin::io::Rgba([200, 180, 160, 255]));
+    let err = AvatarBuilder {
+        front: Some(opaque.clone()),
+        motion: Motion::Still,
+        ..Default::default()
+    }
+    .build(|_| {})
+    .err()
+    .expect("needs a mask");
+    assert!(err.to_string().contains("mask"), "{err}");
+    // Not square.
+    let wide = manikin::io::RgbaImage::new(80, 64);
+    let err = AvatarBuilder {
+        front: Some(wide),
+        ..Default::default()
+    }
+    .build(|_| {})
+    .err()
+    .expect("square only");
+    assert!(err.to_string().contains("square"), "{err}");
+    // Keypoints for no person.
+    let err = AvatarBuilder {
+        front: Some(opaque),
+        keypoints: Some(manikin::io::openpose::Person::default()),
+        ..Default::default()
+    }
+    .build(|_| {})
+    .err()
+    .expect("no person");
+    assert!(err.to_string().contains("no person"), "{err}");
+    // A motion of an unknown skeleton lists what it could not map.
+    let bvh = manikin::io::bvh::Bvh::parse(
+        "HIERARCHY\nROOT Thing\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.033\n0 0 0\n",
+    )
+    .unwrap();
+    let err = AvatarBuilder {
+        motion: Motion::BvhData(Box::new(bvh)),
+        ..Default::default()
+    }
+    .build(|_| {})
+    .err()
+    .expect("unknown skeleton");
+    assert!(err.to_string().contains("could not map"), "{err}");
+}
