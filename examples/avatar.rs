@@ -8,7 +8,8 @@
 //! Without arguments it runs on the built-in synthetic body, a synthetic demo front (a procedural outfit the
 //! GAN never saw in training), the shipped GAN weights and the built-in synthetic walk. Writes `OUT/avatar.glb`,
 //! `OUT/preview.png` (a frame of the animated, textured avatar), `OUT/turntable.gif`, `OUT/summary.json`
-//! (stage timings and counts) and the views used (`OUT/front.png`, `OUT/back.png`, `OUT/texture.png`).
+//! (stage timings and counts), the views used (`OUT/front.png`, `OUT/back.png`, `OUT/texture.png`) and
+//! `OUT/overview.png` (front, predicted back, atlas, three turntable frames).
 
 use std::path::PathBuf;
 use std::process::exit;
@@ -114,15 +115,39 @@ fn main() {
     let preview_s = t.elapsed().as_secs_f64();
     bar.set_message("turntable");
     let t = Instant::now();
-    let turntable = (0..24).map(|k| {
-        let yaw = std::f32::consts::TAU * k as f32 / 24.0;
-        Frame::from_parts(
-            flatten(&avatar.render(d * k as f64 / 24.0, yaw, 256)),
-            0,
-            0,
-            Delay::from_numer_denom_ms(1000 / 12, 1),
-        )
-    });
+    let frames: Vec<image::RgbaImage> = (0..24)
+        .map(|k| {
+            let yaw = std::f32::consts::TAU * k as f32 / 24.0;
+            flatten(&avatar.render(d * k as f64 / 24.0, yaw, 256))
+        })
+        .collect();
+    // One picture of it all: front in, predicted back, the atlas, three turntable frames.
+    let mut overview = image::RgbaImage::from_pixel(256 * 6, 256, image::Rgba([255; 4]));
+    let small = |img: &manikin::io::RgbaImage| {
+        flatten(&image::imageops::resize(
+            img,
+            256,
+            256,
+            image::imageops::FilterType::Triangle,
+        ))
+    };
+    for (k, img) in [
+        small(&avatar.front),
+        small(&avatar.back),
+        small(&avatar.texture),
+        frames[3].clone(),
+        frames[9].clone(),
+        frames[15].clone(),
+    ]
+    .iter()
+    .enumerate()
+    {
+        image::imageops::overlay(&mut overview, img, 256 * k as i64, 0);
+    }
+    write_png("overview.png", &overview);
+    let turntable = frames
+        .into_iter()
+        .map(|f| Frame::from_parts(f, 0, 0, Delay::from_numer_denom_ms(1000 / 12, 1)));
     let mut gif = Vec::new();
     {
         let mut enc = GifEncoder::new_with_speed(&mut gif, 10);

@@ -5,7 +5,8 @@
 //! Methods: the non-learned baselines — the front copied as the back, the front mirrored (the back view is seen
 //! from behind, so a mirrored front matches its silhouette), the mean training back (masked to the
 //! silhouette) — and the conditional GAN (the shipped weights, or `--generator DIR/generator` from
-//! `train_back_gan`).
+//! `train_back_gan`). `--train-baselines STEPS` also trains an autoencoder and a VAE of the same encoder and
+//! decoder (no skips) in the same run and adds their rows.
 //!
 //! ```text
 //! cargo run --release --example back_texture_eval                     # table + out/back_texture_eval.png
@@ -21,8 +22,11 @@ use manikin::io::{Rgba, RgbaImage};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::tensor::Device;
 use manikin::texgan::dataset::{masked, read_split, Sample, Split};
-use manikin::texgan::gan::{predict_back, shipped, GeneratorConfig};
+use manikin::texgan::gan::{
+    predict_back, shipped, Backend, Generator, GeneratorConfig, Kind, TrainConfig,
+};
 use manikin::texgan::metrics::{mse, psnr, ssim, vifp, Planes};
+use manikin::texgan::train::{train_baseline, TrainOptions};
 use manikin::texture::synthetic_split;
 
 fn fail(msg: &str) -> ! {
@@ -80,6 +84,7 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
 fn main() {
     let (mut dataset, mut json, mut generator) =
         (None::<PathBuf>, None::<PathBuf>, None::<PathBuf>);
+    let mut baseline_steps = 0usize;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -90,6 +95,11 @@ fn main() {
             "--dataset" => dataset = Some(v().into()),
             "--json" => json = Some(v().into()),
             "--generator" => generator = Some(v().into()),
+            "--train-baselines" => {
+                baseline_steps = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--train-baselines needs a step count"))
+            }
             other => fail(&format!("unknown argument {other}")),
         }
     }
@@ -115,8 +125,46 @@ fn main() {
         None => shipped(&device),
     }
     .unwrap_or_else(|e| fail(&e.to_string()));
+    // The autoencoder baselines: the generator's encoder and decoder without skips, trained here on the
+    // training split with the GAN's optimiser, batches and seed (L1, + KL for the VAE).
+    let baselines: Vec<(&str, Generator)> = if baseline_steps > 0 {
+        [
+            ("autoencoder", Kind::Autoencoder),
+            ("VAE", Kind::Variational),
+        ]
+        .into_iter()
+        .map(|(name, kind)| {
+            let options = TrainOptions {
+                steps: baseline_steps,
+                batch: 4,
+                seed: 1,
+                checkpoint_every: 0,
+                dir: PathBuf::new(),
+                depth: 7,
+                width: 16,
+                config: TrainConfig::default(),
+                backend: Backend::Flex,
+                vgg19: None,
+            };
+            let t = std::time::Instant::now();
+            let g = train_baseline(&train, kind, &options, |step, l1| {
+                if (step + 1) % 250 == 0 {
+                    println!("  {name}: step {} L1 {l1:.3}", step + 1);
+                }
+            })
+            .unwrap_or_else(|e| fail(&e.to_string()));
+            println!(
+                "trained the {name} for {baseline_steps} steps in {:.0} s",
+                t.elapsed().as_secs_f64()
+            );
+            (name, g)
+        })
+        .collect()
+    } else {
+        Vec::new()
+    };
     type Predictor<'a> = Box<dyn Fn(&Sample) -> RgbaImage + 'a>;
-    let methods: Vec<(&str, Predictor)> = vec![
+    let mut methods: Vec<(&str, Predictor)> = vec![
         ("copy front", Box::new(|s: &Sample| s.front.clone())),
         (
             "mirrored front",
@@ -133,6 +181,17 @@ fn main() {
             }),
         ),
     ];
+    for (name, g) in &baselines {
+        methods.insert(
+            methods.len() - 1,
+            (
+                name,
+                Box::new(move |s: &Sample| {
+                    predict_back(g, &s.front, &s.mask).unwrap_or_else(|e| fail(&e.to_string()))
+                }),
+            ),
+        );
+    }
     let mut rows = Vec::new();
     let mut grid = RgbaImage::new(128 * (methods.len() as u32 + 2), 128 * 4);
     for (name, predict) in &methods {

@@ -4,8 +4,10 @@
 //!
 //! ```text
 //! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 2000] [--batch 4] \
-//!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250]
+//!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250] [--backend flex]
 //! ```
+//! (`--backend ndarray|wgpu|cuda` needs `--features ndarray|wgpu|cuda`; `--vgg19 vgg19.pth` — torchvision's
+//! VGG19 `state_dict` — uses the VGG19 perceptual loss instead of discriminator feature matching.)
 //! Writes `OUT/checkpoint/` (every 100 steps), `OUT/samples_STEP.png` (validation fronts, true backs,
 //! predictions), `OUT/losses.png` and `OUT/generator.bpk` at the end.
 
@@ -18,7 +20,7 @@ use burn::tensor::Device;
 use indicatif::{ProgressBar, ProgressStyle};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::dataset::{masked, read_split, Sample, Split};
-use manikin::texgan::gan::{to_image, to_tensor, Generator, GeneratorConfig, TrainConfig};
+use manikin::texgan::gan::{to_image, to_tensor, Backend, Generator, GeneratorConfig, TrainConfig};
 use manikin::texgan::metrics::{psnr, ssim, Planes};
 use manikin::texgan::train::{train, TrainOptions};
 use manikin::texture::synthetic_split;
@@ -111,6 +113,8 @@ fn main() {
         250usize,
     );
     let mut count = 1000u32;
+    let mut backend = Backend::Flex;
+    let mut vgg19 = None::<PathBuf>;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -135,6 +139,15 @@ fn main() {
                     .parse()
                     .unwrap_or_else(|_| fail("--seed needs a number"))
             }
+            "--backend" => {
+                let name = v();
+                backend = Backend::from_name(&name).unwrap_or_else(|| {
+                    fail(&format!(
+                        "backend {name} is not in this build (flex; ndarray, wgpu, cuda with the cargo features of those names)"
+                    ))
+                })
+            }
+            "--vgg19" => vgg19 = Some(v().into()),
             "--count" => {
                 count = v()
                     .parse()
@@ -192,6 +205,8 @@ fn main() {
         depth,
         width,
         config: TrainConfig::default(),
+        backend,
+        vgg19,
     };
     let mut history = Vec::new();
     let mut curve = Vec::new();

@@ -4,18 +4,27 @@
 //! parameters or fitted to keypoints, parts of the mesh replaced and stitched with smooth B-spline blends, the
 //! unseen back predicted by a conditional GAN, and motion retargeted onto the skeleton and exported as glTF.
 //!
-//! This crate is the facade: it re-exports the member crates, each usable on its own.
+//! This crate is the facade: it re-exports the member crates (each usable on its own) and adds what needs
+//! several of them — the end-to-end [`pipeline`], hand replacement ([`stitch`]), the synthetic texture data set
+//! on the built-in body ([`texture`]), one [`fit`] module and a [`prelude`].
 //!
 //! | module | crate | what it does |
 //! |---|---|---|
 //! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
 //! | [`io`] | `manikin-io` | npz, glTF 2.0/GLB (skinned, morphs, textures, animation), BVH, OBJ, PNG/EXR, OpenPose JSON |
 //! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
-//! | [`texgan`] | `manikin-texgan` | back textures: image metrics, the synthetic front/back data set, texture atlas baking (the GAN is next) |
+//! | [`texgan`] | `manikin-texgan` | back textures: the conditional GAN in burn, image metrics, the synthetic front/back data set, texture atlas baking |
 //! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
 //!
-//! The back-texture GAN and the end-to-end pipeline join as they land (see
-//! `ARCHITECTURE.md`).
+//! # Example: the whole pipeline on its defaults
+//! ```no_run
+//! use manikin::prelude::*;
+//! // Built-in body, synthetic demo front, shipped GAN weights, built-in walk.
+//! let avatar = AvatarBuilder::default().build(|stage| println!("{}: {}", stage.name, stage.detail))?;
+//! avatar.write_glb("out/avatar.glb")?;
+//! println!("{} vertices, watertight {}", avatar.summary.vertices, avatar.summary.watertight);
+//! # Ok::<(), manikin::Error>(())
+//! ```
 //!
 //! # Example: fit a trajectory to 1 mm with as few control points as possible
 //! ```
@@ -33,7 +42,8 @@
 //! * `io` (default): the [`io`] module.
 //! * `smplx` (default): the [`smplx`] module.
 //! * `animate` (default): the [`animate`] module.
-//! * `texgan` (default): the [`texgan`] module.
+//! * `texgan` (default): the [`texgan`] module (the GAN on burn's Flex CPU backend).
+//! * `pipeline` (default): the [`pipeline`] module (needs all of the above).
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
 
 #![warn(missing_docs)]
@@ -51,8 +61,12 @@ pub use manikin_texgan as texgan;
 
 mod error;
 pub use error::{Error, Result};
+#[cfg(all(feature = "smplx", feature = "bspline"))]
+pub mod fit;
 #[cfg(feature = "pipeline")]
 pub mod pipeline;
+#[cfg(feature = "pipeline")]
+pub mod prelude;
 #[cfg(all(feature = "smplx", feature = "bspline"))]
 pub mod stitch;
 #[cfg(all(feature = "smplx", feature = "texgan"))]

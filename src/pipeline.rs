@@ -48,6 +48,9 @@ pub enum Motion {
     Bvh(PathBuf),
     /// A BVH already read.
     BvhData(Box<Bvh>),
+    /// Keyframes on the SMPL-X skeleton: `(time in seconds, local rotation of each of the 55 joints, pelvis
+    /// position)`, at least two; the motion is the C² B-spline through them.
+    Keyframes(Vec<(f64, Vec<DQuat>, glam::DVec3)>),
     /// No motion: the rest pose only.
     Still,
 }
@@ -404,6 +407,23 @@ impl AvatarBuilder {
                 )?,
                 "still".to_string(),
             ),
+            Motion::Keyframes(keys) => {
+                if let Some((_, r, _)) = keys.iter().find(|k| k.1.len() != skeleton.len()) {
+                    return Err(bad(format!(
+                        "a keyframe has {} rotations, the SMPL-X skeleton {} joints",
+                        r.len(),
+                        skeleton.len()
+                    )));
+                }
+                let clip = MotionCurves::keyframes(keys)?.resample(self.fps, None)?;
+                let how = format!(
+                    "{} keyframes → {} frames at {} fps",
+                    keys.len(),
+                    clip.frames(),
+                    self.fps
+                );
+                (clip, how)
+            }
             motion => {
                 let (bvh, what) = match motion {
                     Motion::Builtin(action) => (
@@ -420,7 +440,7 @@ impl AvatarBuilder {
                     ),
                     Motion::Bvh(path) => (Bvh::read(path)?, path.display().to_string()),
                     Motion::BvhData(b) => ((**b).clone(), "given BVH".to_string()),
-                    Motion::Still => unreachable!("handled above"),
+                    Motion::Still | Motion::Keyframes(_) => unreachable!("handled above"),
                 };
                 let (source, source_clip) = Clip::from_bvh(&bvh)?;
                 let mut retarget = Retarget::new(&source, &skeleton, None)?;

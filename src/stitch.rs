@@ -540,3 +540,142 @@ fn regress_joints(model: &Model, positions: &[[f32; 3]]) -> Vec<Vec3> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use manikin_smplx::LoadOptions;
+
+    /// An octahedron with two attribute channels that sum to 1 (like skin weights).
+    fn octahedron() -> PartMesh {
+        let positions = vec![
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, -1.0],
+        ];
+        let triangles = vec![
+            [0, 2, 4],
+            [2, 1, 4],
+            [1, 3, 4],
+            [3, 0, 4],
+            [2, 0, 5],
+            [1, 2, 5],
+            [3, 1, 5],
+            [0, 3, 5],
+        ];
+        let attributes = positions
+            .iter()
+            .flat_map(|p: &[f32; 3]| {
+                let w = 0.5 + 0.5 * p[0];
+                [w, 1.0 - w]
+            })
+            .collect();
+        PartMesh {
+            positions,
+            triangles,
+            attributes,
+            stride: 2,
+        }
+    }
+
+    #[test]
+    fn loop_subdivision_keeps_a_closed_mesh_closed_and_weights_summing_to_one() {
+        let m = octahedron().loop_subdivide().unwrap();
+        assert_eq!(m.triangles.len(), 32);
+        assert_eq!(m.positions.len(), 6 + 12);
+        assert!(boundary_loops(&m.triangles, m.positions.len())
+            .unwrap()
+            .is_empty());
+        for v in 0..m.positions.len() {
+            let r = m.row(v);
+            assert!((r[0] + r[1] - 1.0).abs() < 1e-6 && r[0] >= 0.0 && r[1] >= 0.0);
+        }
+        // Loop's limit surface lies inside the control mesh: the old vertices move inwards.
+        assert!(m.positions[0][0] < 1.0 && m.positions[0][0] > 0.5);
+    }
+
+    #[test]
+    fn subdividing_an_open_mesh_keeps_its_boundary_open() {
+        let half = octahedron().select(|v| v != 5);
+        let m = half.loop_subdivide().unwrap();
+        let loops = boundary_loops(&m.triangles, m.positions.len()).unwrap();
+        assert_eq!(loops.len(), 1);
+        assert_eq!(loops[0].len(), 8, "each boundary edge split in two");
+    }
+
+    #[test]
+    fn attributes_come_from_the_closest_surface_point() {
+        let m = octahedron();
+        let a = m.attributes_at(Vec3::new(2.0, 0.0, 0.0));
+        assert!((a[0] - 1.0).abs() < 1e-6, "{a:?}");
+        let mid = m.attributes_at(Vec3::new(0.0, 0.0, 1.5));
+        assert!((mid[0] - 0.5).abs() < 1e-6, "{mid:?}");
+    }
+
+    #[test]
+    fn user_hands_are_stitched_like_the_refined_ones() {
+        let model = manikin_smplx::builtin::model(&LoadOptions::default()).unwrap();
+        let body = PartMesh::of_model(&model, &[], 0).unwrap();
+        let refined = replace_hands(&body, &model, &HandOptions::default()).unwrap();
+        // A "user" hand: the body's own left hand past the cut, in plain positions and triangles.
+        let rest_joints = regress_joints(&model, &body.positions);
+        let hand = |wrist: usize, elbow: usize| {
+            let d = (rest_joints[wrist] - rest_joints[elbow]).normalize();
+            let part = body.select(|v| {
+                let p = Vec3::from(body.positions[v]) - rest_joints[wrist];
+                p.dot(d) > -0.05 && (p - d * p.dot(d)).length() < 0.15
+            });
+            PartMesh {
+                attributes: Vec::new(),
+                ..part
+            }
+        };
+        let options = HandOptions {
+            source: HandSource::Meshes {
+                left: hand(20, 18),
+                right: hand(21, 19),
+            },
+            ..HandOptions::default()
+        };
+        let user = replace_hands(&body, &model, &options).unwrap();
+        assert!(refined.watertight && user.watertight);
+        // Skin weights of every new vertex still sum to one.
+        let nj = model.num_joints();
+        for v in 0..user.mesh.positions.len() {
+            let w: f32 = user.mesh.row(v)[layout::WEIGHTS..layout::WEIGHTS + nj]
+                .iter()
+                .sum();
+            assert!((w - 1.0).abs() < 1e-4, "vertex {v}: weights sum to {w}");
+        }
+        // An open tube (two boundaries) is refused with a message.
+        let ring = |z: f32| {
+            (0..4).map(move |i| {
+                let a = std::f32::consts::FRAC_PI_2 * i as f32;
+                [0.7 + z, 0.09 + 0.03 * a.cos(), 0.03 * a.sin()]
+            })
+        };
+        let tube = PartMesh {
+            positions: ring(0.0).chain(ring(0.05)).collect(),
+            triangles: (0..4u32)
+                .flat_map(|i| {
+                    let j = (i + 1) % 4;
+                    [[i, j, j + 4], [i, j + 4, i + 4]]
+                })
+                .collect(),
+            attributes: Vec::new(),
+            stride: 0,
+        };
+        let bad = HandOptions {
+            source: HandSource::Meshes {
+                left: tube,
+                right: hand(21, 19),
+            },
+            ..HandOptions::default()
+        };
+        let err = replace_hands(&body, &model, &bad).expect_err("refused");
+        assert!(err.to_string().contains("boundary"), "{err}");
+    }
+}

@@ -1,6 +1,16 @@
 //! The **synthetic** front/back data set on the built-in body: random plausible bodies (shape, pose,
 //! expression) facing the camera, in procedural outfits, rendered front and back. Pair `i` wears garment
 //! `i / 2`, and the split is chosen by garment, so test garments are never seen in training.
+//!
+//! ```
+//! use manikin::smplx::{builtin, LoadOptions};
+//! use manikin::texture::synthetic_pair;
+//! let model = builtin::model(&LoadOptions::default())?;
+//! let p = synthetic_pair(&model, 42, 64)?;
+//! assert_eq!(p.pair.front.dimensions(), (64, 64));
+//! println!("{} belongs to the {:?} split", p.name, p.split);
+//! # Ok::<(), manikin::Error>(())
+//! ```
 
 use manikin_smplx::{builtin, Model, Params};
 use manikin_texgan::dataset::{render_pair, Outfit, Pair, Sample, Split};

@@ -101,3 +101,33 @@ fn bad_inputs_get_clear_errors() {
     .expect("unknown skeleton");
     assert!(err.to_string().contains("could not map"), "{err}");
 }
+
+#[test]
+fn keyframes_animate_the_avatar_through_every_key() {
+    use glam::{DQuat, DVec3};
+    let rest = vec![DQuat::IDENTITY; 55];
+    let mut bent = rest.clone();
+    bent[18] = DQuat::from_rotation_y(-1.2); // left elbow
+    let root = DVec3::new(0.0, 0.0, 0.0);
+    let avatar = AvatarBuilder {
+        motion: Motion::Keyframes(vec![
+            (0.0, rest.clone(), root),
+            (0.5, bent, root),
+            (1.0, rest, root),
+        ]),
+        hands: None,
+        ..Default::default()
+    }
+    .build(|_| {})
+    .expect("keyframes run");
+    assert_eq!(avatar.clip.frames(), 31, "1 s at 30 fps");
+    let angle = |f: usize| avatar.clip.frame(f)[18].angle_between(DQuat::IDENTITY);
+    assert!(angle(0) < 1e-6 && angle(30) < 1e-6);
+    assert!(
+        (angle(15) - 1.2).abs() < 1e-3,
+        "passes through the middle key: {}",
+        angle(15)
+    );
+    assert!(avatar.body.seams.is_empty(), "hands kept");
+    assert!(avatar.summary.watertight, "the built-in body is closed");
+}

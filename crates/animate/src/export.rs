@@ -27,6 +27,9 @@ pub struct ExportOptions {
     pub clip_name: String,
 }
 
+/// Per-corner texture coordinates: `vt`, and for each triangle the indices of its corners in `vt`.
+pub type UvCorners<'a> = (&'a [[f32; 2]], &'a [[u32; 3]]);
+
 /// A skinned mesh in its skeleton's rest pose, as plain data (what [`gltf_skinned`] exports).
 #[derive(Clone, Copy, Debug)]
 pub struct SkinnedMesh<'a> {
@@ -35,7 +38,7 @@ pub struct SkinnedMesh<'a> {
     /// Triangles.
     pub triangles: &'a [[u32; 3]],
     /// Texture coordinates per corner: `(vt, ft)`, one UV triangle per triangle (`None`: no UVs).
-    pub uv: Option<(&'a [[f32; 2]], &'a [[u32; 3]])>,
+    pub uv: Option<UvCorners<'a>>,
     /// Dense skin weights, `positions.len() × joints` (reduced to the top four per vertex on export).
     pub weights: &'a [f32],
     /// Morph targets: a name and one offset per vertex.

@@ -8,10 +8,12 @@
 //! learns what differs (prints, face against hair, shading).
 
 use burn::module::Module;
-use burn::nn::conv::{Conv2d, Conv2dConfig, ConvTranspose2d, ConvTranspose2dConfig};
+use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::Initializer;
 use burn::nn::{BatchNorm, BatchNormConfig, Dropout, DropoutConfig, PaddingConfig2d};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::tensor::module::interpolate;
+use burn::tensor::ops::{InterpolateMode, InterpolateOptions};
 use burn::tensor::{activation, Device, Tensor, TensorData};
 use manikin_io::RgbaImage;
 
@@ -27,6 +29,54 @@ pub fn with_seed<R>(device: &Device, seed: u64, f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// Where the networks run: burn picks the device at run time, so one code path serves every backend.
+/// Flex (pure-Rust CPU) is the default; the others need the cargo features of the same name.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Backend {
+    /// burn's Flex CPU backend.
+    #[default]
+    Flex,
+    /// burn's NdArray CPU backend (deprecated by burn, 40–50× slower convolutions than Flex here).
+    #[cfg(feature = "ndarray")]
+    NdArray,
+    /// The first discrete GPU through wgpu.
+    #[cfg(feature = "wgpu")]
+    Wgpu,
+    /// The first CUDA GPU.
+    #[cfg(feature = "cuda")]
+    Cuda,
+}
+
+impl Backend {
+    /// The backend's default device (without autodiff).
+    pub fn device(self) -> Device {
+        match self {
+            Backend::Flex => Device::flex(),
+            #[cfg(feature = "ndarray")]
+            #[allow(deprecated)]
+            Backend::NdArray => Device::ndarray(),
+            #[cfg(feature = "wgpu")]
+            Backend::Wgpu => Device::wgpu(burn::tensor::DeviceKind::DiscreteGpu(0)),
+            #[cfg(feature = "cuda")]
+            Backend::Cuda => Device::cuda(0),
+        }
+    }
+
+    /// The backend named `name` (`flex`, `ndarray`, `wgpu`, `cuda`), if this build has it.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "flex" => Some(Backend::Flex),
+            #[cfg(feature = "ndarray")]
+            "ndarray" => Some(Backend::NdArray),
+            #[cfg(feature = "wgpu")]
+            "wgpu" => Some(Backend::Wgpu),
+            #[cfg(feature = "cuda")]
+            "cuda" => Some(Backend::Cuda),
+            _ => None,
+        }
+    }
+}
+
 /// Left–right mirror of `[B, C, H, W]` images: the front as seen from behind.
 pub fn mirror(x: Tensor<4>) -> Tensor<4> {
     x.flip([3])
@@ -39,11 +89,19 @@ fn down(cin: usize, cout: usize, device: &Device) -> Conv2d {
         .init(device)
 }
 
-fn up(cin: usize, cout: usize, device: &Device) -> ConvTranspose2d {
-    ConvTranspose2dConfig::new([cin, cout], [4, 4])
-        .with_stride([2, 2])
-        .with_padding([1, 1])
+/// The decoder's upsampling: nearest-neighbour ×2, then a 3×3 convolution (no checkerboard artefacts, unlike a
+/// strided transposed convolution).
+fn up(cin: usize, cout: usize, device: &Device) -> Conv2d {
+    Conv2dConfig::new([cin, cout], [3, 3])
+        .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
         .init(device)
+}
+
+fn upsample(x: Tensor<4>) -> Tensor<4> {
+    interpolate(
+        x,
+        InterpolateOptions::new(InterpolateMode::Nearest).with_scale_factor([2.0, 2.0]),
+    )
 }
 
 /// One encoder level: conv 4×4 stride 2, batch norm except at the outermost and innermost levels.
@@ -53,26 +111,48 @@ pub struct DownBlock {
     norm: Option<BatchNorm>,
 }
 
-/// One decoder level: transposed conv 4×4 stride 2, batch norm, dropout on the innermost three.
+/// One decoder level: nearest ×2 and conv 3×3, batch norm, dropout on the innermost three.
 #[derive(Module, Debug)]
 pub struct UpBlock {
-    conv: ConvTranspose2d,
+    conv: Conv2d,
     norm: BatchNorm,
     dropout: Option<Dropout>,
 }
 
+/// Which network: the GAN's U-Net or one of the baselines of the same encoder and decoder.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Kind {
+    /// U-Net with skip connections, predicting a correction of the mirrored front (the GAN's generator).
+    #[default]
+    UNet,
+    /// Plain autoencoder: no skips, the whole back decoded from the bottleneck.
+    Autoencoder,
+    /// Variational autoencoder: a Gaussian bottleneck (mean and log-variance, sampled while training).
+    Variational,
+}
+
 /// U-Net generator with skip connections: `depth` levels (7 for 128², 8 for 256²), `width` filters at the top.
+/// The same encoder and decoder without skips make the autoencoder baselines ([`Kind`]).
 #[derive(Module, Debug)]
 pub struct Generator {
     downs: Vec<DownBlock>,
     ups: Vec<UpBlock>,
-    out: ConvTranspose2d,
+    out: Conv2d,
+    skips: bool,
+    mean: Option<Conv2d>,
+    log_var: Option<Conv2d>,
 }
 
 impl Generator {
     /// A generator for images of side `2^depth`; input 4 channels (RGB + mask, mirrored), output RGB in [−1, 1].
     pub fn new(depth: usize, width: usize, device: &Device) -> Self {
+        Self::of_kind(Kind::UNet, depth, width, device)
+    }
+
+    /// A network of `kind` with the generator's encoder and decoder.
+    pub fn of_kind(kind: Kind, depth: usize, width: usize, device: &Device) -> Self {
         assert!(depth >= 3, "at least three levels");
+        let skips = kind == Kind::UNet;
         let ch = |i: usize| width << i.min(3);
         let mut downs = Vec::with_capacity(depth);
         for i in 0..depth {
@@ -87,8 +167,8 @@ impl Generator {
         let mut ups = Vec::with_capacity(depth - 1);
         for k in 0..depth - 1 {
             let level = depth - 2 - k; // the encoder level whose output this matches
-            let cin = if k == 0 {
-                ch(depth - 1)
+            let cin = if k == 0 || !skips {
+                ch(level + 1)
             } else {
                 2 * ch(level + 1)
             };
@@ -98,15 +178,24 @@ impl Generator {
                 dropout: (k < 3 && depth > 5).then(|| DropoutConfig::new(0.5).init()),
             });
         }
+        let out = Conv2dConfig::new([if skips { 2 } else { 1 } * ch(0), 3], [3, 3])
+            .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1));
+        let bottleneck = || {
+            (kind == Kind::Variational)
+                .then(|| Conv2dConfig::new([ch(depth - 1), ch(depth - 1)], [1, 1]).init(device))
+        };
         Self {
             downs,
             ups,
-            // Zero at the start: the untrained generator returns the mirrored front.
-            out: ConvTranspose2dConfig::new([2 * ch(0), 3], [4, 4])
-                .with_stride([2, 2])
-                .with_padding([1, 1])
-                .with_initializer(Initializer::Zeros)
-                .init(device),
+            // The U-Net's correction starts at zero: the untrained generator returns the mirrored front.
+            out: if skips {
+                out.with_initializer(Initializer::Zeros).init(device)
+            } else {
+                out.init(device)
+            },
+            skips,
+            mean: bottleneck(),
+            log_var: bottleneck(),
         }
     }
 
@@ -117,8 +206,23 @@ impl Generator {
             .chain(self.ups.iter().map(|u| &u.norm))
     }
 
+    /// Folds batch norm's running statistics in: burn keeps the latest per thread until read with a sync, so
+    /// evaluation and checkpoints would otherwise see older values.
+    pub(crate) fn sync_batch_norms(&self) {
+        for n in self.norms() {
+            n.running_mean.value_sync();
+            n.running_var.value_sync();
+        }
+    }
+
     /// The predicted back (RGB in [−1, 1]) of `front` ([B, 3, H, W] in [−1, 1]) with `mask` ([B, 1, H, W] in {0, 1}).
     pub fn forward(&self, front: Tensor<4>, mask: Tensor<4>) -> Tensor<4> {
+        self.forward_kl(front, mask).0
+    }
+
+    /// [`Generator::forward`] and, for the variational kind, the KL divergence of its bottleneck from N(0, I)
+    /// (mean over elements); the bottleneck is sampled only on an autodiff device.
+    pub fn forward_kl(&self, front: Tensor<4>, mask: Tensor<4>) -> (Tensor<4>, Option<Tensor<1>>) {
         let mirrored = mirror(front);
         // atanh of the mirrored front (pulled off ±1), so a zero correction returns it unchanged.
         let y = mirrored.clone() * 0.98;
@@ -135,16 +239,39 @@ impl Generator {
             }
             skips.push(x.clone());
         }
+        let mut kl = None;
+        if let (Some(m), Some(v)) = (&self.mean, &self.log_var) {
+            let (mu, log_var) = (m.forward(x.clone()), v.forward(x));
+            kl = Some(
+                ((mu.clone().powi_scalar(2) + log_var.clone().exp() - log_var.clone() - 1.0) * 0.5)
+                    .mean(),
+            );
+            x = if mu.device().is_autodiff() {
+                let eps = mu.random_like(burn::tensor::Distribution::Normal(0.0, 1.0));
+                mu + (log_var * 0.5).exp() * eps
+            } else {
+                mu
+            };
+        }
         let depth = self.downs.len();
         for (k, u) in self.ups.iter().enumerate() {
-            x = u.conv.forward(activation::relu(x));
+            x = u.conv.forward(upsample(activation::relu(x)));
             x = u.norm.forward(x);
             if let Some(dr) = &u.dropout {
                 x = dr.forward(x);
             }
-            x = Tensor::cat(vec![x, skips[depth - 2 - k].clone()], 1);
+            if self.skips {
+                x = Tensor::cat(vec![x, skips[depth - 2 - k].clone()], 1);
+            }
         }
-        activation::tanh(base + self.out.forward(activation::relu(x)))
+        let out = self.out.forward(upsample(activation::relu(x)));
+        // The U-Net corrects the mirrored front; the autoencoders decode the whole back.
+        let image = if self.skips {
+            activation::tanh(base + out)
+        } else {
+            activation::tanh(out)
+        };
+        (image, kl)
     }
 }
 
@@ -162,7 +289,7 @@ impl GeneratorConfig {
     /// Writes `g` to `path.bpk` and this shape to `path.json`.
     pub fn save(&self, g: &Generator, path: &std::path::Path) -> crate::Result<()> {
         let json = serde_json::to_string_pretty(self).expect("plain struct");
-        manikin_io::write_atomic(&path.with_extension("json"), json.as_bytes())?;
+        manikin_io::write_atomic(path.with_extension("json"), json.as_bytes())?;
         g.clone()
             .save_file(path.with_extension("bpk"))
             .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))
@@ -229,8 +356,8 @@ pub fn predict_back(
             mask.dimensions()
         )));
     }
-    let device = Device::flex();
     let g = g.clone().valid();
+    let device = g.devices().into_iter().next().unwrap_or_else(Device::flex);
     let out = to_image(g.forward(
         to_tensor(&[front], false, &device),
         to_tensor(&[mask], true, &device),
@@ -308,8 +435,10 @@ pub struct TrainConfig {
     pub lr: f64,
     /// Weight of the L1 pixel term.
     pub l1: f32,
-    /// Weight of discriminator feature matching (the perceptual term).
-    pub feature_matching: f32,
+    /// Weight of the perceptual term: discriminator feature matching, or the VGG19 loss when `vgg` is given.
+    pub perceptual: f32,
+    /// VGG19 features for the perceptual term (on the training device; `None`: feature matching).
+    pub vgg: Option<crate::vgg::Vgg19>,
 }
 
 impl Default for TrainConfig {
@@ -317,9 +446,19 @@ impl Default for TrainConfig {
         Self {
             lr: 2e-4,
             l1: 100.0,
-            feature_matching: 10.0,
+            perceptual: 10.0,
+            vgg: None,
         }
     }
+}
+
+/// pix2pix's Adam: β₁ 0.5, β₂ 0.999, ε 1e-8.
+pub(crate) fn adam() -> ModuleOptimizer {
+    AdamConfig::new()
+        .with_beta_1(0.5)
+        .with_beta_2(0.999)
+        .with_epsilon(1e-8)
+        .init()
 }
 
 /// Both networks and their optimisers.
@@ -342,20 +481,13 @@ pub struct StepLosses {
     pub g_adv: f32,
     /// Generator L1 term (unweighted, on [−1, 1] images).
     pub l1: f32,
-    /// Feature-matching term (unweighted).
+    /// Perceptual term (feature matching or VGG19; unweighted).
     pub fm: f32,
 }
 
 impl Trainer {
     /// Fresh networks (`depth` U-Net levels, `width` filters) on `device` (an autodiff device for training).
     pub fn new(depth: usize, width: usize, config: TrainConfig, device: &Device) -> Self {
-        let adam = || {
-            AdamConfig::new()
-                .with_beta_1(0.5)
-                .with_beta_2(0.999)
-                .with_epsilon(1e-8)
-                .init()
-        };
         Self {
             g: Generator::new(depth, width, device),
             d: Discriminator::new(width, device),
@@ -377,15 +509,8 @@ impl Trainer {
     pub fn load_optimizers(&mut self, dir: &std::path::Path) -> crate::Result<()> {
         let err =
             |e: burn::store::RecordError| crate::Error::Input(format!("{}: {e}", dir.display()));
-        let fresh = || {
-            AdamConfig::new()
-                .with_beta_1(0.5)
-                .with_beta_2(0.999)
-                .with_epsilon(1e-8)
-                .init()
-        };
-        self.opt_g = fresh().load(dir.join("opt_g")).map_err(err)?;
-        self.opt_d = fresh().load(dir.join("opt_d")).map_err(err)?;
+        self.opt_g = adam().load(dir.join("opt_g")).map_err(err)?;
+        self.opt_d = adam().load(dir.join("opt_d")).map_err(err)?;
         Ok(())
     }
 
@@ -409,24 +534,26 @@ impl Trainer {
 
         let (logits, features) = self.d.forward(front, fake.clone());
         let adv = bce(logits, 1.0);
-        let l1 = (fake - back).abs().mean();
-        let fm = features
-            .into_iter()
-            .zip(real_features)
-            .map(|(f, r)| (f - r.detach()).abs().mean())
-            .reduce(|a, b| a + b)
-            .expect("hidden layers");
+        let l1 = (fake.clone() - back.clone()).abs().mean();
+        let fm = match &self.config.vgg {
+            Some(vgg) => vgg.loss(fake.clone(), back),
+            None => features
+                .into_iter()
+                .zip(real_features)
+                .map(|(f, r)| (f - r.detach()).abs().mean())
+                .reduce(|a, b| a + b)
+                .expect("hidden layers"),
+        };
         let (adv_v, l1_v, fm_v) = (
             adv.clone().into_scalar::<f32>(),
             l1.clone().into_scalar::<f32>(),
             fm.clone().into_scalar::<f32>(),
         );
-        let loss_g = adv + l1 * self.config.l1 + fm * self.config.feature_matching;
+        let loss_g = adv + l1 * self.config.l1 + fm * self.config.perceptual;
         let grads = GradientsParams::from_grads(loss_g.backward(), &self.g);
         self.g = self.opt_g.step(lr, self.g.clone(), grads);
-        // Batch norm keeps its latest running statistics per thread until read with a sync; fold them in now
-        // so evaluation and checkpoints see the same values.
-        for n in self.g.norms().chain(self.d.norms.iter().flatten()) {
+        self.g.sync_batch_norms();
+        for n in self.d.norms.iter().flatten() {
             n.running_mean.value_sync();
             n.running_var.value_sync();
         }

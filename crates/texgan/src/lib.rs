@@ -20,6 +20,8 @@ pub mod metrics;
 pub mod render;
 #[cfg(feature = "gan")]
 pub mod train;
+#[cfg(feature = "gan")]
+pub mod vgg;
 
 /// The burn version the networks are built with (for devices, tensors and records).
 #[cfg(feature = "gan")]

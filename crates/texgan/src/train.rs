@@ -6,11 +6,10 @@ use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
 use burn::module::Module;
-use burn::tensor::Device;
 
 use crate::dataset::Sample;
 use crate::gan::{
-    to_tensor, with_seed, Discriminator, Generator, StepLosses, TrainConfig, Trainer,
+    to_tensor, with_seed, Backend, Discriminator, Generator, StepLosses, TrainConfig, Trainer,
 };
 use crate::{Error, Result};
 
@@ -33,6 +32,10 @@ pub struct TrainOptions {
     pub width: usize,
     /// Losses and learning rate.
     pub config: TrainConfig,
+    /// Where to run.
+    pub backend: Backend,
+    /// torchvision VGG19 weights (`.pth`) for a VGG perceptual loss instead of feature matching.
+    pub vgg19: Option<PathBuf>,
 }
 
 fn io(path: &Path, e: std::io::Error) -> Error {
@@ -63,6 +66,28 @@ fn batch_indices(n: usize, batch: usize, seed: u64, step: usize) -> Vec<usize> {
             order[pos]
         })
         .collect()
+}
+
+/// The (front, mask, back) tensors of step `step`.
+fn batch(
+    data: &[Sample],
+    options: &TrainOptions,
+    step: usize,
+    device: &burn::tensor::Device,
+) -> (
+    burn::tensor::Tensor<4>,
+    burn::tensor::Tensor<4>,
+    burn::tensor::Tensor<4>,
+) {
+    let idx = batch_indices(data.len(), options.batch, options.seed, step);
+    let pick = |f: fn(&Sample) -> &manikin_io::RgbaImage| {
+        idx.iter().map(|&i| f(&data[i])).collect::<Vec<_>>()
+    };
+    (
+        to_tensor(&pick(|s| &s.front), false, device),
+        to_tensor(&pick(|s| &s.mask), true, device),
+        to_tensor(&pick(|s| &s.back), false, device),
+    )
 }
 
 fn save_checkpoint(dir: &Path, t: &Trainer, step: usize) -> Result<()> {
@@ -111,14 +136,13 @@ pub fn train(
             "training needs pairs and a batch size above 0".into(),
         ));
     }
-    let device = Device::flex().autodiff();
+    let device = options.backend.device().autodiff();
+    let mut config = options.config.clone();
+    if let Some(path) = &options.vgg19 {
+        config.vgg = Some(crate::vgg::Vgg19::load(path, &device)?);
+    }
     let mut trainer = with_seed(&device, options.seed, || {
-        Trainer::new(
-            options.depth,
-            options.width,
-            options.config.clone(),
-            &device,
-        )
+        Trainer::new(options.depth, options.width, config, &device)
     });
     let ckpt = options.dir.join("checkpoint");
     let mut start = 0;
@@ -142,13 +166,7 @@ pub fn train(
         start = step;
     }
     for step in start..options.steps {
-        let idx = batch_indices(data.len(), options.batch, options.seed, step);
-        let pick = |f: fn(&Sample) -> &manikin_io::RgbaImage| {
-            idx.iter().map(|&i| f(&data[i])).collect::<Vec<_>>()
-        };
-        let front = to_tensor(&pick(|s| &s.front), false, &device);
-        let mask = to_tensor(&pick(|s| &s.mask), true, &device);
-        let back = to_tensor(&pick(|s| &s.back), false, &device);
+        let (front, mask, back) = batch(data, options, step, &device);
         let scale = lr_scale(step, options.steps);
         let losses = with_seed(&device, options.seed.wrapping_add(1 + step as u64), || {
             trainer.step(front, mask, back, scale)
@@ -163,9 +181,51 @@ pub fn train(
     Ok(trainer)
 }
 
+/// Trains a baseline of `kind` (an autoencoder or VAE with the generator's encoder and decoder) on `data`
+/// with the L1 loss (+ 10⁻³·KL for the VAE), the same optimiser, schedule, batches and seeds as [`train`]; no
+/// checkpoints (baselines are trained in the evaluation run). `on_step(step, l1)` after every step.
+pub fn train_baseline(
+    data: &[Sample],
+    kind: crate::gan::Kind,
+    options: &TrainOptions,
+    mut on_step: impl FnMut(usize, f32),
+) -> Result<Generator> {
+    use burn::optim::GradientsParams;
+    if data.is_empty() || options.batch == 0 {
+        return Err(Error::Input(
+            "training needs pairs and a batch size above 0".into(),
+        ));
+    }
+    let device = options.backend.device().autodiff();
+    let mut g = with_seed(&device, options.seed, || {
+        Generator::of_kind(kind, options.depth, options.width, &device)
+    });
+    let mut opt = crate::gan::adam();
+    for step in 0..options.steps {
+        let (front, mask, back) = batch(data, options, step, &device);
+        let lr = options.config.lr * lr_scale(step, options.steps);
+        let l1 = with_seed(&device, options.seed.wrapping_add(1 + step as u64), || {
+            let (fake, kl) = g.forward_kl(front, mask);
+            let l1 = (fake - back).abs().mean();
+            let value = l1.clone().into_scalar::<f32>();
+            let loss = match kl {
+                Some(kl) => l1 + kl * 1e-3,
+                None => l1,
+            };
+            let grads = GradientsParams::from_grads(loss.backward(), &g);
+            g = opt.step(lr, g.clone(), grads);
+            g.sync_batch_norms();
+            value
+        });
+        on_step(step, l1);
+    }
+    Ok(g)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use burn::tensor::Device;
     use manikin_io::{Rgba, RgbaImage};
 
     fn data() -> Vec<Sample> {
@@ -199,6 +259,8 @@ mod tests {
             depth: 5,
             width: 4,
             config: TrainConfig::default(),
+            backend: Backend::Flex,
+            vgg19: None,
         }
     }
 
@@ -258,6 +320,18 @@ mod tests {
             .fold(0.0f32, f32::max);
         assert!(diff == 0.0, "resumed run differs by {diff}");
         std::fs::remove_dir_all(&base).ok();
+    }
+
+    #[test]
+    fn the_autoencoder_baselines_learn() {
+        let d = data();
+        for kind in [crate::gan::Kind::Autoencoder, crate::gan::Kind::Variational] {
+            let mut l1 = Vec::new();
+            train_baseline(&d, kind, &options(PathBuf::new(), 80), |_, l| l1.push(l)).unwrap();
+            assert!(l1.iter().all(|x| x.is_finite()));
+            let (first, last) = (l1[0], l1[l1.len() - 5..].iter().sum::<f32>() / 5.0);
+            assert!(last < 0.7 * first, "{kind:?}: L1 {first} → {last}");
+        }
     }
 
     #[test]

@@ -1,0 +1,131 @@
+"""Side-by-side training-step time: our burn GAN (criterion bench) vs a PyTorch pix2pix of the same shape.
+
+Same networks as `manikin_texgan::gan` (U-Net depth 7 in the back view's frame, nearest-neighbour ×2 + 3×3
+convolutions in the decoder, zero-initialised output; conditional PatchGAN 4 conv layers + logits), same losses
+(BCE adversarial + 100·L1 + 10·feature matching), Adam β1 0.5; ngf 32, 128², batch 4, CPU, same thread count.
+
+    python3 scripts/compare/pix2pix_vs_torch.py [--threads 2] [--steps 20]
+
+Needs torch; runs `cargo bench --bench texgan -- "G\\+D step"` for our time and prints both and the ratio.
+"""
+import argparse, re, subprocess, time
+import torch, torch.nn as nn, torch.nn.functional as F
+
+
+def ch(w, i):
+    return w << min(i, 3)
+
+
+class G(nn.Module):
+    def __init__(self, depth=7, w=32):
+        super().__init__()
+        self.depth = depth
+        self.downs = nn.ModuleList()
+        self.dnorms = nn.ModuleList()
+        for i in range(depth):
+            cin = 4 if i == 0 else ch(w, i - 1)
+            self.downs.append(nn.Conv2d(cin, ch(w, i), 4, 2, 1))
+            self.dnorms.append(nn.BatchNorm2d(ch(w, i)) if 0 < i < depth - 1 else nn.Identity())
+        self.ups = nn.ModuleList()
+        self.unorms = nn.ModuleList()
+        self.drops = nn.ModuleList()
+        for k in range(depth - 1):
+            level = depth - 2 - k
+            cin = ch(w, depth - 1) if k == 0 else 2 * ch(w, level + 1)
+            self.ups.append(nn.Conv2d(cin, ch(w, level), 3, 1, 1))
+            self.unorms.append(nn.BatchNorm2d(ch(w, level)))
+            self.drops.append(nn.Dropout(0.5) if (k < 3 and depth > 5) else nn.Identity())
+        self.out = nn.Conv2d(2 * ch(w, 0), 3, 3, 1, 1)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, front, mask):
+        m = torch.flip(front, [3])
+        y = m * 0.98
+        base = 0.5 * torch.log((1 + y) / (1 - y))
+        x = torch.cat([m, torch.flip(mask, [3])], 1)
+        skips = []
+        for i, (c, n) in enumerate(zip(self.downs, self.dnorms)):
+            if i > 0:
+                x = F.leaky_relu(x, 0.2)
+            x = n(c(x))
+            skips.append(x)
+        for k, (c, n, d) in enumerate(zip(self.ups, self.unorms, self.drops)):
+            x = d(n(c(F.interpolate(F.relu(x), scale_factor=2, mode="nearest"))))
+            x = torch.cat([x, skips[self.depth - 2 - k]], 1)
+        return torch.tanh(base + self.out(F.interpolate(F.relu(x), scale_factor=2, mode="nearest")))
+
+
+class D(nn.Module):
+    def __init__(self, w=32):
+        super().__init__()
+        spec = [(6, w, 2, False), (w, 2 * w, 2, True), (2 * w, 4 * w, 2, True), (4 * w, 8 * w, 1, True), (8 * w, 1, 1, False)]
+        self.convs = nn.ModuleList([nn.Conv2d(i, o, 4, s, 1) for i, o, s, _ in spec])
+        self.norms = nn.ModuleList([nn.BatchNorm2d(o) if n else nn.Identity() for _, o, _, n in spec])
+
+    def forward(self, front, back):
+        x = torch.cat([torch.flip(front, [3]), back], 1)
+        feats = []
+        for i, (c, n) in enumerate(zip(self.convs, self.norms)):
+            x = c(x)
+            if i == len(self.convs) - 1:
+                break
+            x = F.leaky_relu(n(x), 0.2)
+            feats.append(x)
+        return x, feats
+
+
+def step(g, d, og, od, front, mask, back):
+    bce = nn.BCEWithLogitsLoss()
+    fake = g(front, mask)
+    rl, rf = d(front, back)
+    fl, _ = d(front, fake.detach())
+    ld = 0.5 * (bce(rl, torch.ones_like(rl)) + bce(fl, torch.zeros_like(fl)))
+    od.zero_grad(); ld.backward(); od.step()
+    lg, ff = d(front, fake)
+    fm = sum((a - b.detach()).abs().mean() for a, b in zip(ff, rf))
+    loss = bce(lg, torch.ones_like(lg)) + 100 * (fake - back).abs().mean() + 10 * fm
+    og.zero_grad(); loss.backward(); og.step()
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--steps", type=int, default=20)
+    a = ap.parse_args()
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(0)
+    g, d = G(), D()
+    og = torch.optim.Adam(g.parameters(), 2e-4, betas=(0.5, 0.999))
+    od = torch.optim.Adam(d.parameters(), 2e-4, betas=(0.5, 0.999))
+    front = torch.rand(4, 3, 128, 128) * 2 - 1
+    back = torch.rand(4, 3, 128, 128) * 2 - 1
+    mask = (torch.rand(4, 1, 128, 128) > 0.5).float()
+    for _ in range(3):
+        step(g, d, og, od, front, mask, back)
+    times = []
+    for _ in range(a.steps):
+        t = time.perf_counter()
+        step(g, d, og, od, front, mask, back)
+        times.append(time.perf_counter() - t)
+    times.sort()
+    torch_s = times[len(times) // 2]
+    print(f"PyTorch {torch.__version__}, {a.threads} threads: {torch_s * 1e3:.0f} ms per G+D step (median of {a.steps})")
+    env = {"RAYON_NUM_THREADS": str(a.threads)}
+    import os
+    out = subprocess.run(
+        ["cargo", "bench", "--bench", "texgan", "--", "G\\+D step"],
+        capture_output=True, text=True, env={**os.environ, **env},
+    ).stdout
+    m = re.search(r"time:\s+\[\S+ \S+ (\S+) (\S+)", out)
+    if not m:
+        print(out)
+        raise SystemExit("could not read the criterion result")
+    value, unit = float(m.group(1)), m.group(2)
+    ours = value * {"s": 1.0, "ms": 1e-3, "µs": 1e-6}[unit]
+    print(f"manikin (burn Flex), {a.threads} threads: {ours * 1e3:.0f} ms per G+D step (criterion median)")
+    print(f"ratio ours / PyTorch: {ours / torch_s:.2f}")
+
+
+if __name__ == "__main__":
+    main()
