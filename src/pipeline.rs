@@ -362,7 +362,8 @@ impl AvatarBuilder {
         let t = Instant::now();
         let (vt, ft) = uv_layout(&body.mesh);
         let photo_pose = skin_with_output(&body.mesh, &model, &posed, &params);
-        let front_rgba = with_alpha(&front, &mask);
+        // Alpha 0 outside the mask: pixels the atlas must not use.
+        let front_rgba = manikin_texgan::dataset::masked(&front, &mask);
         let atlas = bake(
             &photo_pose,
             &body.mesh.triangles,
@@ -568,11 +569,6 @@ fn binary(img: &RgbaImage, inside: impl Fn(&manikin_io::Rgba<u8>) -> bool) -> Rg
     })
 }
 
-/// The image with alpha 0 outside the mask (pixels the atlas must not use).
-fn with_alpha(img: &RgbaImage, mask: &RgbaImage) -> RgbaImage {
-    manikin_texgan::dataset::masked(img, mask)
-}
-
 /// The weak-perspective frame of a keypoint fit: the orthographic scale and offset that best map the fitted
 /// body's joints onto the detected keypoints (least squares).
 fn frame_from_keypoints(
@@ -763,5 +759,39 @@ impl Avatar {
         }
         manikin_io::write_atomic(path, &self.glb()?)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use manikin_smplx::joints::OPENPOSE_BODY25;
+
+    #[test]
+    fn the_keypoint_frame_recovers_an_orthographic_projection() {
+        let model = builtin::model(&LoadOptions::default()).unwrap();
+        let posed = model.forward(&builtin::sample_params(&model, 5)).unwrap();
+        let truth = Frame {
+            x0: -0.9,
+            y0: 0.8,
+            span: 2.1,
+            size: 300,
+        };
+        let body = OPENPOSE_BODY25
+            .iter()
+            .map(|&k| {
+                let p = truth.project(posed.joints[k as usize], View::Front);
+                [p.x, p.y, 1.0]
+            })
+            .collect();
+        let person = Person {
+            body,
+            ..Default::default()
+        };
+        let f = frame_from_keypoints(&posed, &person, 300).unwrap();
+        for (got, want) in [(f.x0, truth.x0), (f.y0, truth.y0), (f.span, truth.span)] {
+            assert!((got - want).abs() < 1e-4, "{f:?} vs {truth:?}");
+        }
+        assert!(frame_from_keypoints(&posed, &Person::default(), 300).is_err());
     }
 }
