@@ -23,7 +23,8 @@ use std::time::Instant;
 use glam::{DQuat, Mat4, Vec3};
 use manikin_animate::library::{self, Action, Variation};
 use manikin_animate::{
-    gltf_skinned, smooth, Clip, ExportOptions, Fit, MotionCurves, Retarget, Skeleton, SkinnedMesh,
+    expression_morph_name, gltf_skinned, smooth, Clip, ExportOptions, Fit, MotionCurves, Retarget,
+    Skeleton, SkinnedMesh,
 };
 use manikin_io::bvh::Bvh;
 use manikin_io::gltf::Model as GltfModel;
@@ -478,15 +479,12 @@ impl AvatarBuilder {
                     .copied()
             })
             .collect();
-        let names = manikin_smplx::builtin::EXPRESSIONS;
         let ne = (m.stride - layout::WEIGHTS - nj) / 3;
         let morphs: Vec<(String, Vec<[f32; 3]>)> = (0..ne)
             .map(|e| {
                 let o = layout::WEIGHTS + nj + 3 * e;
                 (
-                    names
-                        .get(e)
-                        .map_or(format!("expression{e}"), |n| n.replace(' ', "_")),
+                    expression_morph_name(e),
                     (0..m.positions.len())
                         .map(|v| {
                             let r = m.row(v);

@@ -45,6 +45,14 @@ pub struct SkinnedMesh<'a> {
     pub morphs: &'a [(String, Vec<[f32; 3]>)],
 }
 
+/// The morph-target name of expression direction `e`: the built-in body's name for it (`brows_up`), else
+/// `expression{e}`.
+pub fn expression_morph_name(e: usize) -> String {
+    manikin_smplx::builtin::EXPRESSIONS
+        .get(e)
+        .map_or(format!("expression{e}"), |n| n.replace(' ', "_"))
+}
+
 /// The glTF model of `model` with `options.betas`, animated by `clip` (on [`Skeleton::smplx`] of the same betas).
 ///
 /// The mesh is the shaped rest mesh (all joints at identity: flat hands, T-pose) split at UV seams when the
@@ -67,16 +75,13 @@ pub fn gltf_model(
             dense[v * nj + j] = w;
         }
     }
-    let expression_names = manikin_smplx::builtin::EXPRESSIONS;
     let morphs: Vec<(String, Vec<[f32; 3]>)> = (0..options.expressions.min(model.num_expression()))
         .map(|e| {
             let dir = model
                 .blend_direction(model.num_betas() + e)
                 .expect("in range");
             (
-                expression_names
-                    .get(e)
-                    .map_or(format!("expression{e}"), |n| n.replace(' ', "_")),
+                expression_morph_name(e),
                 dir.iter().map(|d| d.to_array()).collect(),
             )
         })

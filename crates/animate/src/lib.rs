@@ -26,7 +26,10 @@ pub mod utkinect;
 pub use clip::{Clip, Skeleton};
 pub use curves::{angle_between, blend, largest_step_deg, smooth, Compressed, Fit, MotionCurves};
 pub use error::{Error, Result};
-pub use export::{gltf_clip, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh, UvCorners};
+pub use export::{
+    expression_morph_name, gltf_clip, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh,
+    UvCorners,
+};
 pub use retarget::{
     normalize, Convention, JointMap, Quality, Retarget, Units, CONVENTIONS, REQUIRED,
 };
