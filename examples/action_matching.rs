@@ -18,7 +18,6 @@ use std::path::PathBuf;
 use std::process::exit;
 use std::time::Instant;
 
-use glam::DVec3;
 use manikin::animate::classify::{evaluate, Method, Report, Sequence};
 use manikin::animate::library::{self, Action, KINECT_FROM_SMPLX};
 use manikin::animate::{gltf_clip, gltf_model, smooth, Clip, ExportOptions, Retarget, Skeleton};
@@ -266,9 +265,15 @@ fn main() {
     }
     let mut results = Vec::new();
     for method in [Method::Dtw, Method::Covariance] {
-        let main = evaluate(&generated, &sources, &labels, method, (fps, fps));
-        let upper = evaluate(&sources, &sources, &labels, method, (fps, fps));
-        let chance = evaluate(&generated, &sources, &shuffled, method, (fps, fps));
+        let run = |queries: &[Sequence], labels: &[Action]| {
+            evaluate(queries, &sources, labels, method, (fps, fps))
+                .unwrap_or_else(|e| fail(&e.to_string()))
+        };
+        let (main, upper, chance) = (
+            run(&generated, &labels),
+            run(&sources, &labels),
+            run(&generated, &shuffled),
+        );
         println!("\n{method:?} 1-NN, leave one subject out:");
         print_report("  generated animations vs source gallery", &main);
         print_report("  control: raw sources vs source gallery", &upper);
@@ -331,5 +336,4 @@ fn main() {
         .unwrap_or_else(|e| fail(&e.to_string()));
         println!("wrote {}", path.display());
     }
-    let _ = DVec3::ZERO;
 }

@@ -4,7 +4,10 @@ Same networks as `manikin_texgan::gan` (U-Net depth 7 in the back view's frame, 
 convolutions in the decoder, zero-initialised output; conditional PatchGAN 4 conv layers + logits), same losses
 (BCE adversarial + 100·L1 + 10·feature matching), Adam β1 0.5; ngf 32, 128², batch 4, CPU, same thread count.
 
-    python3 scripts/compare/pix2pix_vs_torch.py [--threads 2] [--steps 20]
+    python3 scripts/compare/pix2pix_vs_torch.py [--threads 2] [--steps 20] [--folded]
+
+Ours computes each "nearest ×2 + 3×3 conv" as the equal 4×4 stride-2 transposed convolution (`gan::up_conv`);
+`--folded` makes the PyTorch side do the same, for a like-for-like implementation as well as a like-for-like network.
 
 Needs torch; runs `cargo bench --bench texgan -- "G\\+D step"` for our time and prints both and the ratio.
 """
@@ -51,9 +54,23 @@ class G(nn.Module):
             x = n(c(x))
             skips.append(x)
         for k, (c, n, d) in enumerate(zip(self.ups, self.unorms, self.drops)):
-            x = d(n(c(F.interpolate(F.relu(x), scale_factor=2, mode="nearest"))))
+            x = d(n(up_conv(c, F.relu(x))))
             x = torch.cat([x, skips[self.depth - 2 - k]], 1)
-        return torch.tanh(base + self.out(F.interpolate(F.relu(x), scale_factor=2, mode="nearest")))
+        return torch.tanh(base + up_conv(self.out, F.relu(x)))
+
+
+FOLDED = False
+
+
+def up_conv(c, x):
+    """conv(nearest ×2 (x)); with --folded as the equal 4×4 stride-2 transposed convolution, as ours computes it."""
+    if not FOLDED:
+        return c(F.interpolate(x, scale_factor=2, mode="nearest"))
+    w = c.weight
+    for dim in (2, 3):
+        t = [w.narrow(dim, i, 1) for i in range(3)]
+        w = torch.cat([t[2], t[1] + t[2], t[0] + t[1], t[0]], dim)
+    return F.conv_transpose2d(x, w.transpose(0, 1), c.bias, stride=2, padding=1)
 
 
 class D(nn.Module):
@@ -92,7 +109,14 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--steps", type=int, default=20)
+    ap.add_argument("--folded", action="store_true", help="PyTorch decoder as a folded transposed conv too")
     a = ap.parse_args()
+    global FOLDED
+    FOLDED = a.folded
+    if a.folded:  # the two forms are one function
+        c, x = nn.Conv2d(5, 6, 3, 1, 1), torch.randn(2, 5, 7, 9)
+        plain = c(F.interpolate(x, scale_factor=2, mode="nearest"))
+        assert torch.allclose(up_conv(c, x), plain, atol=1e-5)
     torch.set_num_threads(a.threads)
     torch.manual_seed(0)
     g, d = G(), D()
@@ -110,7 +134,8 @@ def main():
         times.append(time.perf_counter() - t)
     times.sort()
     torch_s = times[len(times) // 2]
-    print(f"PyTorch {torch.__version__}, {a.threads} threads: {torch_s * 1e3:.0f} ms per G+D step (median of {a.steps})")
+    form = "folded transposed-conv decoder" if a.folded else "nearest ×2 + conv decoder"
+    print(f"PyTorch {torch.__version__} ({form}), {a.threads} threads: {torch_s * 1e3:.0f} ms per G+D step (median of {a.steps})")
     env = {"RAYON_NUM_THREADS": str(a.threads)}
     import os
     out = subprocess.run(

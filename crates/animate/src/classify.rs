@@ -3,7 +3,9 @@
 
 use glam::DVec3;
 
+use crate::error::{shape_error, value_error};
 use crate::library::{Action, KINECT_PARENTS};
+use crate::Result;
 
 /// A labelled sequence of 20 Kinect joint positions per frame.
 #[derive(Clone, Debug)]
@@ -19,14 +21,43 @@ pub struct Sequence {
 /// Frames per sequence after resampling (DTW cost grows with its square).
 const LENGTH: usize = 32;
 
+impl Sequence {
+    /// Checks the sequence: at least one frame, 20 finite joint positions in each.
+    pub fn check(&self) -> Result<()> {
+        if self.frames.is_empty() {
+            return Err(value_error("sequence", "no frames"));
+        }
+        for (f, p) in self.frames.iter().enumerate() {
+            if p.len() != KINECT_PARENTS.len() {
+                return Err(shape_error(
+                    format!("sequence frame {f}"),
+                    format!("{} joints", KINECT_PARENTS.len()),
+                    p.len().to_string(),
+                ));
+            }
+            if !p.iter().all(|v| v.is_finite()) {
+                return Err(value_error(format!("sequence frame {f}"), "not finite"));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn check_fps(fps: f64) -> Result<()> {
+    if fps.is_finite() && fps > 0.0 {
+        Ok(())
+    } else {
+        Err(value_error("fps", format!("{fps} is not a positive rate")))
+    }
+}
+
 /// Per-frame features: the 19 bone directions in a body-centred frame (pelvis origin, hips defining the
 /// heading, yaw removed), the pelvis height over the lowest foot relative to the leg length, and the pelvis's
 /// horizontal speed in body lengths per second (zero for the first frame).
-pub fn features(seq: &Sequence, fps: f64) -> Vec<Vec<f64>> {
+pub fn features(seq: &Sequence, fps: f64) -> Result<Vec<Vec<f64>>> {
+    seq.check()?;
+    check_fps(fps)?;
     let n = seq.frames.len();
-    if n == 0 {
-        return Vec::new();
-    }
     // Resample to LENGTH frames (linear in time) so clips of any rate and length compare.
     let at = |t: f64| -> Vec<DVec3> {
         let x = t * (n - 1) as f64;
@@ -66,7 +97,7 @@ pub fn features(seq: &Sequence, fps: f64) -> Vec<Vec<f64>> {
         f.push(0.5 * speed);
         out.push(f);
     }
-    out
+    Ok(out)
 }
 
 fn frame_distance(a: &[f64], b: &[f64]) -> f64 {
@@ -107,10 +138,13 @@ pub fn dtw(a: &[Vec<f64>], b: &[Vec<f64>], band: usize) -> f64 {
 
 /// Covariance descriptor: the log of the (regularised) covariance of the features over the whole sequence and
 /// over its halves (a two-level temporal pyramid), upper triangles concatenated; compare with Euclidean
-/// distance (the log-Euclidean metric).
+/// distance (the log-Euclidean metric). Empty for no frames.
 pub fn covariance_descriptor(features: &[Vec<f64>]) -> Vec<f64> {
     let n = features.len();
     let mut out = Vec::new();
+    if n == 0 {
+        return out;
+    }
     for (a, b) in [(0, n), (0, n / 2), (n / 2, n)] {
         let part = &features[a..b.max(a + 1).min(n)];
         let d = part[0].len();
@@ -174,16 +208,40 @@ impl Report {
 }
 
 /// Leave-one-subject-out: every query is matched (1-NN) against the gallery sequences of all *other*
-/// subjects. `gallery_labels` (same order as `gallery`) may be shuffled for a chance-level control.
+/// subjects. `gallery_labels` (same order as `gallery`) may be shuffled for a chance-level control. Fails on a
+/// bad sequence or rate, a label count that is not the gallery's, or a query whose subject is the only one in
+/// the gallery (nothing to match against).
 pub fn evaluate(
     queries: &[Sequence],
     gallery: &[Sequence],
     gallery_labels: &[Action],
     method: Method,
     fps: (f64, f64),
-) -> Report {
-    let q_feat: Vec<Vec<Vec<f64>>> = queries.iter().map(|s| features(s, fps.0)).collect();
-    let g_feat: Vec<Vec<Vec<f64>>> = gallery.iter().map(|s| features(s, fps.1)).collect();
+) -> Result<Report> {
+    if gallery_labels.len() != gallery.len() {
+        return Err(shape_error(
+            "gallery labels",
+            format!("{} (one per gallery sequence)", gallery.len()),
+            gallery_labels.len().to_string(),
+        ));
+    }
+    if let Some(q) = queries
+        .iter()
+        .find(|q| gallery.iter().all(|g| g.subject == q.subject))
+    {
+        return Err(value_error(
+            "gallery",
+            format!("no sequence of a subject other than {}", q.subject),
+        ));
+    }
+    let q_feat = queries
+        .iter()
+        .map(|s| features(s, fps.0))
+        .collect::<Result<Vec<_>>>()?;
+    let g_feat = gallery
+        .iter()
+        .map(|s| features(s, fps.1))
+        .collect::<Result<Vec<_>>>()?;
     let (q_desc, g_desc): (Vec<Vec<f64>>, Vec<Vec<f64>>) = match method {
         Method::Covariance => (
             q_feat.iter().map(|f| covariance_descriptor(f)).collect(),
@@ -228,7 +286,6 @@ pub fn evaluate(
         {
             all += 1;
             right += u32::from(q.action == *p);
-            let _ = q;
         }
         per_subject.push((s, f64::from(right) / f64::from(all.max(1))));
     }
@@ -236,9 +293,9 @@ pub fn evaluate(
         confusion[q.action as usize][*p as usize] += 1;
     }
     let correct: u32 = (0..10).map(|i| confusion[i][i]).sum();
-    Report {
+    Ok(Report {
         accuracy: f64::from(correct) / queries.len().max(1) as f64,
         confusion,
         per_subject,
-    }
+    })
 }

@@ -14,8 +14,11 @@ pub struct Skeleton {
     pub names: Vec<String>,
     /// Parent of each joint; parents come before their children.
     pub parents: Vec<Option<usize>>,
-    /// Rest offset of each joint from its parent (the root's: its rest position).
+    /// Rest offset of each joint from its parent, in the parent's frame (the root's: its rest position).
     pub offsets: Vec<DVec3>,
+    /// Rest orientation of each joint relative to its parent (identity for BVH and SMPL-X skeletons; a rig's
+    /// oriented bones otherwise): a joint's frame is `parent · rest · local`, clip rotations being the `local`.
+    pub rest_rotations: Vec<DQuat>,
 }
 
 impl Skeleton {
@@ -46,11 +49,44 @@ impl Skeleton {
         if offsets.iter().any(|o| !o.is_finite()) {
             return Err(value_error("skeleton", "offsets must be finite"));
         }
+        let rest_rotations = vec![DQuat::IDENTITY; names.len()];
         Ok(Self {
             names,
             parents,
             offsets,
+            rest_rotations,
         })
+    }
+
+    /// The skeleton with oriented rest joints (one unit quaternion per joint, relative to its parent).
+    pub fn with_rest_rotations(mut self, rest: Vec<DQuat>) -> Result<Self> {
+        if rest.len() != self.len() {
+            return Err(shape_error(
+                "rest rotations",
+                format!("{} (one per joint)", self.len()),
+                rest.len().to_string(),
+            ));
+        }
+        if rest
+            .iter()
+            .any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-6)
+        {
+            return Err(value_error(
+                "rest rotations",
+                "must be finite unit quaternions",
+            ));
+        }
+        self.rest_rotations = rest;
+        Ok(self)
+    }
+
+    /// World rotation of every joint in the rest pose (all clip rotations identity).
+    pub fn rest_world_rotations(&self) -> Vec<DQuat> {
+        let mut w: Vec<DQuat> = Vec::with_capacity(self.len());
+        for (j, parent) in self.parents.iter().enumerate() {
+            w.push(parent.map_or(self.rest_rotations[j], |p| w[p] * self.rest_rotations[j]));
+        }
+        w
     }
 
     /// The hierarchy of a BVH file (end sites dropped).
@@ -107,22 +143,22 @@ impl Skeleton {
 
     /// Rest-pose world positions.
     pub fn rest_positions(&self) -> Vec<DVec3> {
-        let mut p: Vec<DVec3> = Vec::with_capacity(self.len());
-        for (j, parent) in self.parents.iter().enumerate() {
-            p.push(parent.map_or(DVec3::ZERO, |q| p[q]) + self.offsets[j]);
-        }
-        p
+        self.world(&vec![DQuat::IDENTITY; self.len()], self.offsets[0])
+            .into_iter()
+            .map(|w| w.1)
+            .collect()
     }
 
     /// World rotation and position of every joint for local rotations `local` and root position `root`.
     pub fn world(&self, local: &[DQuat], root: DVec3) -> Vec<(DQuat, DVec3)> {
         let mut w: Vec<(DQuat, DVec3)> = Vec::with_capacity(self.len());
         for (j, parent) in self.parents.iter().enumerate() {
+            let own = self.rest_rotations[j] * local[j];
             w.push(match *parent {
-                None => (local[j], root),
+                None => (own, root),
                 Some(p) => {
                     let (rp, tp) = w[p];
-                    (rp * local[j], tp + rp * self.offsets[j])
+                    (rp * own, tp + rp * self.offsets[j])
                 }
             });
         }
@@ -240,6 +276,7 @@ impl Clip {
     pub fn from_positions(skeleton: &Skeleton, positions: &[Vec<DVec3>], fps: f64) -> Result<Clip> {
         let nj = skeleton.len();
         let rest = skeleton.rest_positions();
+        let rest_world = skeleton.rest_world_rotations();
         let children: Vec<Vec<usize>> = (0..nj).map(|j| skeleton.children(j)).collect();
         let mut rotations = Vec::with_capacity(positions.len() * nj);
         let mut root = Vec::with_capacity(positions.len());
@@ -257,6 +294,7 @@ impl Clip {
                     "positions must be finite",
                 ));
             }
+            // `world`: each joint's world rotation relative to its rest (rest directions → observed ones).
             let mut world = vec![DQuat::IDENTITY; nj];
             for j in 0..nj {
                 let parent = skeleton.parents[j].map_or(DQuat::IDENTITY, |q| world[q]);
@@ -276,9 +314,14 @@ impl Clip {
                     _ => kabsch_rotation(&pairs).unwrap_or(parent),
                 };
             }
+            // Joint frames `world · rest_world`; local = rest⁻¹ · parent frame⁻¹ · frame.
+            let frame = |j: usize| world[j] * rest_world[j];
             for j in 0..nj {
-                let parent = skeleton.parents[j].map_or(DQuat::IDENTITY, |q| world[q]);
-                rotations.push((parent.inverse() * world[j]).normalize());
+                let parent = skeleton.parents[j].map_or(DQuat::IDENTITY, frame);
+                rotations.push(
+                    (skeleton.rest_rotations[j].inverse() * parent.inverse() * frame(j))
+                        .normalize(),
+                );
             }
             root.push(p[0]);
         }

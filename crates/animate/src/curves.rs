@@ -1,10 +1,15 @@
-//! B-spline motion curves: every joint's rotation as a cubic B-spline of its unwrapped rotation vector, the root
-//! translation as a Euclidean one. Smoothing, resampling, time warps, blends, seamless loops, compression to the
-//! fewest knots within a tolerance, and C² keyframe motion.
+//! B-spline motion curves: every joint's rotation as a cubic B-spline in the tangent space of a reference, the
+//! root translation as a Euclidean one. Smoothing, resampling, time warps, blends, seamless loops, compression
+//! to the fewest knots within a tolerance, and C² keyframe motion.
 //!
-//! Rotation vectors are unwrapped along the clip (quaternion signs made continuous, angles up to 2π), so a
-//! turning root stays continuous; each curve passes within its tolerance of the frames in the rotation group
-//! (errors are true angles between rotations, not vector differences).
+//! A joint's rotation is `R(t) = exp(ψ(t)·a) · B · exp(s(t))` ([`RotationCurve`]): `s` a rotation vector in the
+//! tangent space at the reference `exp(ψ(t)·a)·B`. For most joints `ψ ≡ 0` and `B` is the joint's mean rotation
+//! (a fixed reference the motion stays near, far from the exponential map's singular shell). A joint that turns
+//! by more than half a turn overall (a pivoting or spinning root) gets a *sliding* reference: the heading `ψ(t)`
+//! about its net turning axis `a`, unwrapped over any number of turns, and `B` the mean of what remains. All
+//! four coordinates `(s, ψ)` are one cubic B-spline, so the motion is C² everywhere. Each curve passes within
+//! its tolerance of the frames in the rotation group (errors are true angles between rotations, not vector
+//! differences).
 
 use glam::{DQuat, DVec3};
 use manikin_bspline::{least_squares_with, Curve, EndCondition, Knots};
@@ -38,19 +43,113 @@ pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
     2.0 * DVec3::new(d.x, d.y, d.z).length().atan2(d.w.abs())
 }
 
-/// Unwrapped rotation vectors of one joint over a sequence of rotations.
-fn unwrap(rotations: impl Iterator<Item = DQuat>) -> Vec<[f64; 3]> {
-    let mut prev: Option<DQuat> = None;
-    rotations
-        .map(|q| {
-            let q = match prev {
-                Some(p) if p.dot(q) < 0.0 => -q,
-                _ => q,
+/// Normalised sum of sign-aligned quaternions: the chordal mean rotation (the first rotation if they cancel).
+fn mean_rotation(rotations: &[DQuat]) -> DQuat {
+    let first = rotations.first().copied().unwrap_or(DQuat::IDENTITY);
+    let sum = rotations.iter().fold(glam::DVec4::ZERO, |acc, &q| {
+        let q = if q.dot(first) < 0.0 { -q } else { q };
+        acc + glam::DVec4::from(q)
+    });
+    if sum.length() < 1e-9 {
+        first
+    } else {
+        DQuat::from_vec4(sum.normalize())
+    }
+}
+
+/// A joint's rotations in the tangent space of its reference: `R = exp(ψ·axis) · base · exp(s)`.
+struct Track {
+    base: DQuat,
+    axis: DVec3,
+    /// `[s_x, s_y, s_z, ψ]` per frame.
+    points: Vec<[f64; 4]>,
+}
+
+/// The reference and tangent coordinates of one joint's rotations (see the module notes).
+fn track(rotations: &[DQuat]) -> Track {
+    // Net turning, summed from frame-to-frame steps in the parent's frame (each under half a turn).
+    let net = rotations.windows(2).fold(DVec3::ZERO, |acc, w| {
+        let d = w[1] * w[0].inverse();
+        acc + log(if d.w < 0.0 { -d } else { d })
+    });
+    let turning = net.length() > std::f64::consts::PI;
+    let axis = if turning { net.normalize() } else { DVec3::Y };
+    // Heading: the twist about `axis`, unwrapped to the nearest turn of the previous frame's.
+    let mut prev = 0.0;
+    let psi: Vec<f64> = rotations
+        .iter()
+        .enumerate()
+        .map(|(f, q)| {
+            if !turning {
+                return 0.0;
+            }
+            let twist = 2.0 * DVec3::new(q.x, q.y, q.z).dot(axis).atan2(q.w);
+            let tau = std::f64::consts::TAU;
+            let psi = if f == 0 {
+                twist
+            } else {
+                twist + tau * ((prev - twist) / tau).round()
             };
-            prev = Some(q);
-            log(q).to_array()
+            prev = psi;
+            psi
         })
-        .collect()
+        .collect();
+    let rest: Vec<DQuat> = rotations
+        .iter()
+        .zip(&psi)
+        .map(|(&q, &p)| DQuat::from_axis_angle(axis, -p) * q)
+        .collect();
+    let base = mean_rotation(&rest);
+    let inv = base.inverse();
+    let mut prev: Option<DQuat> = None;
+    let points = rest
+        .iter()
+        .zip(&psi)
+        .map(|(&q, &p)| {
+            let d = inv * q;
+            // Quaternion signs made continuous, so the rotation vector does not jump at half turns.
+            let d = match prev {
+                Some(x) if x.dot(d) < 0.0 => -d,
+                _ => d,
+            };
+            prev = Some(d);
+            let v = log(d);
+            [v.x, v.y, v.z, p]
+        })
+        .collect();
+    Track { base, axis, points }
+}
+
+/// One joint's rotation over the clip: `R(u) = exp(ψ(u)·axis) · base · exp(s(u))` with `(s, ψ)` one cubic
+/// B-spline.
+#[derive(Clone, Debug)]
+pub struct RotationCurve {
+    /// The fixed part of the reference (the mean rotation once the heading is taken out).
+    pub base: DQuat,
+    /// The axis of the sliding heading `ψ` (its value is irrelevant where `ψ ≡ 0`).
+    pub axis: DVec3,
+    /// `[s_x, s_y, s_z, ψ]` over the parameter.
+    pub curve: Curve<4>,
+    /// For a loop: the heading's change per period (removed before fitting, added back per period).
+    pub turn: f64,
+}
+
+impl RotationCurve {
+    fn new(track: &Track, curve: Curve<4>, turn: f64) -> Self {
+        Self {
+            base: track.base,
+            axis: track.axis,
+            curve,
+            turn,
+        }
+    }
+
+    /// The rotation at parameter `u`, `periods` whole loop periods on.
+    pub fn rotation(&self, u: f64, periods: f64) -> DQuat {
+        let [x, y, z, psi] = self.curve.point(u);
+        let psi = psi + self.turn * (u + periods);
+        (DQuat::from_axis_angle(self.axis, psi) * self.base * exp(DVec3::new(x, y, z))).normalize()
+    }
 }
 
 /// How [`MotionCurves::fit`] chooses the number of control points of each curve.
@@ -82,8 +181,8 @@ pub enum Fit {
 pub struct MotionCurves {
     /// Length in seconds (a loop: one period, the last frame flowing into the first).
     pub duration: f64,
-    /// One curve per joint over unwrapped rotation vectors.
-    pub joints: Vec<Curve<3>>,
+    /// One rotation curve per joint.
+    pub joints: Vec<RotationCurve>,
     /// Root position.
     pub root: Curve<3>,
     /// A periodic (looping) motion.
@@ -119,7 +218,12 @@ fn lsq_limit(frames: usize) -> usize {
     (frames * 3 / 4).max(4)
 }
 
-fn fit_track(points: &[[f64; 3]], params: &[f64], n: usize, closed: bool) -> Result<Curve<3>> {
+fn fit_track<const D: usize>(
+    points: &[[f64; D]],
+    params: &[f64],
+    n: usize,
+    closed: bool,
+) -> Result<Curve<D>> {
     let m = points.len();
     if closed {
         let n = n.clamp(4, lsq_limit(m));
@@ -156,14 +260,14 @@ fn fit_track(points: &[[f64; 3]], params: &[f64], n: usize, closed: bool) -> Res
 }
 
 /// Largest and RMS angle (radians) between a rotation curve and the frames it was fitted to.
-fn rotation_errors(curve: &Curve<3>, points: &[[f64; 3]], params: &[f64]) -> (f64, f64) {
+fn rotation_errors(curve: &RotationCurve, frames: &[DQuat], params: &[f64]) -> (f64, f64) {
     let (mut max, mut sum) = (0.0f64, 0.0f64);
-    for (p, &u) in points.iter().zip(params) {
-        let e = angle_between(exp(DVec3::from(curve.point(u))), exp(DVec3::from(*p)));
+    for (&q, &u) in frames.iter().zip(params) {
+        let e = angle_between(curve.rotation(u, 0.0), q);
         max = max.max(e);
         sum += e * e;
     }
-    (max, (sum / points.len() as f64).sqrt())
+    (max, (sum / frames.len() as f64).sqrt())
 }
 
 fn position_error(curve: &Curve<3>, points: &[[f64; 3]], params: &[f64]) -> f64 {
@@ -210,7 +314,7 @@ impl MotionCurves {
         let keys_after = curves
             .joints
             .iter()
-            .map(Curve::num_control_points)
+            .map(|c| c.curve.num_control_points())
             .sum::<usize>()
             + curves.root.num_control_points();
         Ok(Compressed {
@@ -232,8 +336,27 @@ impl MotionCurves {
         } else {
             (0..nf).map(|f| f as f64 / (nf - 1) as f64).collect()
         };
-        let tracks: Vec<Vec<[f64; 3]>> = (0..clip.joints)
-            .map(|j| unwrap((0..nf).map(|f| clip.rotations[f * clip.joints + j])))
+        let frames: Vec<Vec<DQuat>> = (0..clip.joints)
+            .map(|j| {
+                (0..nf)
+                    .map(|f| clip.rotations[f * clip.joints + j])
+                    .collect()
+            })
+            .collect();
+        let mut tracks: Vec<Track> = frames.iter().map(|r| track(r)).collect();
+        // A loop's heading turns by the step from the last frame to where the first would come next.
+        let turns: Vec<f64> = tracks
+            .iter_mut()
+            .map(|t| {
+                if !closed {
+                    return 0.0;
+                }
+                let turn = (t.points[nf - 1][3] - t.points[0][3]) * (nf as f64 / (nf - 1) as f64);
+                for (p, &u) in t.points.iter_mut().zip(&params) {
+                    p[3] -= turn * u;
+                }
+                turn
+            })
             .collect();
         // A loop's root drifts by the step from the last frame to where the first would come next.
         let drift = if closed {
@@ -251,34 +374,29 @@ impl MotionCurves {
         let (mut worst, mut worst_root) = (0.0f64, 0.0f64);
         let mut pelvis_n = 4;
         let mut joints = Vec::with_capacity(clip.joints);
-        for (j, track) in tracks.iter().enumerate() {
+        for (j, (t, frames)) in tracks.iter().zip(&frames).enumerate() {
+            let curve = |n: usize| -> Result<RotationCurve> {
+                Ok(RotationCurve::new(
+                    t,
+                    fit_track(&t.points, &params, n, closed)?,
+                    turns[j],
+                ))
+            };
+            let errors = |n: usize| -> Result<(f64, f64)> {
+                Ok(rotation_errors(&curve(n)?, frames, &params))
+            };
             let n = match how {
                 Fit::Interpolate => nf,
                 Fit::ControlPoints(n) => n,
                 Fit::Smooth { noise_deg } => {
                     let noise = noise_deg.to_radians() * 3f64.sqrt();
-                    smallest(4, max_n, |n| {
-                        Ok(
-                            rotation_errors(&fit_track(track, &params, n, closed)?, track, &params)
-                                .1
-                                <= noise,
-                        )
-                    })?
+                    smallest(4, max_n, |n| Ok(errors(n)?.1 <= noise))?
                 }
                 Fit::Tolerance { max_deg, .. } => {
                     let tol = max_deg.to_radians();
-                    let mut n = smallest(4, max_n, |n| {
-                        Ok(
-                            rotation_errors(&fit_track(track, &params, n, closed)?, track, &params)
-                                .0
-                                <= tol,
-                        )
-                    })?;
+                    let mut n = smallest(4, max_n, |n| Ok(errors(n)?.0 <= tol))?;
                     // Binary search assumes monotone errors: step up until the bound really holds.
-                    while n < max_n
-                        && rotation_errors(&fit_track(track, &params, n, closed)?, track, &params).0
-                            > tol
-                    {
+                    while n < max_n && errors(n)?.0 > tol {
                         n += 1;
                     }
                     n
@@ -287,9 +405,9 @@ impl MotionCurves {
             if j == 0 {
                 pelvis_n = n;
             }
-            let curve = fit_track(track, &params, n, closed)?;
-            worst = worst.max(rotation_errors(&curve, track, &params).0);
-            joints.push(curve);
+            let c = curve(n)?;
+            worst = worst.max(rotation_errors(&c, frames, &params).0);
+            joints.push(c);
         }
         let root_n = match how {
             Fit::Tolerance { root_m, .. } => {
@@ -340,11 +458,7 @@ impl MotionCurves {
         } else {
             ((t / self.duration.max(1e-12)).clamp(0.0, 1.0), 0.0)
         };
-        let rotations = self
-            .joints
-            .iter()
-            .map(|c| exp(DVec3::from(c.point(u))))
-            .collect();
+        let rotations = self.joints.iter().map(|c| c.rotation(u, periods)).collect();
         let root = DVec3::from(self.root.point(u)) + self.drift * (u + periods);
         (rotations, root)
     }
@@ -414,19 +528,35 @@ impl MotionCurves {
             .map(|j| params[j..j + degree].iter().sum::<f64>() / degree as f64)
             .collect();
         let knots = Knots::clamped_with_interior(&interior, degree)?;
-        let through = |pts: &[[f64; 3]]| -> Result<Curve<3>> {
+        fn through<const D: usize>(
+            pts: &[[f64; D]],
+            params: &[f64],
+            knots: &Knots,
+        ) -> Result<Curve<D>> {
             Ok(least_squares_with(
                 pts,
-                &params,
+                params,
                 knots.clone(),
                 EndCondition::Point,
                 EndCondition::Point,
             )?)
-        };
+        }
         let joint_curves = (0..joints)
-            .map(|j| through(&unwrap(keys.iter().map(|k| k.1[j].normalize()))))
+            .map(|j| {
+                let rotations: Vec<DQuat> = keys.iter().map(|k| k.1[j].normalize()).collect();
+                let t = track(&rotations);
+                Ok(RotationCurve::new(
+                    &t,
+                    through(&t.points, &params, &knots)?,
+                    0.0,
+                ))
+            })
             .collect::<Result<Vec<_>>>()?;
-        let root = through(&keys.iter().map(|k| k.2.to_array()).collect::<Vec<_>>())?;
+        let root = through(
+            &keys.iter().map(|k| k.2.to_array()).collect::<Vec<_>>(),
+            &params,
+            &knots,
+        )?;
         Ok(Self {
             duration: t1 - t0,
             joints: joint_curves,

@@ -1,7 +1,7 @@
 //! A skinned, animated glTF model of an SMPL-X body: rest mesh shaped by the betas, 55-joint skeleton, top-4
 //! skin weights, expression morph targets, UVs and texture when given, and the clip as one animation.
 
-use glam::{Quat, Vec3};
+use glam::Vec3;
 use manikin_io::gltf::{
     top4_weights, Channel, Clip as GltfClip, Interpolation, Joint, Model as GltfModel, MorphTarget,
     Property,
@@ -167,10 +167,32 @@ pub fn gltf_skinned(
             name: skeleton.names[j].clone(),
             parent: skeleton.parents[j],
             translation: skeleton.offsets[j].as_vec3(),
-            rotation: Quat::IDENTITY,
+            rotation: skeleton.rest_rotations[j].as_quat().normalize(),
             scale: Vec3::ONE,
         })
         .collect();
+    // glTF animates a node's whole rotation: oriented rest joints get `rest · local`.
+    let oriented;
+    let clip = match clip {
+        Some(c)
+            if skeleton
+                .rest_rotations
+                .iter()
+                .any(|q| *q != glam::DQuat::IDENTITY) =>
+        {
+            let rotations = (0..c.frames())
+                .flat_map(|f| {
+                    c.frame(f)
+                        .iter()
+                        .zip(&skeleton.rest_rotations)
+                        .map(|(l, r)| (*r * *l).normalize())
+                })
+                .collect();
+            oriented = Clip::new(c.fps, c.joints, rotations, c.root.clone())?;
+            Some(&oriented)
+        }
+        other => other,
+    };
     let clips = match clip {
         None => Vec::new(),
         Some(c) => vec![gltf_clip(

@@ -24,7 +24,9 @@ mod retarget;
 pub mod utkinect;
 
 pub use clip::{Clip, Skeleton};
-pub use curves::{angle_between, blend, largest_step_deg, smooth, Compressed, Fit, MotionCurves};
+pub use curves::{
+    angle_between, blend, largest_step_deg, smooth, Compressed, Fit, MotionCurves, RotationCurve,
+};
 pub use error::{Error, Result};
 pub use export::{
     expression_morph_name, gltf_clip, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh,

@@ -8,6 +8,9 @@ use glam::{DQuat, DVec3};
 use crate::clip::{kabsch_rotation, Clip, Skeleton};
 use crate::{Error, Result};
 
+/// SMPL-X joints 0–21 (pelvis to wrists): the body, without jaw, eyes and fingers.
+const BODY_JOINTS: usize = 22;
+
 /// SMPL-X joints every map must reach (the body's large bones).
 pub const REQUIRED: [&str; 14] = [
     "pelvis",
@@ -59,7 +62,7 @@ pub const CONVENTIONS: &[Convention] = &[
         ],
     },
     Convention {
-        name: "Mixamo",
+        name: "Mixamo / Hips-LeftUpLeg-Spine2",
         sides: ("Left", "Right"),
         joints: &[
             ("pelvis", &["Hips"]),
@@ -233,14 +236,20 @@ impl JointMap {
         }
     }
 
-    /// The convention that maps the most joints of `source`; fails listing the required joints it leaves out.
+    /// The convention that maps the most body joints of `source` (then the most joints); fails listing the required joints it leaves out.
     pub fn detect(source: &Skeleton) -> Result<Self> {
+        // Body joints (SMPL-X 0–21) first, then everything else: finger names shared between conventions
+        // (a CMU file's `LeftHandIndex1`) must not outvote the spine they name differently.
+        let score = |m: &Self| {
+            let body = m.pairs.keys().filter(|&&t| t < BODY_JOINTS).count();
+            (body, m.pairs.len())
+        };
         let best = CONVENTIONS
             .iter()
             .map(|c| Self::of(c, source))
-            // The first convention among those mapping the most joints.
+            // The first convention among the best scoring.
             .rev()
-            .max_by_key(|m| m.pairs.len())
+            .max_by_key(score)
             .expect("conventions exist");
         best.check()?;
         Ok(best)
@@ -326,7 +335,8 @@ pub struct Retarget {
     pub axes: DQuat,
     /// Source units, as detected.
     pub units: Units,
-    /// Root translation scale: target leg length / source leg length (includes the unit change).
+    /// Horizontal root translation scale: target leg length / source leg length (hip to knee to ankle; includes
+    /// the unit change).
     pub scale: f64,
     target: Skeleton,
     /// Per target joint: the rest alignment `Q_j` (target rest → source rest, in target axes).
@@ -356,7 +366,25 @@ impl Retarget {
     /// detected convention when `None`).
     pub fn new(source: &Skeleton, target: &Skeleton, map: Option<JointMap>) -> Result<Self> {
         let map = match map {
-            Some(m) => m,
+            Some(m) => {
+                // A map built by hand: every pair must name real joints, and the required ones must be there.
+                if let Some((&t, &s)) = m
+                    .pairs
+                    .iter()
+                    .find(|(&t, &s)| t >= target.len() || s >= source.len())
+                {
+                    return Err(crate::error::value_error(
+                        "joint map",
+                        format!(
+                            "pair (target {t}, source {s}) is out of range ({} target, {} source joints)",
+                            target.len(),
+                            source.len()
+                        ),
+                    ));
+                }
+                m.check()?;
+                m
+            }
             None => JointMap::detect(source)?,
         };
         let t_index = |n: &str| {
@@ -405,7 +433,6 @@ impl Retarget {
                 / 2.0)
         };
         let t_of = |n: &str| -> Result<DVec3> { Ok(tgt_rest[t_index(n)?]) };
-        let _ = leg;
         let foot_names = ["left_ankle", "right_ankle", "left_foot", "right_foot"];
         let source_floor = foot_names
             .iter()
@@ -417,10 +444,9 @@ impl Retarget {
             .filter_map(|n| t_index(n).ok().filter(|t| map.pairs.contains_key(t)))
             .map(|t| tgt_rest[t].y)
             .fold(f64::INFINITY, f64::min);
-        // Hip-height ratio: the pelvis's rest height above each skeleton's floor (so a standing source keeps the
-        // target's feet on its floor).
-        let scale = (t_of("pelvis")?.y - target_floor)
-            / ((axes * s_of("pelvis")?).y - source_floor).max(1e-12);
+        // Leg-length ratio (hip → knee → ankle, both sides averaged; includes the unit change). The height is
+        // not scaled but set from the feet in `apply`.
+        let scale = leg(&t_of)? / leg(&s_of)?.max(1e-12);
 
         // Which source joint's rotation drives each target joint: its own when mapped; for an unmapped joint
         // between mapped ones (a collar, an extra spine or neck link), its nearest mapped ancestor's; none for
@@ -514,23 +540,38 @@ impl Retarget {
         let mut root = Vec::with_capacity(clip.frames());
         let mut world = vec![DQuat::IDENTITY; nt];
         let mut src_world = vec![DQuat::IDENTITY; source.len()];
+        // Oriented rest joints (none in BVH or SMPL-X): motion is transferred as each source joint's world
+        // rotation relative to its rest, `Δ = G·G_rest⁻¹`, and a target frame is `Δ'·G_rest'`.
+        let src_rest_inv: Vec<DQuat> = source
+            .rest_world_rotations()
+            .iter()
+            .map(|q| q.inverse())
+            .collect();
+        let tgt_rest = self.target.rest_world_rotations();
         for f in 0..clip.frames() {
             let local = clip.frame(f);
             for (j, parent) in source.parents.iter().enumerate() {
-                src_world[j] = parent.map_or(local[j], |p| src_world[p] * local[j]);
+                let own = source.rest_rotations[j] * local[j];
+                src_world[j] = parent.map_or(own, |p| src_world[p] * own);
             }
             for t in 0..nt {
                 let parent = self.target.parents[t].map_or(DQuat::IDENTITY, |p| world[p]);
+                let rest = self.target.rest_rotations[t];
                 world[t] = match self.driver[t] {
-                    Some(s) => {
-                        (self.axes * src_world[s] * self.axes.inverse() * self.align[t]).normalize()
-                    }
-                    None => parent * self.rest_pose[t],
+                    Some(s) => (self.axes
+                        * src_world[s]
+                        * src_rest_inv[s]
+                        * self.axes.inverse()
+                        * self.align[t]
+                        * tgt_rest[t])
+                        .normalize(),
+                    None => parent * rest * self.rest_pose[t],
                 };
-                rotations.push((parent.inverse() * world[t]).normalize());
+                rotations.push((rest.inverse() * parent.inverse() * world[t]).normalize());
             }
-            // Horizontal motion scales with the hip-height ratio. Vertically the target's lowest foot keeps the
-            // source's (scaled) height above the floor, so contacts stay on the ground whatever the proportions.
+            // Horizontal motion scales with the leg-length ratio. Vertically the target's lowest foot keeps the
+            // source's (scaled) height above the floor, so contacts stay on the ground whatever the proportions;
+            // where the source's foot dips below its floor (capture noise) the target's stays on it.
             let p = self.axes * clip.root[f];
             let mut r = DVec3::new(p.x * self.scale, 0.0, p.z * self.scale);
             let pose = self.target.world(&rotations[f * nt..], r);
@@ -538,7 +579,8 @@ impl Retarget {
                 .iter()
                 .map(|&(t, _)| pose[t].1.y)
                 .fold(f64::INFINITY, f64::min);
-            r.y = self.target_floor + (lowest[f] - source_floor) * self.scale - target_lowest;
+            r.y = self.target_floor + (lowest[f] - source_floor).max(0.0) * self.scale
+                - target_lowest;
             root.push(r);
         }
         Clip::new(clip.fps, nt, rotations, root)
@@ -687,7 +729,7 @@ pub struct Quality {
     pub mean_bone_deg: f64,
     /// Lowest height of a target foot joint above the target's floor, over all frames (metres).
     pub lowest_foot_m: f64,
-    /// The same for the source (its floor taken from its motion), scaled to the target: the target's feet go no
-    /// lower than this.
+    /// The same for the source (its floor taken from its motion: the 5th percentile of its lowest foot), scaled
+    /// to the target; negative where capture noise pushes a foot through that floor, which the target's never do.
     pub source_lowest_foot_m: f64,
 }

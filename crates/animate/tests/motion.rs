@@ -267,13 +267,106 @@ fn the_classifier_tells_the_actions_apart_and_leaves_the_subject_out() {
             frames: r.positions.clone(),
         })
         .collect();
-    let f = features(&seqs[0], 30.0);
+    let f = features(&seqs[0], 30.0).unwrap();
     assert!(dtw(&f, &f, 6) < 1e-12);
     let labels: Vec<Action> = seqs.iter().map(|s| s.action).collect();
     for method in [Method::Dtw, Method::Covariance] {
-        let r = evaluate(&seqs, &seqs, &labels, method, (30.0, 30.0));
+        let r = evaluate(&seqs, &seqs, &labels, method, (30.0, 30.0)).unwrap();
         // With the query's own recording in the gallery every query would match itself; left out, it cannot.
         assert!(r.accuracy >= 0.9, "{method:?}: {}", r.accuracy);
         assert_eq!(r.confusion.iter().flatten().sum::<u32>(), 30);
     }
+}
+
+#[test]
+fn the_classifier_refuses_bad_sequences() {
+    let recs = library::dataset(2, 1, 0.01).unwrap();
+    let seq = |subject: u32, frames: Vec<Vec<glam::DVec3>>| Sequence {
+        subject,
+        action: Action::Walk,
+        frames,
+    };
+    let good = seq(0, recs[0].positions.clone());
+    let other = seq(1, recs[1].positions.clone());
+    let labels = [Action::Walk, Action::Walk];
+    let run = |q: &Sequence, fps: f64| {
+        evaluate(
+            std::slice::from_ref(q),
+            &[good.clone(), other.clone()],
+            &labels,
+            Method::Dtw,
+            (fps, 30.0),
+        )
+    };
+    assert!(run(&good, 30.0).is_ok());
+    assert!(run(&seq(0, Vec::new()), 30.0).is_err(), "no frames");
+    assert!(
+        run(&seq(0, vec![vec![glam::DVec3::ZERO; 12]]), 30.0).is_err(),
+        "12 joints"
+    );
+    let mut nan = recs[0].positions.clone();
+    nan[3][5].y = f64::NAN;
+    assert!(run(&seq(0, nan), 30.0).is_err(), "NaN");
+    assert!(run(&good, 0.0).is_err(), "zero fps");
+    // Only the query's own subject in the gallery: nothing to match against.
+    assert!(evaluate(
+        &[good.clone()],
+        &[good.clone()],
+        &labels[..1],
+        Method::Dtw,
+        (30.0, 30.0)
+    )
+    .is_err());
+    assert!(
+        evaluate(
+            &[good.clone()],
+            &[other.clone()],
+            &labels,
+            Method::Dtw,
+            (30.0, 30.0)
+        )
+        .is_err(),
+        "labels"
+    );
+}
+
+/// A root pivoting three and a half turns while it sways: the sliding heading keeps the curve continuous
+/// through every full turn (a fixed-reference rotation vector jumps there), and a compressed fit stays within
+/// its tolerance on every frame.
+#[test]
+fn a_spinning_root_stays_continuous_through_every_turn() {
+    let frames = 240;
+    let rotations: Vec<DQuat> = (0..frames)
+        .map(|f| {
+            let t = f as f64 / 60.0;
+            let heading = DQuat::from_rotation_y(3.5 * std::f64::consts::TAU * t / 4.0);
+            let sway = DQuat::from_rotation_x(0.25 * (5.0 * t).sin())
+                * DQuat::from_rotation_z(0.15 * (3.0 * t).cos());
+            heading * sway
+        })
+        .collect();
+    let root = vec![DVec3::new(0.0, 0.9, 0.0); frames];
+    let clip = Clip::new(60.0, 1, rotations, root).unwrap();
+    let c = MotionCurves::compress(&clip, 0.2, 1e-3).unwrap();
+    assert!(c.max_error_deg <= 0.2 + 1e-9, "{}", c.max_error_deg);
+    assert!(c.keys_after < 60, "{} control points", c.keys_after);
+    let back = c.curves.resample(clip.fps, None).unwrap();
+    assert!(max_angle(&back, &clip) <= 0.2 + 1e-6);
+    // Sampled 10× finer than the frames, the motion never jumps: steps stay near the data's own.
+    let fine = c.curves.resample(600.0, None).unwrap();
+    let (data, sampled) = (
+        largest_step_deg(&clip, false),
+        largest_step_deg(&fine, false),
+    );
+    assert!(
+        sampled < 0.2 * data,
+        "step {sampled:.3}° at 600 fps vs {data:.3}° at 60 fps"
+    );
+    // The heading is the sliding reference: it covers all three and a half turns.
+    let psi = |u: f64| c.curves.joints[0].curve.point(u)[3];
+    let turned = (psi(1.0) - psi(0.0)).abs() / std::f64::consts::TAU;
+    assert!(
+        (turned - 3.5 * 239.0 / 240.0).abs() < 0.01,
+        "{turned} turns"
+    );
 }

@@ -125,7 +125,7 @@ fn every_convention_is_detected_and_bone_directions_follow() {
             let q = r.quality(&src, &clip, &out);
             let what = format!("{} unit {unit} a-pose {a_pose}: {q:?}", convention.name);
             assert!(q.max_bone_deg < 8.0 && q.mean_bone_deg < 2.0, "{what}");
-            assert!(q.lowest_foot_m >= q.source_lowest_foot_m - 1e-6, "{what}");
+            assert!(q.lowest_foot_m >= -1e-9, "{what}: a foot below the floor");
             // The target is 1.7 m tall whatever the source's units.
             let height = out.positions(&target, 0)[15].y - out.positions(&target, 0)[7].y;
             assert!((0.5..2.0).contains(&height), "{what}: height {height}");
@@ -151,5 +151,117 @@ fn an_unknown_skeleton_lists_what_is_missing() {
             assert!(unmapped.contains(&"left_knee".to_string()))
         }
         other => panic!("expected UnknownSkeleton, got {other:?}"),
+    }
+}
+
+/// cgspeed's CMU BVH files carry `LeftHandIndex1`/`RightHandIndex1`, names the Mixamo convention also knows:
+/// they must not make it win over the CMU spine (`LowerBack`, `Spine`, `Spine1`).
+#[test]
+fn cmu_files_with_finger_joints_stay_cmu() {
+    let target = Skeleton::smplx(
+        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
+        &[],
+    )
+    .unwrap();
+    let body = source(0, 1.0, DQuat::IDENTITY, false);
+    let (mut names, mut parents, mut offsets) = (
+        body.names.clone(),
+        body.parents.clone(),
+        body.offsets.clone(),
+    );
+    for side in ["Left", "Right"] {
+        let hand = names
+            .iter()
+            .position(|n| *n == format!("{side}Hand"))
+            .unwrap();
+        names.push(format!("{side}HandIndex1"));
+        parents.push(Some(hand));
+        offsets.push(DVec3::new(0.05, 0.0, 0.0));
+    }
+    let src = Skeleton::new(names, parents, offsets).unwrap();
+    let r = Retarget::new(&src, &target, None).unwrap();
+    assert_eq!(r.map.convention, CONVENTIONS[0].name);
+    let spine1 = manikin_smplx::joints::JOINT_NAMES
+        .iter()
+        .position(|n| *n == "spine1")
+        .unwrap();
+    assert_eq!(src.names[r.map.pairs[&spine1]], "LowerBack");
+}
+
+/// The same motion on a rig with oriented rest joints (offsets in each parent's rotated frame, clip rotations
+/// relative to those rests) has the same joint positions and retargets to the same SMPL-X motion.
+#[test]
+fn oriented_rest_joints_retarget_like_plain_ones() {
+    let target = Skeleton::smplx(
+        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
+        &[],
+    )
+    .unwrap();
+    let plain = source(0, 1.0, DQuat::IDENTITY, false);
+    let clip = motion(&plain, 20, 1.0, DQuat::IDENTITY);
+    let n = plain.len();
+    let rest: Vec<DQuat> = (0..n)
+        .map(|j| {
+            DQuat::from_scaled_axis(
+                DVec3::new(0.7, -0.4 * j as f64, 0.3).normalize() * (0.2 + 0.1 * j as f64),
+            )
+        })
+        .collect();
+    // Offsets re-expressed in each parent's oriented rest frame, so the rest positions stay put.
+    let mut oriented = plain.clone().with_rest_rotations(rest.clone()).unwrap();
+    let rest_world = oriented.rest_world_rotations();
+    for j in 1..n {
+        let p = plain.parents[j].unwrap();
+        oriented.offsets[j] = rest_world[p].inverse() * plain.offsets[j];
+    }
+    for (a, b) in plain.rest_positions().iter().zip(oriented.rest_positions()) {
+        assert!(a.distance(b) < 1e-12);
+    }
+    // The clip's world rotations relative to rest, carried onto the oriented rig.
+    let mut rotations = Vec::new();
+    for f in 0..clip.frames() {
+        let delta: Vec<DQuat> = clip.world(&plain, f).iter().map(|w| w.0).collect();
+        let frame: Vec<DQuat> = (0..n).map(|j| delta[j] * rest_world[j]).collect();
+        for j in 0..n {
+            let parent = plain.parents[j].map_or(DQuat::IDENTITY, |p| frame[p]);
+            rotations.push(rest[j].inverse() * parent.inverse() * frame[j]);
+        }
+    }
+    let moved = Clip::new(clip.fps, n, rotations, clip.root.clone()).unwrap();
+    for f in [0, 7, 19] {
+        for (a, b) in clip
+            .positions(&plain, f)
+            .iter()
+            .zip(moved.positions(&oriented, f))
+        {
+            assert!(a.distance(b) < 1e-9, "frame {f}");
+        }
+    }
+    let on_plain = Retarget::new(&plain, &target, None)
+        .unwrap()
+        .apply(&plain, &clip)
+        .unwrap();
+    let on_oriented = Retarget::new(&oriented, &target, None)
+        .unwrap()
+        .apply(&oriented, &moved)
+        .unwrap();
+    for f in [0, 7, 19] {
+        for (a, b) in on_plain
+            .positions(&target, f)
+            .iter()
+            .zip(on_oriented.positions(&target, f))
+        {
+            assert!(a.distance(b) < 1e-9, "frame {f}: {a} vs {b}");
+        }
+    }
+    // Positions-only solving recovers the rig's own clip.
+    let tracks: Vec<Vec<DVec3>> = (0..moved.frames())
+        .map(|f| moved.positions(&oriented, f))
+        .collect();
+    let solved = Clip::from_positions(&oriented, &tracks, 30.0).unwrap();
+    for f in [0, 19] {
+        for (a, b) in tracks[f].iter().zip(solved.positions(&oriented, f)) {
+            assert!(a.distance(b) < 1e-9, "solved frame {f}");
+        }
     }
 }

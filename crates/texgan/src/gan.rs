@@ -12,7 +12,9 @@ use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::Initializer;
 use burn::nn::{BatchNorm, BatchNormConfig, Dropout, DropoutConfig, PaddingConfig2d};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
-use burn::tensor::module::interpolate;
+use burn::tensor::module::conv_transpose2d;
+use burn::tensor::ops::ConvTransposeOptions;
+#[cfg(test)]
 use burn::tensor::ops::{InterpolateMode, InterpolateOptions};
 use burn::tensor::{activation, Device, Tensor, TensorData};
 use manikin_io::RgbaImage;
@@ -97,11 +99,43 @@ fn up(cin: usize, cout: usize, device: &Device) -> Conv2d {
         .init(device)
 }
 
-fn upsample(x: Tensor<4>) -> Tensor<4> {
-    interpolate(
+/// `conv(nearest_upsample_2x(x))`, computed as the equal stride-2 transposed convolution with a 4×4 kernel.
+///
+/// Nearest upsampling repeats each input pixel 2×2 times, so each 3×3 tap of `conv` lands on an input pixel
+/// that a neighbouring tap also reads: per axis the taps `[w0, w1, w2]` fold into the transposed-convolution
+/// kernel `[w2, w1 + w2, w0 + w1, w0]` (padding 1). Same function, same weights (the saved `conv`), but
+/// 16 instead of 36 multiply-adds per output pixel and channel pair, and no upsampled copy of the input.
+fn up_conv(conv: &Conv2d, x: Tensor<4>) -> Tensor<4> {
+    // Per axis the 4 folded taps are M · [w0, w1, w2]; per 3×3 kernel K = M W Mᵀ, one 9 → 16 linear map
+    // (M ⊗ M) applied to every kernel as a single matrix product (cheap forward and backward).
+    const M: [[f32; 3]; 4] = [[0., 0., 1.], [0., 1., 1.], [1., 1., 0.], [1., 0., 0.]];
+    let fold: Vec<f32> = (0..9)
+        .flat_map(|ab| (0..16).map(move |pq| M[pq / 4][ab / 3] * M[pq % 4][ab % 3]))
+        .collect();
+    let w = conv.weight.val();
+    let [cout, cin, _, _] = w.dims();
+    let fold = Tensor::<2>::from_data(TensorData::new(fold, [9, 16]), &w.device());
+    // [out, in, 3, 3] → transposed-convolution layout [in, out, 4, 4].
+    let kernel = w
+        .swap_dims(0, 1)
+        .reshape([cin * cout, 9])
+        .matmul(fold)
+        .reshape([cin, cout, 4, 4]);
+    conv_transpose2d(
+        x,
+        kernel,
+        conv.bias.as_ref().map(|b| b.val()),
+        ConvTransposeOptions::new([2, 2], [1, 1], [0, 0], [1, 1], 1),
+    )
+}
+
+/// The plain form of [`up_conv`], kept to test it against.
+#[cfg(test)]
+fn up_conv_reference(conv: &Conv2d, x: Tensor<4>) -> Tensor<4> {
+    conv.forward(burn::tensor::module::interpolate(
         x,
         InterpolateOptions::new(InterpolateMode::Nearest).with_scale_factor([2.0, 2.0]),
-    )
+    ))
 }
 
 /// One encoder level: conv 4×4 stride 2, batch norm except at the outermost and innermost levels.
@@ -255,7 +289,7 @@ impl Generator {
         }
         let depth = self.downs.len();
         for (k, u) in self.ups.iter().enumerate() {
-            x = u.conv.forward(upsample(activation::relu(x)));
+            x = up_conv(&u.conv, activation::relu(x));
             x = u.norm.forward(x);
             if let Some(dr) = &u.dropout {
                 x = dr.forward(x);
@@ -264,7 +298,7 @@ impl Generator {
                 x = Tensor::cat(vec![x, skips[depth - 2 - k].clone()], 1);
             }
         }
-        let out = self.out.forward(upsample(activation::relu(x)));
+        let out = up_conv(&self.out, activation::relu(x));
         // The U-Net corrects the mirrored front; the autoencoders decode the whole back.
         let image = if self.skips {
             activation::tanh(base + out)
@@ -611,6 +645,51 @@ pub fn to_image(t: Tensor<4>) -> RgbaImage {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The folded transposed convolution is the upsample-then-convolve it replaces: outputs and the gradients
+    /// of the weights, the bias and the input agree.
+    #[test]
+    fn up_conv_equals_nearest_upsampling_then_conv() {
+        let device = Device::flex().autodiff();
+        with_seed(&device, 3, || {
+            let conv = Conv2dConfig::new([5, 6], [3, 3])
+                .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
+                .init(&device);
+            let x = Tensor::<4>::random(
+                [2, 5, 7, 9],
+                burn::tensor::Distribution::Normal(0.0, 1.0),
+                &device,
+            )
+            .require_grad();
+            let target =
+                Tensor::<4>::random([2, 6, 14, 18], burn::tensor::Distribution::Default, &device);
+            let run = |f: fn(&Conv2d, Tensor<4>) -> Tensor<4>| {
+                let y = f(&conv, x.clone());
+                let grads = (y.clone() * target.clone()).sum().backward();
+                let g = |t: Tensor<4>| t.grad(&grads).expect("gradient").into_data();
+                (
+                    y.into_data(),
+                    g(conv.weight.val()),
+                    conv.bias
+                        .as_ref()
+                        .unwrap()
+                        .val()
+                        .grad(&grads)
+                        .unwrap()
+                        .into_data(),
+                    g(x.clone()),
+                )
+            };
+            let (fast, slow) = (run(up_conv), run(up_conv_reference));
+            // Sums of up to 252 products in another order: f32 rounding, relative to the sums' size.
+            let tol = burn::tensor::Tolerance::<f32>::rel_abs(1e-5, 2e-5);
+            fast.0.assert_approx_eq(&slow.0, tol);
+            fast.1.assert_approx_eq(&slow.1, tol);
+            fast.2.assert_approx_eq(&slow.2, tol);
+            fast.3.assert_approx_eq(&slow.3, tol);
+            assert_eq!(fast.0.shape().to_vec(), vec![2, 6, 14, 18]);
+        });
+    }
 
     #[test]
     fn a_few_steps_fit_one_pair() {
