@@ -4,7 +4,8 @@
 //!
 //! ```text
 //! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 2000] [--batch 4] \
-//!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250] [--backend flex]
+//!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250] [--backend flex] \
+//!     [--gan-loss bce|lsgan]
 //! ```
 //! (`--backend ndarray|wgpu|cuda` needs `--features ndarray|wgpu|cuda`; `--vgg19 vgg19.pth` — torchvision's
 //! VGG19 `state_dict` — uses the VGG19 perceptual loss instead of discriminator feature matching.)
@@ -20,7 +21,9 @@ use burn::tensor::Device;
 use indicatif::{ProgressBar, ProgressStyle};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::dataset::{masked, read_split, Sample, Split};
-use manikin::texgan::gan::{to_image, to_tensor, Backend, Generator, GeneratorConfig, TrainConfig};
+use manikin::texgan::gan::{
+    to_image, to_tensor, Adversarial, Backend, Generator, GeneratorConfig, TrainConfig,
+};
 use manikin::texgan::metrics::{psnr, ssim, Planes};
 use manikin::texgan::train::{train, TrainOptions};
 use manikin::texture::synthetic_split;
@@ -115,6 +118,7 @@ fn main() {
     let mut count = 1000u32;
     let mut backend = Backend::Flex;
     let mut vgg19 = None::<PathBuf>;
+    let mut adversarial = Adversarial::Bce;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -148,6 +152,11 @@ fn main() {
                 })
             }
             "--vgg19" => vgg19 = Some(v().into()),
+            "--gan-loss" => {
+                let name = v();
+                adversarial = Adversarial::from_name(&name)
+                    .unwrap_or_else(|| fail(&format!("--gan-loss {name}: bce or lsgan")))
+            }
             "--count" => {
                 count = v()
                     .parse()
@@ -204,7 +213,10 @@ fn main() {
         dir: out.clone(),
         depth,
         width,
-        config: TrainConfig::default(),
+        config: TrainConfig {
+            adversarial,
+            ..TrainConfig::default()
+        },
         backend,
         vgg19,
     };

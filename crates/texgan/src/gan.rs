@@ -455,11 +455,37 @@ impl Discriminator {
     }
 }
 
-/// Binary cross-entropy of logits against a constant label.
-fn bce(logits: Tensor<4>, label: f32) -> Tensor<1> {
-    let pos = activation::log_sigmoid(logits.clone());
-    let neg = activation::log_sigmoid(logits.neg());
-    (pos * label + neg * (1.0 - label)).neg().mean()
+/// The adversarial loss.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Adversarial {
+    /// Vanilla GAN: binary cross-entropy of the discriminator's logits (pix2pix).
+    #[default]
+    Bce,
+    /// Least-squares GAN: squared distance of the discriminator's outputs from the labels (LSGAN).
+    LeastSquares,
+}
+
+impl Adversarial {
+    /// The loss of discriminator outputs `logits` against a constant `label` (1 real, 0 fake).
+    fn loss(self, logits: Tensor<4>, label: f32) -> Tensor<1> {
+        match self {
+            Self::Bce => {
+                let pos = activation::log_sigmoid(logits.clone());
+                let neg = activation::log_sigmoid(logits.neg());
+                (pos * label + neg * (1.0 - label)).neg().mean()
+            }
+            Self::LeastSquares => (logits - label).powi_scalar(2).mean(),
+        }
+    }
+
+    /// By name: `bce` (or `vanilla`) or `lsgan` (or `least-squares`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "bce" | "vanilla" => Some(Self::Bce),
+            "lsgan" | "least-squares" => Some(Self::LeastSquares),
+            _ => None,
+        }
+    }
 }
 
 /// Loss weights and optimiser settings.
@@ -473,6 +499,8 @@ pub struct TrainConfig {
     pub perceptual: f32,
     /// VGG19 features for the perceptual term (on the training device; `None`: feature matching).
     pub vgg: Option<crate::vgg::Vgg19>,
+    /// The adversarial loss.
+    pub adversarial: Adversarial,
 }
 
 impl Default for TrainConfig {
@@ -482,6 +510,7 @@ impl Default for TrainConfig {
             l1: 100.0,
             perceptual: 10.0,
             vgg: None,
+            adversarial: Adversarial::Bce,
         }
     }
 }
@@ -561,13 +590,14 @@ impl Trainer {
         let fake = self.g.forward(front.clone(), mask.clone());
         let (real_logits, real_features) = self.d.forward(front.clone(), back.clone());
         let (fake_logits, _) = self.d.forward(front.clone(), fake.clone().detach());
-        let loss_d = (bce(real_logits, 1.0) + bce(fake_logits, 0.0)) * 0.5;
+        let gan = self.config.adversarial;
+        let loss_d = (gan.loss(real_logits, 1.0) + gan.loss(fake_logits, 0.0)) * 0.5;
         let d_value = loss_d.clone().into_scalar::<f32>();
         let grads = GradientsParams::from_grads(loss_d.backward(), &self.d);
         self.d = self.opt_d.step(lr, self.d.clone(), grads);
 
         let (logits, features) = self.d.forward(front, fake.clone());
-        let adv = bce(logits, 1.0);
+        let adv = gan.loss(logits, 1.0);
         let l1 = (fake.clone() - back.clone()).abs().mean();
         let fm = match &self.config.vgg {
             Some(vgg) => vgg.loss(fake.clone(), back),
@@ -694,10 +724,36 @@ mod tests {
     #[test]
     fn a_few_steps_fit_one_pair() {
         let device = Device::flex().autodiff();
-        with_seed(&device, 7, || fit_one_pair(&device));
+        with_seed(&device, 7, || fit_one_pair(&device, Adversarial::Bce));
     }
 
-    fn fit_one_pair(device: &Device) {
+    #[test]
+    fn a_few_lsgan_steps_fit_one_pair() {
+        let device = Device::flex().autodiff();
+        with_seed(&device, 7, || {
+            fit_one_pair(&device, Adversarial::LeastSquares)
+        });
+    }
+
+    #[test]
+    fn adversarial_losses_have_their_textbook_values() {
+        let device = Device::flex();
+        let at = |v: f32| Tensor::<4>::full([1, 1, 2, 2], v, &device);
+        let value =
+            |gan: Adversarial, v: f32, label: f32| gan.loss(at(v), label).into_scalar::<f32>();
+        // BCE: −log σ(0) = ln 2 for either label; LSGAN: (x − label)².
+        assert!((value(Adversarial::Bce, 0.0, 1.0) - std::f32::consts::LN_2).abs() < 1e-6);
+        assert!((value(Adversarial::Bce, 3.0, 0.0) - (1.0 + 3f32.exp()).ln()).abs() < 1e-5);
+        assert!((value(Adversarial::LeastSquares, 0.25, 1.0) - 0.5625).abs() < 1e-7);
+        assert!(value(Adversarial::LeastSquares, 0.0, 0.0).abs() < 1e-9);
+        assert_eq!(
+            Adversarial::from_name("lsgan"),
+            Some(Adversarial::LeastSquares)
+        );
+        assert_eq!(Adversarial::from_name("hinge"), None);
+    }
+
+    fn fit_one_pair(device: &Device, adversarial: Adversarial) {
         let size = 32u32;
         let front = RgbaImage::from_fn(size, size, |x, y| {
             manikin_io::Rgba([(x * 8) as u8, (y * 8) as u8, 128, 255])
@@ -716,6 +772,7 @@ mod tests {
             8,
             TrainConfig {
                 lr: 1e-3,
+                adversarial,
                 ..TrainConfig::default()
             },
             device,
