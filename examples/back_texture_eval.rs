@@ -12,8 +12,8 @@
 //! cargo run --release --example back_texture_eval                     # table + out/back_texture_eval.png
 //! cargo run --release --example back_texture_eval -- --dataset DIR --json out/back_texture_eval.json
 //! ```
-//! Without `--dataset`, a data set of 1,000 bodies at 128² is generated in memory (like `make_texture_dataset`;
-//! 700 train, 100 test pairs).
+//! Without `--dataset`, a data set of `--count` bodies (1,000) at 128² is generated in memory (like
+//! `make_texture_dataset`; 70 % train, 20 % test pairs, split by garment).
 
 use std::path::PathBuf;
 use std::process::exit;
@@ -85,6 +85,7 @@ fn main() {
     let (mut dataset, mut json, mut generator) =
         (None::<PathBuf>, None::<PathBuf>, None::<PathBuf>);
     let mut baseline_steps = 0usize;
+    let mut count = 1000u32;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -95,6 +96,11 @@ fn main() {
             "--dataset" => dataset = Some(v().into()),
             "--json" => json = Some(v().into()),
             "--generator" => generator = Some(v().into()),
+            "--count" => {
+                count = v()
+                    .parse()
+                    .unwrap_or_else(|_| fail("--count needs a number of bodies"))
+            }
             "--train-baselines" => {
                 baseline_steps = v()
                     .parse()
@@ -108,7 +114,7 @@ fn main() {
             read_split(dir, Split::Train).unwrap_or_else(|e| fail(&e.to_string())),
             read_split(dir, Split::Test).unwrap_or_else(|e| fail(&e.to_string())),
         ),
-        None => generate(1000, 128),
+        None => generate(count, 128),
     };
     if train.is_empty() || test.is_empty() {
         fail("the data set needs train and test samples");

@@ -79,6 +79,15 @@ fn source(convention: usize, unit: f64, axes: DQuat, a_pose: bool) -> Skeleton {
     Skeleton::new(names, parents, offsets).unwrap()
 }
 
+/// The built-in body's skeleton, the retargeting target.
+fn smplx_skeleton() -> Skeleton {
+    Skeleton::smplx(
+        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
+        &[],
+    )
+    .unwrap()
+}
+
 fn motion(skeleton: &Skeleton, frames: usize, unit: f64, axes: DQuat) -> Clip {
     let mut rotations = Vec::new();
     let mut root = Vec::new();
@@ -103,11 +112,7 @@ fn motion(skeleton: &Skeleton, frames: usize, unit: f64, axes: DQuat) -> Clip {
 
 #[test]
 fn every_convention_is_detected_and_bone_directions_follow() {
-    let target = Skeleton::smplx(
-        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
-        &[],
-    )
-    .unwrap();
+    let target = smplx_skeleton();
     let z_up = DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2);
     let cases = [
         (1.0, DQuat::IDENTITY, false),
@@ -141,11 +146,7 @@ fn an_unknown_skeleton_lists_what_is_missing() {
         vec![DVec3::ZERO, DVec3::Y],
     )
     .unwrap();
-    let target = Skeleton::smplx(
-        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
-        &[],
-    )
-    .unwrap();
+    let target = smplx_skeleton();
     match Retarget::new(&s, &target, None) {
         Err(manikin_animate::Error::UnknownSkeleton { unmapped, .. }) => {
             assert!(unmapped.contains(&"left_knee".to_string()))
@@ -158,11 +159,7 @@ fn an_unknown_skeleton_lists_what_is_missing() {
 /// they must not make it win over the CMU spine (`LowerBack`, `Spine`, `Spine1`).
 #[test]
 fn cmu_files_with_finger_joints_stay_cmu() {
-    let target = Skeleton::smplx(
-        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
-        &[],
-    )
-    .unwrap();
+    let target = smplx_skeleton();
     let body = source(0, 1.0, DQuat::IDENTITY, false);
     let (mut names, mut parents, mut offsets) = (
         body.names.clone(),
@@ -192,11 +189,7 @@ fn cmu_files_with_finger_joints_stay_cmu() {
 /// relative to those rests) has the same joint positions and retargets to the same SMPL-X motion.
 #[test]
 fn oriented_rest_joints_retarget_like_plain_ones() {
-    let target = Skeleton::smplx(
-        &manikin_smplx::builtin::model(&Default::default()).unwrap(),
-        &[],
-    )
-    .unwrap();
+    let target = smplx_skeleton();
     let plain = source(0, 1.0, DQuat::IDENTITY, false);
     let clip = motion(&plain, 20, 1.0, DQuat::IDENTITY);
     let n = plain.len();
@@ -228,15 +221,14 @@ fn oriented_rest_joints_retarget_like_plain_ones() {
         }
     }
     let moved = Clip::new(clip.fps, n, rotations, clip.root.clone()).unwrap();
-    for f in [0, 7, 19] {
-        for (a, b) in clip
-            .positions(&plain, f)
-            .iter()
-            .zip(moved.positions(&oriented, f))
-        {
-            assert!(a.distance(b) < 1e-9, "frame {f}");
+    let same_positions = |a: &Clip, sa: &Skeleton, b: &Clip, sb: &Skeleton, what: &str| {
+        for f in [0, 7, 19] {
+            for (p, q) in a.positions(sa, f).iter().zip(b.positions(sb, f)) {
+                assert!(p.distance(q) < 1e-9, "{what}, frame {f}: {p} vs {q}");
+            }
         }
-    }
+    };
+    same_positions(&clip, &plain, &moved, &oriented, "the rigs");
     let on_plain = Retarget::new(&plain, &target, None)
         .unwrap()
         .apply(&plain, &clip)
@@ -245,23 +237,17 @@ fn oriented_rest_joints_retarget_like_plain_ones() {
         .unwrap()
         .apply(&oriented, &moved)
         .unwrap();
-    for f in [0, 7, 19] {
-        for (a, b) in on_plain
-            .positions(&target, f)
-            .iter()
-            .zip(on_oriented.positions(&target, f))
-        {
-            assert!(a.distance(b) < 1e-9, "frame {f}: {a} vs {b}");
-        }
-    }
+    same_positions(&on_plain, &target, &on_oriented, &target, "retargeted");
     // Positions-only solving recovers the rig's own clip.
     let tracks: Vec<Vec<DVec3>> = (0..moved.frames())
         .map(|f| moved.positions(&oriented, f))
         .collect();
     let solved = Clip::from_positions(&oriented, &tracks, 30.0).unwrap();
-    for f in [0, 19] {
-        for (a, b) in tracks[f].iter().zip(solved.positions(&oriented, f)) {
-            assert!(a.distance(b) < 1e-9, "solved frame {f}");
-        }
-    }
+    same_positions(
+        &moved,
+        &oriented,
+        &solved,
+        &oriented,
+        "solved from positions",
+    );
 }
