@@ -10,7 +10,8 @@
 //! (`--backend ndarray|wgpu|cuda` needs `--features ndarray|wgpu|cuda`; `--vgg19 vgg19.pth` — torchvision's
 //! VGG19 `state_dict` — uses the VGG19 perceptual loss instead of discriminator feature matching.)
 //! Writes `OUT/checkpoint/` (every 100 steps), `OUT/samples_STEP.png` (validation fronts, true backs,
-//! predictions), `OUT/losses.png` and `OUT/generator.bpk` at the end.
+//! predictions), `OUT/losses.png`, `OUT/best.bpk` (the generator with the best validation PSNR so far, step and
+//! scores in `OUT/best.json`) and `OUT/generator.bpk` at the end.
 
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -222,6 +223,13 @@ fn main() {
     };
     let mut history = Vec::new();
     let mut curve = Vec::new();
+    // The generator with the best validation PSNR so far (kept across a resume through `best.json`).
+    let best_json = out.join("best.json");
+    let mut best = std::fs::read_to_string(&best_json)
+        .ok()
+        .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
+        .and_then(|v| v["psnr"].as_f64())
+        .unwrap_or(f64::NEG_INFINITY);
     let trainer = train(&train_set, &options, |step, l, t| {
         bar.set_position(step as u64 + 1);
         history.push((step, l.d, l.l1));
@@ -229,6 +237,21 @@ fn main() {
             let (p, s, grid) = validate(&t.g.clone().valid(), &val, side);
             curve.push((step + 1, p, s));
             bar.suspend(|| println!("step {}: validation PSNR {p:.2} dB, SSIM {s:.3}", step + 1));
+            if p > best {
+                best = p;
+                let saved = GeneratorConfig { depth, width }
+                    .save(&t.g.clone().valid(), &out.join("best"))
+                    .and_then(|()| {
+                        let record = serde_json::json!({ "step": step + 1, "psnr": p, "ssim": s });
+                        Ok(manikin::io::write_atomic(
+                            &best_json,
+                            record.to_string().as_bytes(),
+                        )?)
+                    });
+                if let Err(e) = saved {
+                    bar.suspend(|| eprintln!("could not save the best generator: {e}"));
+                }
+            }
             if let Err(e) =
                 manikin::io::image::write_png(out.join(format!("samples_{}.png", step + 1)), &grid)
             {
@@ -251,7 +274,8 @@ fn main() {
         .save(&trainer.g, &out.join("generator"))
         .unwrap_or_else(|e| fail(&e.to_string()));
     println!(
-        "wrote {}/generator.bpk (+ generator.json), samples_STEP.png and losses.png; validation curve {curve:?}",
+        "wrote {}/generator.bpk (+ generator.json), best.bpk (best validation PSNR, {best:.2} dB; best.json), \
+         samples_STEP.png and losses.png; validation curve {curve:?}",
         out.display()
     );
 }
