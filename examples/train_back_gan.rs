@@ -5,13 +5,15 @@
 //! ```text
 //! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 2000] [--batch 4] \
 //!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250] [--backend flex] \
-//!     [--gan-loss bce|lsgan]
+//!     [--gan-loss bce|lsgan] [--average-from STEP]
 //! ```
 //! (`--backend ndarray|wgpu|cuda` needs `--features ndarray|wgpu|cuda`; `--vgg19 vgg19.pth` — torchvision's
 //! VGG19 `state_dict` — uses the VGG19 perceptual loss instead of discriminator feature matching.)
 //! Writes `OUT/checkpoint/` (every 100 steps), `OUT/samples_STEP.png` (validation fronts, true backs,
 //! predictions), `OUT/losses.png`, `OUT/best.bpk` (the generator with the best validation PSNR so far, step and
-//! scores in `OUT/best.json`) and `OUT/generator.bpk` at the end.
+//! scores in `OUT/best.json`) and `OUT/generator.bpk` at the end. With `--average-from STEP` every validation
+//! step from STEP on also keeps a snapshot (`OUT/snapshots/`), and the end writes their weight average as
+//! `OUT/averaged.bpk` with its validation scores.
 
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -23,7 +25,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::dataset::{masked, read_split, Sample, Split};
 use manikin::texgan::gan::{
-    to_image, to_tensor, Adversarial, Backend, Generator, GeneratorConfig, TrainConfig,
+    average, to_image, to_tensor, Adversarial, Backend, Generator, GeneratorConfig, TrainConfig,
 };
 use manikin::texgan::metrics::{psnr, ssim, Planes};
 use manikin::texgan::train::{train, TrainOptions};
@@ -120,6 +122,7 @@ fn main() {
     let mut backend = Backend::Flex;
     let mut vgg19 = None::<PathBuf>;
     let mut adversarial = Adversarial::Bce;
+    let mut average_from = None::<usize>;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut v = || {
@@ -167,6 +170,12 @@ fn main() {
                 width = v()
                     .parse()
                     .unwrap_or_else(|_| fail("--width needs a number"))
+            }
+            "--average-from" => {
+                average_from = Some(
+                    v().parse()
+                        .unwrap_or_else(|_| fail("--average-from needs a step")),
+                )
             }
             "--validate-every" => {
                 every = v()
@@ -223,6 +232,10 @@ fn main() {
     };
     let mut history = Vec::new();
     let mut curve = Vec::new();
+    let snapshots = out.join("snapshots");
+    if average_from.is_some() {
+        std::fs::create_dir_all(&snapshots).unwrap_or_else(|e| fail(&e.to_string()));
+    }
     // The generator with the best validation PSNR so far (kept across a resume through `best.json`).
     let best_json = out.join("best.json");
     let mut best = std::fs::read_to_string(&best_json)
@@ -237,6 +250,15 @@ fn main() {
             let (p, s, grid) = validate(&t.g.clone().valid(), &val, side);
             curve.push((step + 1, p, s));
             bar.suspend(|| println!("step {}: validation PSNR {p:.2} dB, SSIM {s:.3}", step + 1));
+            if average_from.is_some_and(|from| step + 1 >= from) {
+                let saved = GeneratorConfig { depth, width }.save(
+                    &t.g.clone().valid(),
+                    &snapshots.join(format!("g_{}", step + 1)),
+                );
+                if let Err(e) = saved {
+                    bar.suspend(|| eprintln!("could not save a snapshot: {e}"));
+                }
+            }
             if p > best {
                 best = p;
                 let saved = GeneratorConfig { depth, width }
@@ -273,9 +295,47 @@ fn main() {
     config
         .save(&trainer.g, &out.join("generator"))
         .unwrap_or_else(|e| fail(&e.to_string()));
+    if let Some(from) = average_from {
+        average_snapshots(&snapshots, from, every, steps, config, &val, side, &out);
+    }
     println!(
         "wrote {}/generator.bpk (+ generator.json), best.bpk (best validation PSNR, {best:.2} dB; best.json), \
          samples_STEP.png and losses.png; validation curve {curve:?}",
         out.display()
     );
+}
+
+/// Averages the snapshots of validation steps `from..=steps` into `OUT/averaged` and reports its validation.
+#[allow(clippy::too_many_arguments)]
+fn average_snapshots(
+    dir: &std::path::Path,
+    from: usize,
+    every: usize,
+    steps: usize,
+    config: GeneratorConfig,
+    val: &[Sample],
+    side: u32,
+    out: &std::path::Path,
+) {
+    let device = Device::flex();
+    let at: Vec<usize> = (1..=steps)
+        .filter(|s| every > 0 && (s % every == 0 || *s == steps) && *s >= from)
+        .collect();
+    let generators: Vec<Generator> = at
+        .iter()
+        .map(|s| {
+            GeneratorConfig::load(&dir.join(format!("g_{s}")), &device)
+                .map(|(_, g)| g)
+                .unwrap_or_else(|e| fail(&format!("snapshot of step {s}: {e}")))
+        })
+        .collect();
+    let averaged = average(&generators).unwrap_or_else(|| fail("no snapshots to average"));
+    let (p, s, _) = validate(&averaged, val, side);
+    println!(
+        "averaged {} snapshots (steps {at:?}): validation PSNR {p:.2} dB, SSIM {s:.3}",
+        generators.len()
+    );
+    config
+        .save(&averaged, &out.join("averaged"))
+        .unwrap_or_else(|e| fail(&e.to_string()));
 }

@@ -355,6 +355,44 @@ impl GeneratorConfig {
     }
 }
 
+/// Weight averaging (stochastic weight averaging over snapshots of one run): the mean of every parameter and
+/// batch-norm statistic of `generators`, which must share one shape. `None` for an empty list or mismatched
+/// shapes. Averaging the snapshots of a run's late, decaying-learning-rate phase smooths the step-to-step
+/// wobble an adversarial loss leaves in the weights.
+pub fn average(generators: &[Generator]) -> Option<Generator> {
+    use burn::module::{ModuleMapper, ModuleVisitor, Param};
+    struct Collect(Vec<Tensor<1>>);
+    impl ModuleVisitor for Collect {
+        fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
+            self.0.push(param.val().flatten::<1>(0, D - 1));
+        }
+    }
+    struct Replace(std::vec::IntoIter<Tensor<1>>);
+    impl ModuleMapper for Replace {
+        fn map_float<const D: usize>(&mut self, param: Param<Tensor<D>>) -> Param<Tensor<D>> {
+            let next = self.0.next().expect("same shape");
+            param.map(|t| next.reshape(t.shape()))
+        }
+    }
+    let (first, rest) = generators.split_first()?;
+    let collect = |g: &Generator| {
+        let mut c = Collect(Vec::new());
+        g.visit(&mut c);
+        c.0
+    };
+    let mut sum = collect(first);
+    for g in rest {
+        let other = collect(g);
+        if other.len() != sum.len() || other.iter().zip(&sum).any(|(a, b)| a.dims() != b.dims()) {
+            return None;
+        }
+        sum = sum.into_iter().zip(other).map(|(a, b)| a + b).collect();
+    }
+    let n = generators.len() as f32;
+    let mean: Vec<Tensor<1>> = sum.into_iter().map(|t| t / n).collect();
+    Some(first.clone().map(&mut Replace(mean.into_iter())))
+}
+
 /// The shape of the [`shipped`] generator.
 pub const SHIPPED: GeneratorConfig = GeneratorConfig {
     depth: 7,
@@ -733,6 +771,26 @@ mod tests {
         with_seed(&device, 7, || {
             fit_one_pair(&device, Adversarial::LeastSquares)
         });
+    }
+
+    #[test]
+    fn averaging_generators_averages_every_weight() {
+        let device = Device::flex();
+        let (a, b) = with_seed(&device, 5, || {
+            (Generator::new(4, 4, &device), Generator::new(4, 4, &device))
+        });
+        let mean = average(&[a.clone(), b.clone()]).expect("same shape");
+        let w = |g: &Generator| g.downs[1].conv.weight.val();
+        let expected = (w(&a) + w(&b)) / 2.0;
+        w(&mean).into_data().assert_approx_eq::<f32>(
+            &expected.into_data(),
+            burn::tensor::Tolerance::absolute(1e-7),
+        );
+        assert!(average(&[a.clone(), Generator::new(4, 8, &device)]).is_none());
+        assert!(average(&[]).is_none());
+        // Averaging one generator changes nothing.
+        let one = average(std::slice::from_ref(&a)).unwrap();
+        w(&one).into_data().assert_eq(&w(&a).into_data(), true);
     }
 
     #[test]
