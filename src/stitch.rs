@@ -154,9 +154,14 @@ impl PartMesh {
                 edges.entry((a.min(b), a.max(b))).or_default().push(c);
             }
         }
+        // Edges in a fixed order: neighbour lists (and so the order of every f32 sum below) and the numbering
+        // of edge points must not depend on hashing, or two runs give different meshes.
+        let mut keys: Vec<(u32, u32)> = edges.keys().copied().collect();
+        keys.sort_unstable();
         let mut neighbours = vec![Vec::new(); n];
         let mut boundary_nb = vec![Vec::new(); n];
-        for (&(a, b), opp) in &edges {
+        for &(a, b) in &keys {
+            let opp = &edges[&(a, b)];
             if opp.len() > 2 {
                 return Err(Error::Input(format!(
                     "edge {a}–{b} has {} triangles: Loop subdivision needs a manifold mesh",
@@ -199,9 +204,6 @@ impl PartMesh {
                 }
             }
         }
-        // Edge points, numbered in a fixed order so the result does not depend on hashing.
-        let mut keys: Vec<(u32, u32)> = edges.keys().copied().collect();
-        keys.sort_unstable();
         let mut edge_id = HashMap::with_capacity(keys.len());
         for (i, &(a, b)) in keys.iter().enumerate() {
             edge_id.insert((a, b), (n + i) as u32);
@@ -578,6 +580,28 @@ mod tests {
             triangles,
             attributes,
             stride: 2,
+        }
+    }
+
+    /// Same mesh, same result to the bit: neighbour order (and so the f32 sums) must not follow hashing.
+    #[test]
+    fn loop_subdivision_is_deterministic() {
+        let mut m = octahedron()
+            .loop_subdivide()
+            .unwrap()
+            .loop_subdivide()
+            .unwrap();
+        for (i, p) in m.positions.iter_mut().enumerate() {
+            for (k, c) in p.iter_mut().enumerate() {
+                *c += 0.01 * ((i * 7 + k * 13) as f32).sin();
+            }
+        }
+        let first = m.loop_subdivide().unwrap();
+        for _ in 0..8 {
+            let again = m.loop_subdivide().unwrap();
+            assert_eq!(again.positions, first.positions);
+            assert_eq!(again.attributes, first.attributes);
+            assert_eq!(again.triangles, first.triangles);
         }
     }
 

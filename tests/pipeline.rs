@@ -14,6 +14,14 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
         stages,
         ["body", "front", "hands", "back", "texture", "motion", "export"]
     );
+    // The same input gives the same file, byte for byte.
+    let again = AvatarBuilder::default()
+        .build(|_| {})
+        .expect("defaults run");
+    assert!(
+        avatar.glb().unwrap() == again.glb().unwrap(),
+        "two runs on the defaults wrote different GLBs"
+    );
     let s = &avatar.summary;
     assert!(s.watertight, "stitched body has no open boundary");
     assert!(
