@@ -309,18 +309,12 @@ fn the_classifier_refuses_bad_sequences() {
     assert!(run(&seq(0, nan), 30.0).is_err(), "NaN");
     assert!(run(&good, 0.0).is_err(), "zero fps");
     // Only the query's own subject in the gallery: nothing to match against.
-    assert!(evaluate(
-        &[good.clone()],
-        &[good.clone()],
-        &labels[..1],
-        Method::Dtw,
-        (30.0, 30.0)
-    )
-    .is_err());
+    let one = std::slice::from_ref(&good);
+    assert!(evaluate(one, one, &labels[..1], Method::Dtw, (30.0, 30.0)).is_err());
     assert!(
         evaluate(
-            &[good.clone()],
-            &[other.clone()],
+            one,
+            std::slice::from_ref(&other),
             &labels,
             Method::Dtw,
             (30.0, 30.0)
