@@ -1,19 +1,20 @@
 //! Trains the back-texture GAN on the **synthetic** front/back data set (or a user's `DATASET/{train,val,test}`
 //! folders), with a progress bar, periodic validation PSNR/SSIM, sample grids, a loss curve and checkpoints that
-//! resume after an interruption (run the same command again).
+//! resume after an interruption (run the same command again). The defaults are the shipped weights' recipe.
 //!
 //! ```text
-//! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 2000] [--batch 4] \
-//!     [--seed 1] [--size 128] [--width 16] [--count 1000] [--validate-every 250] [--backend flex] \
-//!     [--gan-loss bce|lsgan] [--average-from STEP]
+//! cargo run --release --example train_back_gan -- [--dataset DIR] [--out out/gan] [--steps 8000] [--batch 4] \
+//!     [--seed 1] [--size 128] [--width 16] [--count 3000] [--validate-every 500] [--backend flex] \
+//!     [--gan-loss lsgan|bce] [--average-from STEP]
 //! ```
 //! (`--backend ndarray|wgpu|cuda` needs `--features ndarray|wgpu|cuda`; `--vgg19 vgg19.pth` — torchvision's
 //! VGG19 `state_dict` — uses the VGG19 perceptual loss instead of discriminator feature matching.)
 //! Writes `OUT/checkpoint/` (every 100 steps), `OUT/samples_STEP.png` (validation fronts, true backs,
 //! predictions), `OUT/losses.png`, `OUT/best.bpk` (the generator with the best validation PSNR so far, step and
-//! scores in `OUT/best.json`) and `OUT/generator.bpk` at the end. With `--average-from STEP` every validation
-//! step from STEP on also keeps a snapshot (`OUT/snapshots/`), and the end writes their weight average as
-//! `OUT/averaged.bpk` with its validation scores.
+//! scores in `OUT/best.json`) and `OUT/generator.bpk` at the end. Every validation step from `--average-from`
+//! (default: one validation interval into the second half; `0`: none) also keeps a snapshot (`OUT/snapshots/`),
+//! and the end writes their weight average as `OUT/averaged.bpk` with its validation scores (the shipped
+//! generator is this average).
 
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -111,17 +112,18 @@ fn main() {
     let (mut dataset, mut out, mut steps, mut batch, mut seed, mut size, mut width, mut every) = (
         None::<PathBuf>,
         PathBuf::from("out/gan"),
-        2000usize,
+        8000usize,
         4usize,
         1u64,
         128u32,
         16usize,
-        250usize,
+        500usize,
     );
-    let mut count = 1000u32;
+    let mut count = 3000u32;
     let mut backend = Backend::Flex;
     let mut vgg19 = None::<PathBuf>;
-    let mut adversarial = Adversarial::Bce;
+    let mut adversarial = Adversarial::LeastSquares;
+    // `None`: from one validation interval into the second half; `Some(0)`: no averaging.
     let mut average_from = None::<usize>;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -230,6 +232,11 @@ fn main() {
         backend,
         vgg19,
     };
+    let average_from = match average_from {
+        Some(0) => None,
+        Some(from) => Some(from),
+        None => (every > 0).then_some(steps / 2 + every),
+    };
     let mut history = Vec::new();
     let mut curve = Vec::new();
     let snapshots = out.join("snapshots");
@@ -329,7 +336,10 @@ fn average_snapshots(
                 .unwrap_or_else(|e| fail(&format!("snapshot of step {s}: {e}")))
         })
         .collect();
-    let averaged = average(&generators).unwrap_or_else(|| fail("no snapshots to average"));
+    let Some(averaged) = average(&generators) else {
+        println!("no validation snapshots from step {from} on: nothing averaged");
+        return;
+    };
     let (p, s, _) = validate(&averaged, val, side);
     println!(
         "averaged {} snapshots (steps {at:?}): validation PSNR {p:.2} dB, SSIM {s:.3}",

@@ -400,9 +400,8 @@ pub const SHIPPED: GeneratorConfig = GeneratorConfig {
 };
 
 /// The default generator shipped with the crate: 128², trained on the **synthetic** front/back set of the
-/// built-in body (`cargo run --release --example train_back_gan -- --steps 8000 --count 3000 --gan-loss lsgan
-/// --validate-every 500 --average-from 4500`, seed 1: the weight average of the last eight snapshots; figures in
-/// BENCHMARKS.md). It knows procedural clothes on the built-in body, not real photos.
+/// built-in body (`cargo run --release --example train_back_gan`: 8,000 LSGAN steps on 2,100 pairs, seed 1, the
+/// weight average of the last eight validation snapshots, `out/gan/averaged.bpk`; figures in BENCHMARKS.md). It knows procedural clothes on the built-in body, not real photos.
 pub fn shipped(device: &Device) -> crate::Result<Generator> {
     static WEIGHTS: &[u8] = include_bytes!("../weights/back_128.bpk");
     let record = burn::store::ModuleRecord::from_bytes(burn::tensor::Bytes::from_bytes_vec(
