@@ -250,33 +250,30 @@ fn main() {
         .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
         .and_then(|v| v["psnr"].as_f64())
         .unwrap_or(f64::NEG_INFINITY);
+    let config = GeneratorConfig { depth, width };
     let trainer = train(&train_set, &options, |step, l, t| {
         bar.set_position(step as u64 + 1);
         history.push((step, l.d, l.l1));
         if every > 0 && ((step + 1) % every == 0 || step + 1 == steps) {
-            let (p, s, grid) = validate(&t.g.clone().valid(), &val, side);
+            let g = t.g.clone().valid();
+            let (p, s, grid) = validate(&g, &val, side);
             curve.push((step + 1, p, s));
             bar.suspend(|| println!("step {}: validation PSNR {p:.2} dB, SSIM {s:.3}", step + 1));
             if average_from.is_some_and(|from| step + 1 >= from) {
-                let saved = GeneratorConfig { depth, width }.save(
-                    &t.g.clone().valid(),
-                    &snapshots.join(format!("g_{}", step + 1)),
-                );
+                let saved = config.save(&g, &snapshots.join(format!("g_{}", step + 1)));
                 if let Err(e) = saved {
                     bar.suspend(|| eprintln!("could not save a snapshot: {e}"));
                 }
             }
             if p > best {
                 best = p;
-                let saved = GeneratorConfig { depth, width }
-                    .save(&t.g.clone().valid(), &out.join("best"))
-                    .and_then(|()| {
-                        let record = serde_json::json!({ "step": step + 1, "psnr": p, "ssim": s });
-                        Ok(manikin::io::write_atomic(
-                            &best_json,
-                            record.to_string().as_bytes(),
-                        )?)
-                    });
+                let saved = config.save(&g, &out.join("best")).and_then(|()| {
+                    let record = serde_json::json!({ "step": step + 1, "psnr": p, "ssim": s });
+                    Ok(manikin::io::write_atomic(
+                        &best_json,
+                        record.to_string().as_bytes(),
+                    )?)
+                });
                 if let Err(e) = saved {
                     bar.suspend(|| eprintln!("could not save the best generator: {e}"));
                 }
@@ -298,7 +295,6 @@ fn main() {
     let (p, s, _) = validate(&trainer.g.clone().valid(), &val, side);
     println!("validation: PSNR {p:.2} dB, SSIM {s:.3}");
     plot_losses(&out.join("losses.png"), &history).unwrap_or_else(|e| fail(&e.to_string()));
-    let config = GeneratorConfig { depth, width };
     config
         .save(&trainer.g, &out.join("generator"))
         .unwrap_or_else(|e| fail(&e.to_string()));
