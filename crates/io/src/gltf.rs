@@ -395,7 +395,7 @@ pub fn client_expectations(
 /// renormalised so that their `f32` sum in slot order is 1 within the validator's tolerance (the residual goes to
 /// the largest weight). Weights below 1e-6 are dropped; a vertex with no weight is bound fully to joint 0.
 pub fn top4_weights(dense: &[f32], num_joints: usize) -> Result<Skin> {
-    if num_joints == 0 || dense.len() % num_joints != 0 || num_joints > u16::MAX as usize + 1 {
+    if num_joints == 0 || !dense.len().is_multiple_of(num_joints) || num_joints > u16::MAX as usize + 1 {
         return Err(Error::Shape {
             what: "skin weights".into(),
             expected: format!("a multiple of {num_joints}"),
@@ -495,7 +495,7 @@ impl Bin {
         bytes: &[u8],
         target: Option<json::buffer::Target>,
     ) -> json::Index<json::buffer::View> {
-        while self.data.len() % 4 != 0 {
+        while !self.data.len().is_multiple_of(4) {
             self.data.push(0);
         }
         let offset = self.data.len();
@@ -870,7 +870,7 @@ fn build(model: &Model, container: Container) -> Result<(json::Root, Vec<u8>, Op
         });
     }
 
-    while bin.data.len() % 4 != 0 {
+    while !bin.data.len().is_multiple_of(4) {
         bin.data.push(0);
     }
     let uri = match container {

@@ -82,7 +82,7 @@ impl Keypoints {
 
 fn triples(v: &[f32], person: usize, key: &str) -> Result<Vec<[f32; 3]>> {
     let what = || format!("person {person} {key}");
-    if v.len() % 3 != 0 {
+    if !v.len().is_multiple_of(3) {
         return Err(Error::Shape {
             what: what(),
             expected: "a multiple of 3 values".into(),

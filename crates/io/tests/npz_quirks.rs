@@ -44,7 +44,7 @@ fn reads_what_numpy_wrote() {
 fn archive(header: &str, payload: &[u8]) -> Vec<u8> {
     let mut npy = b"\x93NUMPY\x01\x00".to_vec();
     let mut h = header.to_string();
-    while (10 + h.len() + 1) % 64 != 0 {
+    while !(10 + h.len() + 1).is_multiple_of(64) {
         h.push(' ');
     }
     h.push('\n');

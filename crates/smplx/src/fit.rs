@@ -381,7 +381,6 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
         Vec::new()
     };
 
-    let np = 9 * (nj - 1);
     let mut vertex_cache: std::collections::HashMap<u32, (DVec3, Vec<[f64; 3]>)> =
         Default::default();
     let mut vertex = |v: u32| -> (DVec3, Vec<[f64; 3]>) {
@@ -394,15 +393,15 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             let row = 3 * vi + c;
             let mut s = f64::from(model.v_template[row]);
             for (l, &cl) in coeffs64.iter().enumerate() {
-                s += f64::from(model.shape_dirs[row * k + l]) * cl;
+                s += f64::from(model.shape_dir(row, l)) * cl;
             }
             if model.pose_correctives {
-                let pd = &model.pose_dirs[row * np..(row + 1) * np];
+                let pd = |i: usize| model.pose_dir(row, i);
                 for jj in 1..nj {
                     let d = rots[jj] - DMat3::IDENTITY;
                     for r in 0..3 {
                         for cc in 0..3 {
-                            s += f64::from(pd[9 * (jj - 1) + 3 * r + cc]) * d.col(cc)[r];
+                            s += f64::from(pd(9 * (jj - 1) + 3 * r + cc)) * d.col(cc)[r];
                         }
                     }
                 }
@@ -447,12 +446,12 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
                     if kk >= 1 && model.pose_correctives {
                         let mut dx = DVec3::ZERO;
                         for c in 0..3 {
-                            let pd = &model.pose_dirs[(3 * vi + c) * np..(3 * vi + c + 1) * np];
+                            let pd = |i: usize| model.pose_dir(3 * vi + c, i);
                             let dr = rd[kk].1[a];
                             let mut s = 0.0;
                             for r in 0..3 {
                                 for cc in 0..3 {
-                                    s += f64::from(pd[9 * (kk - 1) + 3 * r + cc]) * dr.col(cc)[r];
+                                    s += f64::from(pd(9 * (kk - 1) + 3 * r + cc)) * dr.col(cc)[r];
                                 }
                             }
                             dx[c] = s;
@@ -468,9 +467,9 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             }
             for l in 0..k {
                 let dir = DVec3::new(
-                    f64::from(model.shape_dirs[(3 * vi) * k + l]),
-                    f64::from(model.shape_dirs[(3 * vi + 1) * k + l]),
-                    f64::from(model.shape_dirs[(3 * vi + 2) * k + l]),
+                    f64::from(model.shape_dir(3 * vi, l)),
+                    f64::from(model.shape_dir(3 * vi + 1, l)),
+                    f64::from(model.shape_dir(3 * vi + 2, l)),
                 );
                 let d: DVec3 = w
                     .iter()

@@ -1,7 +1,7 @@
 //! The forward pass: parameters → posed mesh, keypoints and joint transforms, exactly as the reference package
 //! (`smplx.SMPLX.forward` → `lbs`), one body or a batch.
 
-use glam::{DMat3, DVec3, Mat4, Vec3};
+use glam::{DMat3, DVec3, Mat4, Vec3, Vec3A};
 
 use crate::error::{check_finite, shape_error};
 use crate::model::{Model, CONTOUR_POINTS};
@@ -87,8 +87,8 @@ fn sized(name: &str, v: &[f32], want: usize) -> Result<()> {
     check_finite(name, v.iter().copied())
 }
 
-/// Bodies per matrix-product block in a batch; blocks run in parallel.
-const BLOCK: usize = 16;
+/// Bodies per block of a batch: one matrix product per block (parallel inside), which bounds the scratch.
+const BLOCK: usize = 64;
 
 impl Model {
     /// Poses one body.
@@ -111,7 +111,7 @@ impl Model {
             .expect("one body in, one out"))
     }
 
-    /// Poses a batch of bodies (parallel over blocks of bodies with the `rayon` feature).
+    /// Poses a batch of bodies (in parallel with the `rayon` feature).
     pub fn forward_batch(&self, params: &[Params]) -> Result<Vec<Output>> {
         let prepared = params
             .iter()
@@ -144,18 +144,7 @@ impl Model {
     }
 
     fn run_blocks(&self, prepared: &[Prepared]) -> Vec<Output> {
-        #[cfg(feature = "rayon")]
-        {
-            use rayon::prelude::*;
-            prepared
-                .par_chunks(BLOCK)
-                .flat_map_iter(|c| self.run(c))
-                .collect()
-        }
-        #[cfg(not(feature = "rayon"))]
-        {
-            prepared.chunks(BLOCK).flat_map(|c| self.run(c)).collect()
-        }
+        prepared.chunks(BLOCK).flat_map(|c| self.run(c)).collect()
     }
 
     pub(crate) fn coefficients(&self, betas: &[f32], expression: &[f32]) -> Result<Vec<f32>> {
@@ -274,60 +263,55 @@ impl Model {
         })
     }
 
-    /// The forward pass for a block of prepared bodies: shape products as one matrix product per block.
+    /// The forward pass for a block of prepared bodies: every blend shape as one matrix product per block.
     pub(crate) fn run(&self, block: &[Prepared]) -> Vec<Output> {
-        let (nv, nj) = (self.num_vertices(), self.num_joints());
-        let n3 = 3 * nv;
-        let (nb, ne, k) = (self.num_betas(), self.num_expression(), self.num_coeffs());
+        let nj = self.num_joints();
+        let (nb, k) = (self.num_betas(), self.num_coeffs());
         let np = 9 * (nj - 1);
         let b = block.len();
 
-        // v_shaped (betas only) for the output, then the expressed mesh that joints and posing use.
-        let mut coeff_block = vec![0.0f32; b * k];
-        for (row, p) in coeff_block.chunks_exact_mut(k.max(1)).zip(block) {
+        // One coefficient row per body: betas, expressions, then the pose feature (R − I of joints 1..J−1,
+        // row-major) when pose correctives are on. One blend gives v_shaped (the betas' columns, an output) and
+        // the shaped, expressed and pose-corrected mesh (skinned in place into the vertices).
+        let kc = if self.pose_correctives { k + np } else { k };
+        let mut coeff_block = vec![0.0f32; b * kc];
+        for (row, p) in coeff_block.chunks_exact_mut(kc.max(1)).zip(block) {
             row[..k].copy_from_slice(&p.coeffs);
-        }
-        let mut shaped = Vec::with_capacity(b * n3);
-        for _ in 0..b {
-            shaped.extend_from_slice(&self.v_template);
-        }
-        crate::linalg::add_products(&self.shape_dirs, k, 0, nb, &coeff_block, k, &mut shaped, n3);
-        let v_shaped = shaped.clone();
-        crate::linalg::add_products(
-            &self.shape_dirs,
-            k,
-            nb,
-            ne,
-            &coeff_block[nb.min(coeff_block.len())..],
-            k,
-            &mut shaped,
-            n3,
-        );
-
-        // Pose correctives: (R − I) of joints 1..J−1, row-major, times posedirs.
-        if self.pose_correctives {
-            let mut feature = vec![0.0f32; b * np];
-            for (row, p) in feature.chunks_exact_mut(np).zip(block) {
+            if self.pose_correctives {
                 for (j, r) in p.rotations.iter().enumerate().skip(1) {
                     let d = *r - DMat3::IDENTITY;
                     for rr in 0..3 {
                         for cc in 0..3 {
-                            row[9 * (j - 1) + 3 * rr + cc] = d.col(cc)[rr] as f32;
+                            row[k + 9 * (j - 1) + 3 * rr + cc] = d.col(cc)[rr] as f32;
                         }
                     }
                 }
             }
-            crate::linalg::add_products(&self.pose_dirs, np, 0, np, &feature, np, &mut shaped, n3);
         }
+        let nv = self.num_vertices();
+        let zeros = || -> Vec<Vec<Vec3>> { (0..b).map(|_| vec![Vec3::ZERO; nv]).collect() };
+        let (mut v_shaped, mut posed) = (zeros(), zeros());
+        self.dirs.blend(
+            &self.v_template,
+            &coeff_block,
+            kc,
+            nb,
+            kc,
+            &mut floats(&mut v_shaped),
+            &mut floats(&mut posed),
+        );
 
-        block
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let posed = &shaped[i * n3..(i + 1) * n3];
-                self.finish(p, posed, &v_shaped[i * n3..(i + 1) * n3])
-            })
-            .collect()
+        let work: Vec<_> = block.iter().zip(posed).zip(v_shaped).collect();
+        let finish = |((p, posed), v_shaped): ((&Prepared, Vec<Vec3>), Vec<Vec3>)| {
+            self.finish(p, posed, v_shaped)
+        };
+        #[cfg(feature = "rayon")]
+        {
+            use rayon::prelude::*;
+            work.into_par_iter().map(finish).collect()
+        }
+        #[cfg(not(feature = "rayon"))]
+        work.into_iter().map(finish).collect()
     }
 
     /// Rest joints of a coefficient vector (f64, `J_regressor` of the shaped and expressed mesh).
@@ -365,38 +349,28 @@ impl Model {
         world
     }
 
-    fn finish(&self, p: &Prepared, posed: &[f32], v_shaped: &[f32]) -> Output {
+    /// Skins `posed` (the shaped, expressed and pose-corrected mesh) in place into the output vertices.
+    fn finish(&self, p: &Prepared, mut vertices: Vec<Vec3>, v_shaped: Vec<Vec3>) -> Output {
         let rest = self.rest_joints(&p.coeffs);
         let world = self.kinematics(&p.rotations, &rest);
-        // Skinning matrices A_j = [R | t − R·J_j] as 3 × 4 row-major f32.
-        let skin: Vec<[f32; 12]> = world
+        // Skinning matrices A_j = [R | t − R·J_j] as four f32 columns in SIMD registers: each vertex blends its
+        // few joints' columns (four 4-lane multiply-adds per joint) and applies the blend once.
+        let skin: Vec<[Vec3A; 4]> = world
             .iter()
             .zip(&rest)
             .map(|((r, t), j)| {
                 let o = *t - *r * *j;
-                let mut m = [0.0f32; 12];
-                for row in 0..3 {
-                    for col in 0..3 {
-                        m[4 * row + col] = r.col(col)[row] as f32;
-                    }
-                    m[4 * row + 3] = o[row] as f32;
-                }
-                m
+                [r.x_axis, r.y_axis, r.z_axis, o].map(|c| Vec3A::from(c.as_vec3()))
             })
             .collect();
-        let mut vertices: Vec<Vec3> = Vec::with_capacity(posed.len() / 3);
-        for (v, x) in posed.chunks_exact(3).enumerate() {
-            let mut m = [0.0f32; 12];
+        for (v, x) in vertices.iter_mut().enumerate() {
+            let mut m = [Vec3A::ZERO; 4];
             for (j, w) in self.weights.row(v) {
-                for (a, &s) in m.iter_mut().zip(&skin[j]) {
-                    *a += w * s;
+                for (m, &c) in m.iter_mut().zip(&skin[j]) {
+                    *m += c * w;
                 }
             }
-            vertices.push(Vec3::new(
-                m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3],
-                m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7],
-                m[8] * x[0] + m[9] * x[1] + m[10] * x[2] + m[11],
-            ));
+            *x = Vec3::from(m[0] * x.x + m[1] * x.y + m[2] * x.z + m[3]);
         }
 
         let transl = Vec3::from(p.transl);
@@ -441,11 +415,19 @@ impl Model {
             vertices,
             joints,
             full_pose: p.full_pose.clone(),
-            v_shaped: v_shaped.chunks_exact(3).map(Vec3::from_slice).collect(),
+            v_shaped,
             rest_joints: rest.iter().map(|j| j.as_vec3()).collect(),
             transforms,
         }
     }
+}
+
+/// Each mesh's coordinates as one flat slice, for the products.
+fn floats(meshes: &mut [Vec<Vec3>]) -> Vec<&mut [f32]> {
+    meshes
+        .iter_mut()
+        .map(|m| bytemuck::cast_slice_mut(m.as_mut_slice()))
+        .collect()
 }
 
 /// The contour look-up row for the neck chain's yaw, as the reference: `round_half_even(min(−yaw°, 39))`, negative

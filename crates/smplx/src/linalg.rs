@@ -1,177 +1,578 @@
-//! The two dense products of the forward pass: blend shapes and pose correctives.
+//! The dense products of the forward pass (blend shapes and pose correctives) on direction matrices stored in
+//! panels of 16 rows, the layout both the one-body and the many-body kernels stream and vectorise over.
 
-/// `out[b][r] += Σ_k dirs[r·ld + c0 + k] · coeffs[b·ldc + k]` for `k < kc`, every row `r < rows` of `dirs` and
-/// every body `b` (`out` holds `bodies × rows` values).
+/// Rows per panel: one 512-bit register of f32.
+pub(crate) const PANEL: usize = 16;
+/// Panels per register tile of the many-body kernel (3 panels × 8 bodies = 24 accumulators).
+const TILE_PANELS: usize = 3;
+/// Bodies per register tile of the many-body kernel.
+const TILE_BODIES: usize = 8;
+/// Columns per block of the many-body kernel: 3 panels × 128 columns × 64 bytes = 24 KiB stay in L1.
+const TILE_COLUMNS: usize = 128;
+/// Panels per parallel task (a multiple of [`TILE_PANELS`]): enough tasks to balance two or more threads, few
+/// enough to stay cheap.
+const TASK_PANELS: usize = 30;
+
+/// A `rows × cols` matrix (rows = mesh coordinates, cols = directions) in panels of [`PANEL`] rows: panel `p`
+/// holds `cols × 16` values, entry `[k][i]` being row `16p + i`, column `k`; rows past the last are zero.
 ///
-/// One body is a matrix–vector product that streams `dirs` once (memory-bound for posedirs; AVX2/FMA when the
-/// CPU has it, checked at run time); several bodies are one matrix–matrix product (`matrixmultiply`'s blocked
-/// SGEMM, which picks its own SIMD kernel), so `dirs` is read once per block.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn add_products(
-    dirs: &[f32],
-    ld: usize,
-    c0: usize,
-    kc: usize,
-    coeffs: &[f32],
-    ldc: usize,
-    out: &mut [f32],
+/// A product with one coefficient vector streams the panels once with one broadcast multiply-add per 16 rows;
+/// with many it keeps a few panels in cache and registers while every body's coefficients pass over them, and
+/// each result register is 16 consecutive rows of one body's output (no transposition).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Panels {
     rows: usize,
-) {
-    let bodies = out.len() / rows.max(1);
-    if kc == 0 || bodies == 0 {
-        return;
+    cols: usize,
+    /// Whole panel columns, cache-line aligned so that no load straddles two lines.
+    data: Vec<Line>,
+}
+
+/// One panel column: 16 f32, one 64-byte cache line.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(64))]
+struct Line([f32; PANEL]);
+
+// SAFETY: `Line` is 16 f32 with the size of its alignment (64 bytes): no padding, every bit pattern valid.
+unsafe impl bytemuck::Zeroable for Line {}
+// SAFETY: as above.
+unsafe impl bytemuck::Pod for Line {}
+
+impl Panels {
+    /// Packs row-major blocks side by side: `parts[i]` is `rows × cols_i`, its columns follow those of the
+    /// blocks before it.
+    pub(crate) fn side_by_side(rows: usize, parts: &[(&[f32], usize)]) -> Self {
+        let cols: usize = parts.iter().map(|p| p.1).sum();
+        let mut data = vec![Line::default(); rows.div_ceil(PANEL) * cols];
+        let mut c0 = 0;
+        for &(m, n) in parts {
+            assert_eq!(m.len(), rows * n, "row-major block of the wrong size");
+            for (r, row) in m.chunks_exact(n.max(1)).enumerate().take(rows) {
+                let (p, i) = (r / PANEL, r % PANEL);
+                for (k, &x) in row.iter().enumerate() {
+                    data[p * cols + c0 + k].0[i] = x;
+                }
+            }
+            c0 += n;
+        }
+        Self { rows, cols, data }
     }
-    assert!(c0 + kc <= ld && dirs.len() >= rows * ld, "dirs too small");
-    assert!(
-        kc <= ldc && coeffs.len() >= (bodies - 1) * ldc + kc,
-        "coefficients too small"
-    );
-    assert_eq!(out.len(), bodies * rows);
-    #[cfg(target_arch = "x86_64")]
-    {
-        if bodies == 1
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU supports the features the function is compiled for (checked just above).
-            unsafe { gemv_avx2(dirs, ld, c0, &coeffs[..kc], out) };
+
+    /// Entry `(r, k)`.
+    #[inline]
+    pub(crate) fn get(&self, r: usize, k: usize) -> f32 {
+        debug_assert!(r < self.rows && k < self.cols);
+        self.data[(r / PANEL) * self.cols + k].0[r % PANEL]
+    }
+
+    /// Stored values (padding included).
+    pub(crate) fn len(&self) -> usize {
+        self.data.len() * PANEL
+    }
+
+    /// The stored values, panel after panel.
+    fn values(&self) -> &[f32] {
+        bytemuck::cast_slice(&self.data)
+    }
+
+    /// For every body `b` with coefficients `c = coeffs[b·ldc..][..kc]`, every row `r`:
+    /// `first[b][r] = base[r] + Σ_{k < split} self[r][k] · c[k]` and `all[b][r] = base[r] + Σ_{k < kc} …`,
+    /// in one pass (each output written once).
+    ///
+    /// AVX-512 kernels where the CPU has it (checked at run time), else the same loops left to the compiler's
+    /// vectoriser (AVX2/FMA where available). Several bodies run in parallel over row ranges with `rayon`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn blend(
+        &self,
+        base: &[f32],
+        coeffs: &[f32],
+        ldc: usize,
+        split: usize,
+        kc: usize,
+        first: &mut [&mut [f32]],
+        all: &mut [&mut [f32]],
+    ) {
+        self.blend_with(Kernel::detect(), base, coeffs, ldc, split, kc, first, all);
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn blend_with(
+        &self,
+        kernel: Kernel,
+        base: &[f32],
+        coeffs: &[f32],
+        ldc: usize,
+        split: usize,
+        kc: usize,
+        first: &mut [&mut [f32]],
+        all: &mut [&mut [f32]],
+    ) {
+        let bodies = all.len();
+        if bodies == 0 || self.rows == 0 {
             return;
         }
-    }
-    portable(dirs, ld, c0, kc, coeffs, ldc, out, rows);
-}
-
-/// [`add_products`] without our intrinsics: row dot products for one body, `matrixmultiply`'s SGEMM for more.
-#[allow(clippy::too_many_arguments)]
-fn portable(
-    dirs: &[f32],
-    ld: usize,
-    c0: usize,
-    kc: usize,
-    coeffs: &[f32],
-    ldc: usize,
-    out: &mut [f32],
-    rows: usize,
-) {
-    let bodies = out.len() / rows;
-    if bodies == 1 {
-        for (o, row) in out.iter_mut().zip(dirs.chunks_exact(ld)) {
-            *o += dot(&row[c0..c0 + kc], &coeffs[..kc]);
-        }
-        return;
-    }
-    // C (bodies × rows) += A (bodies × kc) · B (kc × rows), B[k][r] = dirs[r·ld + c0 + k].
-    // SAFETY: add_products' asserts bound every index the strides reach: A rows `b·ldc + k` with b < bodies,
-    // k < kc; B elements `r·ld + c0 + k` with r < rows, c0 + k < ld; C elements `b·rows + r`.
-    unsafe {
-        matrixmultiply::sgemm(
-            bodies,
-            kc,
-            rows,
-            1.0,
-            coeffs.as_ptr(),
-            ldc as isize,
-            1,
-            dirs.as_ptr().add(c0),
-            1,
-            ld as isize,
-            1.0,
-            out.as_mut_ptr(),
-            rows as isize,
-            1,
+        assert!(
+            split <= kc && kc <= self.cols && kc <= ldc,
+            "columns out of range"
         );
+        assert!(
+            coeffs.len() >= (bodies - 1) * ldc + kc,
+            "coefficients too small"
+        );
+        assert!(
+            base.len() == self.rows
+                && first.len() == bodies
+                && first.iter().chain(all.iter()).all(|o| o.len() == self.rows),
+            "outputs differ from the rows"
+        );
+        if kc == 0 {
+            for (f, o) in first.iter_mut().zip(all.iter_mut()) {
+                f.copy_from_slice(base);
+                o.copy_from_slice(base);
+            }
+            return;
+        }
+        if bodies == 1 {
+            let padded = self.rows.div_ceil(PANEL) * PANEL;
+            let (mut a, mut b) = (vec![0.0f32; padded], vec![0.0f32; padded]);
+            kernel.gemv(self, 0, &coeffs[..split], &mut a);
+            kernel.gemv(self, split, &coeffs[split..kc], &mut b);
+            for (((f, o), x), (a, b)) in first[0]
+                .iter_mut()
+                .zip(all[0].iter_mut())
+                .zip(base)
+                .zip(a.iter().zip(&b))
+            {
+                *f = x + a;
+                *o = x + (a + b);
+            }
+            return;
+        }
+        // Coefficients in groups of TILE_BODIES bodies, `packed[g][k][j]`, zero past the last body.
+        let groups = bodies.div_ceil(TILE_BODIES);
+        let mut packed = vec![0.0f32; groups * kc * TILE_BODIES];
+        for (b, c) in coeffs.chunks(ldc).take(bodies).enumerate() {
+            let (g, j) = (b / TILE_BODIES, b % TILE_BODIES);
+            for (k, &x) in c[..kc].iter().enumerate() {
+                packed[(g * kc + k) * TILE_BODIES + j] = x;
+            }
+        }
+        // Task t owns panels t·TASK_PANELS.. (those rows of every body's outputs).
+        let task_rows = TASK_PANELS * PANEL;
+        let mut tasks: Vec<Task> = base
+            .chunks(task_rows)
+            .map(|base| Task {
+                base,
+                first: Vec::with_capacity(bodies),
+                all: Vec::with_capacity(bodies),
+            })
+            .collect();
+        for (f, o) in first.iter_mut().zip(all.iter_mut()) {
+            for ((t, f), o) in tasks
+                .iter_mut()
+                .zip(f.chunks_mut(task_rows))
+                .zip(o.chunks_mut(task_rows))
+            {
+                t.first.push(f);
+                t.all.push(o);
+            }
+        }
+        let packed = &packed;
+        let run =
+            |(t, task): (usize, Task)| kernel.gemm(self, packed, split, kc, t * TASK_PANELS, task);
+        #[cfg(feature = "rayon")]
+        {
+            use rayon::prelude::*;
+            tasks.into_par_iter().enumerate().for_each(run);
+        }
+        #[cfg(not(feature = "rayon"))]
+        tasks.into_iter().enumerate().for_each(run);
     }
 }
 
-/// Four rows at a time, so each load of `x` feeds four fused multiply-adds into independent accumulators.
+/// One parallel task of [`Panels::blend`]: a range of rows of the base and of every body's outputs.
+struct Task<'a> {
+    base: &'a [f32],
+    first: Vec<&'a mut [f32]>,
+    all: Vec<&'a mut [f32]>,
+}
+
+/// A register tile's results: panel `q`, body `j` at `[q·TILE_BODIES + j]`.
+type Tile = [[f32; PANEL]; TILE_PANELS * TILE_BODIES];
+
+/// Which instruction set the kernels use, detected once per product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kernel {
+    /// Plain loops (the compiler's baseline vectorisation).
+    Plain,
+    /// Plain loops compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+    /// AVX-512 intrinsics.
+    #[cfg(target_arch = "x86_64")]
+    Avx512,
+}
+
+impl Kernel {
+    fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                return Self::Avx512;
+            }
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                return Self::Avx2;
+            }
+        }
+        Self::Plain
+    }
+
+    /// `acc[r] = Σ_k m[r][c0 + k] · x[k]` for every padded row (`acc` has one value per stored row).
+    fn gemv(self, m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
+        match self {
+            Self::Plain => gemv_plain(m, c0, x, acc),
+            // SAFETY: detect() found the CPU features these functions are compiled for.
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2 => unsafe { gemv_avx2(m, c0, x, acc) },
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx512 => unsafe { gemv_avx512(m, c0, x, acc) },
+        }
+    }
+
+    /// [`Panels::blend`] for the panels from `p0` on that `task` covers; `packed` holds the bodies'
+    /// coefficients in groups.
+    fn gemm(self, m: &Panels, packed: &[f32], split: usize, kc: usize, p0: usize, mut task: Task) {
+        let n = task.base.len();
+        let panels = n.div_ceil(PANEL);
+        let stride = m.cols * PANEL;
+        assert!(
+            (p0 + panels) * stride <= m.len()
+                && packed.len() >= task.all.len().div_ceil(TILE_BODIES) * kc * TILE_BODIES
+        );
+        let (mut first, mut all) = (
+            [[0.0f32; PANEL]; TILE_PANELS * TILE_BODIES],
+            [[0.0f32; PANEL]; TILE_PANELS * TILE_BODIES],
+        );
+        let groups = task.all.len().div_ceil(TILE_BODIES);
+        let mut partial = vec![[[[0.0f32; PANEL]; TILE_BODIES]; TILE_PANELS]; groups];
+        let mut p = 0;
+        while p < panels {
+            let np = (panels - p).min(TILE_PANELS);
+            let d = &m.values()[(p0 + p) * stride..];
+            let start = PANEL * p;
+            let base = &task.base[start..];
+            if self == Self::Avx512 {
+                // Columns in blocks whose panels stay in L1 while every group of bodies passes over them.
+                for k0 in (0..kc).step_by(TILE_COLUMNS) {
+                    let ks = k0..(k0 + TILE_COLUMNS).min(kc);
+                    for (g, (fs, os)) in task
+                        .first
+                        .chunks_mut(TILE_BODIES)
+                        .zip(task.all.chunks_mut(TILE_BODIES))
+                        .enumerate()
+                    {
+                        let a = &packed[g * kc * TILE_BODIES..(g + 1) * kc * TILE_BODIES];
+                        let acc = &mut partial[g];
+                        // SAFETY (all three): detect() found AVX-512F; `d` holds np panels of `stride` values
+                        // (asserted above: p0 + p + np ≤ p0 + panels), `a` kc × TILE_BODIES values, and every
+                        // output and `base` hold the np panels' rows from `start` on.
+                        #[cfg(target_arch = "x86_64")]
+                        unsafe {
+                            let ks = ks.clone();
+                            match np {
+                                3 => tile_avx512::<3>(
+                                    d, stride, a, ks, split, kc, acc, base, start, fs, os,
+                                ),
+                                2 => tile_avx512::<2>(
+                                    d, stride, a, ks, split, kc, acc, base, start, fs, os,
+                                ),
+                                _ => tile_avx512::<1>(
+                                    d, stride, a, ks, split, kc, acc, base, start, fs, os,
+                                ),
+                            }
+                        }
+                        #[cfg(not(target_arch = "x86_64"))]
+                        let _ = (a, acc, fs, os);
+                    }
+                }
+                p += np;
+                continue;
+            }
+            for (g, (fs, os)) in task
+                .first
+                .chunks_mut(TILE_BODIES)
+                .zip(task.all.chunks_mut(TILE_BODIES))
+                .enumerate()
+            {
+                let a = &packed[g * kc * TILE_BODIES..(g + 1) * kc * TILE_BODIES];
+                match self {
+                    #[cfg(target_arch = "x86_64")]
+                    // SAFETY: detect() found AVX2 and FMA.
+                    Self::Avx2 => unsafe {
+                        tile_avx2(d, stride, np, a, split, kc, &mut first, &mut all)
+                    },
+                    _ => tile_plain(d, stride, np, a, split, kc, &mut first, &mut all),
+                }
+                for q in 0..np {
+                    let rows = PANEL * q..(PANEL * (q + 1)).min(base.len());
+                    for (j, (f, o)) in fs.iter_mut().zip(os.iter_mut()).enumerate() {
+                        let (tf, to) = (&first[q * TILE_BODIES + j], &all[q * TILE_BODIES + j]);
+                        for (i, r) in rows.clone().enumerate() {
+                            f[start + r] = base[r] + tf[i];
+                            o[start + r] = base[r] + to[i];
+                        }
+                    }
+                }
+            }
+            p += np;
+        }
+    }
+}
+
+/// One body: four independent sums over `k` per panel, so the adds do not wait on each other.
+#[inline(always)]
+fn gemv_plain(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
+    let kc = x.len();
+    for (panel, out) in m
+        .values()
+        .chunks_exact(m.cols * PANEL)
+        .zip(acc.chunks_exact_mut(PANEL))
+    {
+        let panel = &panel[c0 * PANEL..(c0 + kc) * PANEL];
+        let mut sums = [[0.0f32; PANEL]; 4];
+        let mut cols = panel.chunks_exact(4 * PANEL);
+        let mut xs = x.chunks_exact(4);
+        for (c, xk) in (&mut cols).zip(&mut xs) {
+            for (u, s) in sums.iter_mut().enumerate() {
+                for (s, &d) in s.iter_mut().zip(&c[u * PANEL..(u + 1) * PANEL]) {
+                    *s += d * xk[u];
+                }
+            }
+        }
+        for (c, &xk) in cols.remainder().chunks_exact(PANEL).zip(xs.remainder()) {
+            for (s, &d) in sums[0].iter_mut().zip(c) {
+                *s += d * xk;
+            }
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = (sums[0][i] + sums[1][i]) + (sums[2][i] + sums[3][i]);
+        }
+    }
+}
+
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn gemv_avx2(dirs: &[f32], ld: usize, c0: usize, x: &[f32], out: &mut [f32]) {
+unsafe fn gemv_avx2(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
+    gemv_plain(m, c0, x, acc)
+}
+
+/// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn gemv_avx512(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
     use std::arch::x86_64::*;
-    let k = x.len();
-    let k8 = k / 8 * 8;
-    let rows = out.len();
-    assert!(rows == 0 || (rows - 1) * ld + c0 + k <= dirs.len());
-    // Horizontal sum of eight lanes.
-    unsafe fn hsum(v: __m256) -> f32 {
-        let s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-        let s = _mm_add_ps(s, _mm_movehl_ps(s, s));
-        let s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
-        _mm_cvtss_f32(s)
-    }
-    let xp = x.as_ptr();
-    let mut r = 0;
-    while r + 4 <= rows {
-        // SAFETY: rows r..r+4 each hold `ld ≥ c0 + k` values inside `dirs` (asserted above); x has k values.
+    let kc = x.len();
+    for (panel, out) in m
+        .values()
+        .chunks_exact(m.cols * PANEL)
+        .zip(acc.chunks_exact_mut(PANEL))
+    {
+        let panel = &panel[c0 * PANEL..(c0 + kc) * PANEL];
+        let p = panel.as_ptr();
+        // SAFETY: `panel` holds kc × 16 values, `x` kc values, `out` 16.
         unsafe {
-            let base = dirs.as_ptr().add(r * ld + c0);
-            let (p0, p1, p2, p3) = (base, base.add(ld), base.add(2 * ld), base.add(3 * ld));
-            // Two accumulators per row (even and odd 8-lane chunks): eight independent FMA chains.
-            let mut acc = [_mm256_setzero_ps(); 8];
-            let k16 = k / 16 * 16;
-            let mut i = 0;
-            while i < k16 {
-                _mm_prefetch::<_MM_HINT_T0>(p0.add(i + 4 * ld) as *const i8);
-                let (xa, xb) = (_mm256_loadu_ps(xp.add(i)), _mm256_loadu_ps(xp.add(i + 8)));
-                acc[0] = _mm256_fmadd_ps(_mm256_loadu_ps(p0.add(i)), xa, acc[0]);
-                acc[1] = _mm256_fmadd_ps(_mm256_loadu_ps(p0.add(i + 8)), xb, acc[1]);
-                acc[2] = _mm256_fmadd_ps(_mm256_loadu_ps(p1.add(i)), xa, acc[2]);
-                acc[3] = _mm256_fmadd_ps(_mm256_loadu_ps(p1.add(i + 8)), xb, acc[3]);
-                acc[4] = _mm256_fmadd_ps(_mm256_loadu_ps(p2.add(i)), xa, acc[4]);
-                acc[5] = _mm256_fmadd_ps(_mm256_loadu_ps(p2.add(i + 8)), xb, acc[5]);
-                acc[6] = _mm256_fmadd_ps(_mm256_loadu_ps(p3.add(i)), xa, acc[6]);
-                acc[7] = _mm256_fmadd_ps(_mm256_loadu_ps(p3.add(i + 8)), xb, acc[7]);
-                i += 16;
+            let mut s = [_mm512_setzero_ps(); 4];
+            let mut k = 0;
+            while k + 4 <= kc {
+                for (u, s) in s.iter_mut().enumerate() {
+                    *s = _mm512_fmadd_ps(
+                        _mm512_loadu_ps(p.add((k + u) * PANEL)),
+                        _mm512_set1_ps(x[k + u]),
+                        *s,
+                    );
+                }
+                k += 4;
             }
-            let (mut a0, mut a1, mut a2, mut a3) = (
-                _mm256_add_ps(acc[0], acc[1]),
-                _mm256_add_ps(acc[2], acc[3]),
-                _mm256_add_ps(acc[4], acc[5]),
-                _mm256_add_ps(acc[6], acc[7]),
-            );
-            while i < k8 {
-                let xv = _mm256_loadu_ps(xp.add(i));
-                a0 = _mm256_fmadd_ps(_mm256_loadu_ps(p0.add(i)), xv, a0);
-                a1 = _mm256_fmadd_ps(_mm256_loadu_ps(p1.add(i)), xv, a1);
-                a2 = _mm256_fmadd_ps(_mm256_loadu_ps(p2.add(i)), xv, a2);
-                a3 = _mm256_fmadd_ps(_mm256_loadu_ps(p3.add(i)), xv, a3);
-                i += 8;
+            while k < kc {
+                s[0] = _mm512_fmadd_ps(
+                    _mm512_loadu_ps(p.add(k * PANEL)),
+                    _mm512_set1_ps(x[k]),
+                    s[0],
+                );
+                k += 1;
             }
-            let mut t = [hsum(a0), hsum(a1), hsum(a2), hsum(a3)];
-            for i in k8..k {
-                let xi = *xp.add(i);
-                t[0] += *p0.add(i) * xi;
-                t[1] += *p1.add(i) * xi;
-                t[2] += *p2.add(i) * xi;
-                t[3] += *p3.add(i) * xi;
-            }
-            for (o, v) in out[r..r + 4].iter_mut().zip(t) {
-                *o += v;
-            }
+            let sum = _mm512_add_ps(_mm512_add_ps(s[0], s[1]), _mm512_add_ps(s[2], s[3]));
+            _mm512_storeu_ps(out.as_mut_ptr(), sum);
         }
-        r += 4;
-    }
-    for rr in r..rows {
-        out[rr] += dot(&dirs[rr * ld + c0..rr * ld + c0 + k], x);
     }
 }
 
-/// Dot product with eight independent partial sums (vectorises; order-insensitive enough for f32 blend shapes).
-pub(crate) fn dot(a: &[f32], b: &[f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
-    let tail: f32 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    for (x, y) in ca.zip(cb) {
-        for i in 0..8 {
-            acc[i] += x[i] * y[i];
+/// `all[q·TILE_BODIES + j][i] = Σ_{k < kc} d[q·stride + 16k + i] · a[TILE_BODIES·k + j]` for `np` panels `q`
+/// and every body `j` of the group, and `first` the same sum up to `split`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn tile_plain(
+    d: &[f32],
+    stride: usize,
+    np: usize,
+    a: &[f32],
+    split: usize,
+    kc: usize,
+    first: &mut Tile,
+    all: &mut Tile,
+) {
+    for q in 0..np {
+        let panel = &d[q * stride..q * stride + kc * PANEL];
+        let mut acc = [[0.0f32; PANEL]; TILE_BODIES];
+        for (k, (col, ak)) in panel
+            .chunks_exact(PANEL)
+            .zip(a.chunks_exact(TILE_BODIES))
+            .enumerate()
+        {
+            if k == split {
+                first[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
+            }
+            for (acc, &x) in acc.iter_mut().zip(ak) {
+                for (s, &v) in acc.iter_mut().zip(col) {
+                    *s += v * x;
+                }
+            }
+        }
+        if split == kc {
+            first[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
+        }
+        all[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn tile_avx2(
+    d: &[f32],
+    stride: usize,
+    np: usize,
+    a: &[f32],
+    split: usize,
+    kc: usize,
+    first: &mut Tile,
+    all: &mut Tile,
+) {
+    tile_plain(d, stride, np, a, split, kc, first, all)
+}
+
+/// [`tile_plain`] for `NP` panels and the columns `ks` with intrinsics, writing `base + sum` straight into the
+/// outputs once the sums are complete (`first` at column `split`, `all` at `kc`) and keeping them in `partial`
+/// between column blocks: NP × 8 accumulators; per column, NP panel loads and 8 broadcast coefficients feed
+/// NP × 8 multiply-adds.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn tile_avx512<const NP: usize>(
+    d: &[f32],
+    stride: usize,
+    a: &[f32],
+    ks: std::ops::Range<usize>,
+    split: usize,
+    kc: usize,
+    partial: &mut [[[f32; PANEL]; TILE_BODIES]; TILE_PANELS],
+    base: &[f32],
+    start: usize,
+    first: &mut [&mut [f32]],
+    all: &mut [&mut [f32]],
+) {
+    use std::arch::x86_64::*;
+    assert!(
+        NP <= TILE_PANELS
+            && (NP - 1) * stride + kc * PANEL <= d.len()
+            && a.len() >= kc * TILE_BODIES
+    );
+    assert!(ks.end <= kc && split <= kc);
+    assert!(
+        base.len() > PANEL * (NP - 1)
+            && first.len() <= TILE_BODIES
+            && first.len() == all.len()
+            && first
+                .iter()
+                .chain(all.iter())
+                .all(|o| o.len() >= start + base.len())
+    );
+
+    /// `out[j][start + 16q + i] = base[16q + i] + acc[q][j][i]` for the rows `base` has (masked in the last).
+    #[target_feature(enable = "avx512f")]
+    fn write<const NP: usize>(
+        acc: &[[__m512; TILE_BODIES]; NP],
+        base: &[f32],
+        start: usize,
+        outs: &mut [&mut [f32]],
+    ) {
+        for (q, acc) in acc.iter().enumerate() {
+            let count = (base.len() - PANEL * q).min(PANEL);
+            let mask: __mmask16 = if count == PANEL {
+                u16::MAX
+            } else {
+                (1u16 << count) - 1
+            };
+            // SAFETY: the lanes the mask keeps are rows 16q.. of `base` and start + 16q.. of each output, all in
+            // bounds (asserted by the caller); masked-out lanes are not touched.
+            unsafe {
+                let b = _mm512_maskz_loadu_ps(mask, base.as_ptr().add(PANEL * q));
+                for (acc, out) in acc.iter().zip(outs.iter_mut()) {
+                    _mm512_mask_storeu_ps(
+                        out.as_mut_ptr().add(start + PANEL * q),
+                        mask,
+                        _mm512_add_ps(b, *acc),
+                    );
+                }
+            }
         }
     }
-    acc.iter().sum::<f32>() + tail
+
+    let (dp, ap) = (d.as_ptr(), a.as_ptr());
+    let mut acc = [[_mm512_setzero_ps(); TILE_BODIES]; NP];
+    if ks.start > 0 {
+        for (acc, mem) in acc.iter_mut().zip(partial.iter()) {
+            for (acc, mem) in acc.iter_mut().zip(mem) {
+                // SAFETY: mem holds 16 floats.
+                *acc = unsafe { _mm512_loadu_ps(mem.as_ptr()) };
+            }
+        }
+    }
+    // This block writes `first` if the split column ends in it (a split at 0 belongs to the first block).
+    let owns_split = (ks.start < split && split <= ks.end) || (split == 0 && ks.start == 0);
+    let mid = if owns_split { split } else { ks.start };
+    for (from, to) in [(ks.start, mid), (mid, ks.end)] {
+        for k in from..to {
+            // SAFETY: panel q's column k is d[q·stride + 16k ..][..16] and body j's coefficient a[8k + j],
+            // inside the slices (asserted above).
+            unsafe {
+                let mut v = [_mm512_setzero_ps(); NP];
+                for (q, v) in v.iter_mut().enumerate() {
+                    *v = _mm512_loadu_ps(dp.add(q * stride + k * PANEL));
+                }
+                for j in 0..TILE_BODIES {
+                    let x = _mm512_set1_ps(*ap.add(k * TILE_BODIES + j));
+                    for (acc, v) in acc.iter_mut().zip(&v) {
+                        acc[j] = _mm512_fmadd_ps(*v, x, acc[j]);
+                    }
+                }
+            }
+        }
+        if owns_split && to == mid {
+            write(&acc, base, start, first);
+        }
+    }
+    if ks.end == kc {
+        write(&acc, base, start, all);
+    } else {
+        for (acc, mem) in acc.iter().zip(partial.iter_mut()) {
+            for (acc, mem) in acc.iter().zip(mem) {
+                // SAFETY: mem holds 16 floats.
+                unsafe { _mm512_storeu_ps(mem.as_mut_ptr(), *acc) };
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -179,28 +580,80 @@ mod tests {
     use super::*;
 
     #[test]
-    fn one_and_many_bodies_agree() {
-        // 37 rows and 3 bodies exercise the 4 × 2 blocks and both remainders; 13 columns the 8-lane tail.
-        let (rows, ld) = (37, 19);
-        let dirs: Vec<f32> = (0..rows * ld)
-            .map(|i| ((i * 7919) % 13) as f32 - 6.0)
-            .collect();
-        let coeffs: Vec<f32> = (0..3 * 15 + 1).map(|i| (i as f32 * 0.37).sin()).collect();
-        let mut many = vec![1.0f32; 3 * rows];
-        add_products(&dirs, ld, 2, 13, &coeffs[1..], 15, &mut many, rows);
-        for b in 0..3 {
-            let mut one = vec![1.0f32; rows];
-            add_products(&dirs, ld, 2, 13, &coeffs[1 + 15 * b..], 15, &mut one, rows);
-            for r in 0..rows {
-                let want: f32 = 1.0
-                    + (0..13)
-                        .map(|k| dirs[r * ld + 2 + k] * coeffs[1 + 15 * b + k])
-                        .sum::<f32>();
-                assert!((one[r] - want).abs() < 1e-4 && (many[b * rows + r] - want).abs() < 1e-4);
-                let (mut p1, mut pm) = (vec![1.0f32; rows], vec![1.0f32; 3 * rows]);
-                portable(&dirs, ld, 2, 13, &coeffs[1 + 15 * b..], 15, &mut p1, rows);
-                portable(&dirs, ld, 2, 13, &coeffs[1..], 15, &mut pm, rows);
-                assert!((p1[r] - want).abs() < 1e-4 && (pm[b * rows + r] - want).abs() < 1e-4);
+    fn every_kernel_matches_the_plain_sum() {
+        // Two blocks of 4 and 15 columns (the first 6 summed apart, 13 used) exercise the 4-column remainder;
+        // 37 rows the padded last panel and one 3-panel tile; 1000 rows three parallel tasks and 1- and 2-panel
+        // tiles; 1/3/8/17 bodies one, a partial, a full and an odd group.
+        for rows in [37, 1000] {
+            let block = |cols: usize, seed: usize| -> Vec<f32> {
+                (0..rows * cols)
+                    .map(|i| ((i * 7919 + seed) % 13) as f32 - 6.0)
+                    .collect()
+            };
+            let (left, right) = (block(4, 0), block(15, 5));
+            let m = Panels::side_by_side(rows, &[(&left, 4), (&right, 15)]);
+            let entry = |r: usize, k: usize| {
+                if k < 4 {
+                    left[r * 4 + k]
+                } else {
+                    right[r * 15 + k - 4]
+                }
+            };
+            assert_eq!(m.get(rows - 1, 7), entry(rows - 1, 7));
+            let base: Vec<f32> = (0..rows).map(|r| r as f32 * 0.5).collect();
+            for bodies in [1, 3, 8, 17] {
+                let coeffs: Vec<f32> = (0..bodies * 15 + 1)
+                    .map(|i| (i as f32 * 0.37).sin())
+                    .collect();
+                let sum = |b: usize, r: usize, upto: usize| {
+                    base[r]
+                        + (0..upto)
+                            .map(|k| entry(r, k) * coeffs[1 + 15 * b + k])
+                            .sum::<f32>()
+                };
+                let mut kernels = vec![Kernel::Plain];
+                #[cfg(target_arch = "x86_64")]
+                {
+                    use std::arch::is_x86_feature_detected as has;
+                    if has!("avx2") && has!("fma") {
+                        kernels.push(Kernel::Avx2);
+                    }
+                    if has!("avx512f") {
+                        kernels.push(Kernel::Avx512);
+                    }
+                }
+                for kernel in kernels {
+                    let (mut first, mut all) = (
+                        vec![vec![0.0f32; rows]; bodies],
+                        vec![vec![0.0f32; rows]; bodies],
+                    );
+                    m.blend_with(
+                        kernel,
+                        &base,
+                        &coeffs[1..],
+                        15,
+                        6,
+                        13,
+                        &mut first
+                            .iter_mut()
+                            .map(|v| v.as_mut_slice())
+                            .collect::<Vec<_>>(),
+                        &mut all.iter_mut().map(|v| v.as_mut_slice()).collect::<Vec<_>>(),
+                    );
+                    for b in 0..bodies {
+                        for r in 0..rows {
+                            let (f, a) = (sum(b, r, 6), sum(b, r, 13));
+                            assert!(
+                                (first[b][r] - f).abs() < 1e-3,
+                                "{kernel:?}, {bodies} bodies, body {b} row {r}"
+                            );
+                            assert!(
+                                (all[b][r] - a).abs() < 1e-3,
+                                "{kernel:?}, {bodies} bodies, body {b} row {r}"
+                            );
+                        }
+                    }
+                }
             }
         }
     }

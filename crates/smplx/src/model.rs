@@ -7,6 +7,7 @@ use manikin_io::npz::{Array, Npz};
 
 use crate::error::{check_finite, shape_error, value_error};
 use crate::joints::{SMPLH_VERTEX_JOINT_IDS, SMPLX_VERTEX_JOINT_IDS};
+use crate::linalg::Panels;
 use crate::sparse::Csr;
 use crate::{Error, Result};
 
@@ -158,10 +159,9 @@ pub struct Model {
     pub(crate) options: LoadOptions,
     pub(crate) v_template: Vec<f32>,
     pub(crate) faces: Vec<[u32; 3]>,
-    /// `(3V, num_betas + num_expression)` row-major: betas first, then expressions.
-    pub(crate) shape_dirs: Vec<f32>,
-    /// `(3V, 9(J−1))` row-major (the file's `(V, 3, P)` order).
-    pub(crate) pose_dirs: Vec<f32>,
+    /// Every direction, `(3V, num_betas + num_expression + 9(J−1))` (rows in the file's `(V, 3)` order):
+    /// betas, expressions, then pose correctives, side by side so that one pass blends them all.
+    pub(crate) dirs: Panels,
     pub(crate) j_regressor: Csr,
     pub(crate) weights: Csr,
     pub(crate) parents: Vec<Option<usize>>,
@@ -324,7 +324,9 @@ impl Model {
         let np = 9 * (nj - 1);
         let pd = get(npz, "posedirs")?;
         expect_shape("posedirs", pd, &[nv, 3, np])?;
-        let pose_dirs = floats("posedirs", pd)?;
+        let dirs =
+            Panels::side_by_side(3 * nv, &[(&shape_dirs, k), (&floats("posedirs", pd)?, np)]);
+        drop(shape_dirs);
 
         let jr = get(npz, "J_regressor")?;
         expect_shape("J_regressor", jr, &[nj, nv])?;
@@ -444,8 +446,7 @@ impl Model {
             },
             v_template,
             faces,
-            shape_dirs,
-            pose_dirs,
+            dirs,
             j_regressor,
             weights,
             parents,
@@ -471,18 +472,29 @@ impl Model {
                 let w = f64::from(w);
                 for c in 0..3 {
                     jt[3 * j + c] += w * f64::from(self.v_template[3 * v + c]);
-                    let dirs = &self.shape_dirs[(3 * v + c) * k..(3 * v + c + 1) * k];
-                    for (acc, &d) in jd[(3 * j + c) * k..(3 * j + c + 1) * k]
+                    for (l, acc) in jd[(3 * j + c) * k..(3 * j + c + 1) * k]
                         .iter_mut()
-                        .zip(dirs)
+                        .enumerate()
                     {
-                        *acc += w * f64::from(d);
+                        *acc += w * f64::from(self.shape_dir(3 * v + c, l));
                     }
                 }
             }
         }
         self.joint_template = jt;
         self.joint_shape_dirs = jd;
+    }
+
+    /// Shape (or expression) direction `l` at coordinate row `row` (`3v + c`).
+    #[inline]
+    pub(crate) fn shape_dir(&self, row: usize, l: usize) -> f32 {
+        self.dirs.get(row, l)
+    }
+
+    /// Pose-corrective direction `i` (of `9(J−1)`) at coordinate row `row`.
+    #[inline]
+    pub(crate) fn pose_dir(&self, row: usize, i: usize) -> f32 {
+        self.dirs.get(row, self.num_coeffs() + i)
     }
 
     /// The model family.
@@ -622,9 +634,7 @@ impl Model {
         (k < n).then(|| {
             (0..self.num_vertices())
                 .map(|v| {
-                    glam::Vec3::from_array(std::array::from_fn(|c| {
-                        self.shape_dirs[(3 * v + c) * n + k]
-                    }))
+                    glam::Vec3::from_array(std::array::from_fn(|c| self.shape_dir(3 * v + c, k)))
                 })
                 .collect()
         })
@@ -634,7 +644,7 @@ impl Model {
     pub fn memory_bytes(&self) -> usize {
         let f = std::mem::size_of::<f32>();
         let csr = |c: &Csr| c.values.len() * 8 + c.offsets.len() * 4;
-        (self.v_template.len() + self.shape_dirs.len() + self.pose_dirs.len()) * f
+        (self.v_template.len() + self.dirs.len()) * f
             + self.faces.len() * 12
             + csr(&self.j_regressor)
             + csr(&self.weights)
