@@ -395,7 +395,10 @@ pub fn client_expectations(
 /// renormalised so that their `f32` sum in slot order is 1 within the validator's tolerance (the residual goes to
 /// the largest weight). Weights below 1e-6 are dropped; a vertex with no weight is bound fully to joint 0.
 pub fn top4_weights(dense: &[f32], num_joints: usize) -> Result<Skin> {
-    if num_joints == 0 || !dense.len().is_multiple_of(num_joints) || num_joints > u16::MAX as usize + 1 {
+    if num_joints == 0
+        || !dense.len().is_multiple_of(num_joints)
+        || num_joints > u16::MAX as usize + 1
+    {
         return Err(Error::Shape {
             what: "skin weights".into(),
             expected: format!("a multiple of {num_joints}"),

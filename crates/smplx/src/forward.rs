@@ -1,7 +1,7 @@
 //! The forward pass: parameters → posed mesh, keypoints and joint transforms, exactly as the reference package
 //! (`smplx.SMPLX.forward` → `lbs`), one body or a batch.
 
-use glam::{DMat3, DVec3, Mat4, Vec3, Vec3A};
+use glam::{DMat3, DVec3, Mat4, Vec3};
 
 use crate::error::{check_finite, shape_error};
 use crate::model::{Model, CONTOUR_POINTS};
@@ -353,25 +353,20 @@ impl Model {
     fn finish(&self, p: &Prepared, mut vertices: Vec<Vec3>, v_shaped: Vec<Vec3>) -> Output {
         let rest = self.rest_joints(&p.coeffs);
         let world = self.kinematics(&p.rotations, &rest);
-        // Skinning matrices A_j = [R | t − R·J_j] as four f32 columns in SIMD registers: each vertex blends its
-        // few joints' columns (four 4-lane multiply-adds per joint) and applies the blend once.
-        let skin: Vec<[Vec3A; 4]> = world
+        // Skinning matrices A_j = [R | t − R·J_j] as four columns of four f32 (the fourth lane unused).
+        let skin: Vec<[f32; 16]> = world
             .iter()
             .zip(&rest)
             .map(|((r, t), j)| {
                 let o = *t - *r * *j;
-                [r.x_axis, r.y_axis, r.z_axis, o].map(|c| Vec3A::from(c.as_vec3()))
+                let mut m = [0.0f32; 16];
+                for (c, col) in [r.x_axis, r.y_axis, r.z_axis, o].iter().enumerate() {
+                    m[4 * c..4 * c + 3].copy_from_slice(&col.as_vec3().to_array());
+                }
+                m
             })
             .collect();
-        for (v, x) in vertices.iter_mut().enumerate() {
-            let mut m = [Vec3A::ZERO; 4];
-            for (j, w) in self.weights.row(v) {
-                for (m, &c) in m.iter_mut().zip(&skin[j]) {
-                    *m += c * w;
-                }
-            }
-            *x = Vec3::from(m[0] * x.x + m[1] * x.y + m[2] * x.z + m[3]);
-        }
+        crate::linalg::skin(&mut vertices, &self.weights, &skin);
 
         let transl = Vec3::from(p.transl);
         let mut joints: Vec<Vec3> = Vec::with_capacity(self.num_keypoints());

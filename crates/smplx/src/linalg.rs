@@ -1,5 +1,8 @@
 //! The dense products of the forward pass (blend shapes and pose correctives) on direction matrices stored in
-//! panels of 16 rows, the layout both the one-body and the many-body kernels stream and vectorise over.
+//! panels of 16 rows, the layout both the one-body and the many-body kernels stream and vectorise over; and
+//! the skinning loop.
+
+use crate::sparse::Csr;
 
 /// Rows per panel: one 512-bit register of f32.
 pub(crate) const PANEL: usize = 16;
@@ -132,19 +135,7 @@ impl Panels {
             return;
         }
         if bodies == 1 {
-            let padded = self.rows.div_ceil(PANEL) * PANEL;
-            let (mut a, mut b) = (vec![0.0f32; padded], vec![0.0f32; padded]);
-            kernel.gemv(self, 0, &coeffs[..split], &mut a);
-            kernel.gemv(self, split, &coeffs[split..kc], &mut b);
-            for (((f, o), x), (a, b)) in first[0]
-                .iter_mut()
-                .zip(all[0].iter_mut())
-                .zip(base)
-                .zip(a.iter().zip(&b))
-            {
-                *f = x + a;
-                *o = x + (a + b);
-            }
+            kernel.gemv(self, &coeffs[..kc], split, base, first[0], all[0]);
             return;
         }
         // Coefficients in groups of TILE_BODIES bodies, `packed[g][k][j]`, zero past the last body.
@@ -228,15 +219,23 @@ impl Kernel {
         Self::Plain
     }
 
-    /// `acc[r] = Σ_k m[r][c0 + k] · x[k]` for every padded row (`acc` has one value per stored row).
-    fn gemv(self, m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
+    /// [`Panels::blend`] for one body.
+    fn gemv(
+        self,
+        m: &Panels,
+        x: &[f32],
+        split: usize,
+        base: &[f32],
+        first: &mut [f32],
+        all: &mut [f32],
+    ) {
         match self {
-            Self::Plain => gemv_plain(m, c0, x, acc),
+            Self::Plain => gemv_plain(m, x, split, base, first, all),
             // SAFETY: detect() found the CPU features these functions are compiled for.
             #[cfg(target_arch = "x86_64")]
-            Self::Avx2 => unsafe { gemv_avx2(m, c0, x, acc) },
+            Self::Avx2 => unsafe { gemv_avx2(m, x, split, base, first, all) },
             #[cfg(target_arch = "x86_64")]
-            Self::Avx512 => unsafe { gemv_avx512(m, c0, x, acc) },
+            Self::Avx512 => unsafe { gemv_avx512(m, x, split, base, first, all) },
         }
     }
 
@@ -264,8 +263,21 @@ impl Kernel {
             let base = &task.base[start..];
             if self == Self::Avx512 {
                 // Columns in blocks whose panels stay in L1 while every group of bodies passes over them.
+                let total_panels = m.rows.div_ceil(PANEL);
                 for k0 in (0..kc).step_by(TILE_COLUMNS) {
                     let ks = k0..(k0 + TILE_COLUMNS).min(kc);
+                    // The block after this one (same panels' next columns, or the next panels' first), fetched
+                    // from memory a share per group while this block is computed from L1.
+                    let (next_panels, next_cols) = if ks.end < kc {
+                        (p0 + p..p0 + p + np, ks.end..(ks.end + TILE_COLUMNS).min(kc))
+                    } else {
+                        let q = p0 + p + np;
+                        (
+                            q..(q + TILE_PANELS).min(total_panels),
+                            0..TILE_COLUMNS.min(kc),
+                        )
+                    };
+                    let lines = next_panels.len() * next_cols.len();
                     for (g, (fs, os)) in task
                         .first
                         .chunks_mut(TILE_BODIES)
@@ -274,6 +286,14 @@ impl Kernel {
                     {
                         let a = &packed[g * kc * TILE_BODIES..(g + 1) * kc * TILE_BODIES];
                         let acc = &mut partial[g];
+                        #[cfg(target_arch = "x86_64")]
+                        prefetch(
+                            m.values(),
+                            stride,
+                            next_panels.clone(),
+                            next_cols.clone(),
+                            g * lines / groups..(g + 1) * lines / groups,
+                        );
                         // SAFETY (all three): detect() found AVX-512F; `d` holds np panels of `stride` values
                         // (asserted above: p0 + p + np ≤ p0 + panels), `a` kc × TILE_BODIES values, and every
                         // output and `base` hold the np panels' rows from `start` on.
@@ -330,61 +350,107 @@ impl Kernel {
     }
 }
 
-/// One body: four independent sums over `k` per panel, so the adds do not wait on each other.
+/// Asks for cache lines `lines` (numbered column by column within each panel) of `panels` × `cols` of `values`.
+#[cfg(target_arch = "x86_64")]
+fn prefetch(
+    values: &[f32],
+    stride: usize,
+    panels: std::ops::Range<usize>,
+    cols: std::ops::Range<usize>,
+    lines: std::ops::Range<usize>,
+) {
+    use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    let n = cols.len().max(1);
+    for l in lines {
+        let i = (panels.start + l / n) * stride + (cols.start + l % n) * PANEL;
+        if let Some(x) = values.get(i) {
+            // SAFETY: a prefetch hint of an address inside `values`; SSE is part of x86_64.
+            unsafe { _mm_prefetch::<_MM_HINT_T0>((x as *const f32).cast()) };
+        }
+    }
+}
+
+/// One body: `first[r] = base[r] + Σ_{k < split} m[r][k] · x[k]` and `all[r]` the same over every column of `x`,
+/// in one pass; four independent sums over `k` per panel, so the adds do not wait on each other.
 #[inline(always)]
-fn gemv_plain(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
-    let kc = x.len();
-    for (panel, out) in m
-        .values()
-        .chunks_exact(m.cols * PANEL)
-        .zip(acc.chunks_exact_mut(PANEL))
-    {
-        let panel = &panel[c0 * PANEL..(c0 + kc) * PANEL];
+fn gemv_plain(
+    m: &Panels,
+    x: &[f32],
+    split: usize,
+    base: &[f32],
+    first: &mut [f32],
+    all: &mut [f32],
+) {
+    let sum = |cols: &[f32], x: &[f32]| -> [f32; PANEL] {
         let mut sums = [[0.0f32; PANEL]; 4];
-        let mut cols = panel.chunks_exact(4 * PANEL);
+        let mut cs = cols.chunks_exact(4 * PANEL);
         let mut xs = x.chunks_exact(4);
-        for (c, xk) in (&mut cols).zip(&mut xs) {
+        for (c, xk) in (&mut cs).zip(&mut xs) {
             for (u, s) in sums.iter_mut().enumerate() {
                 for (s, &d) in s.iter_mut().zip(&c[u * PANEL..(u + 1) * PANEL]) {
                     *s += d * xk[u];
                 }
             }
         }
-        for (c, &xk) in cols.remainder().chunks_exact(PANEL).zip(xs.remainder()) {
+        for (c, &xk) in cs.remainder().chunks_exact(PANEL).zip(xs.remainder()) {
             for (s, &d) in sums[0].iter_mut().zip(c) {
                 *s += d * xk;
             }
         }
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = (sums[0][i] + sums[1][i]) + (sums[2][i] + sums[3][i]);
+        std::array::from_fn(|i| (sums[0][i] + sums[1][i]) + (sums[2][i] + sums[3][i]))
+    };
+    let kc = x.len();
+    for (((panel, base), f), o) in m
+        .values()
+        .chunks_exact(m.cols * PANEL)
+        .zip(base.chunks(PANEL))
+        .zip(first.chunks_mut(PANEL))
+        .zip(all.chunks_mut(PANEL))
+    {
+        let a = sum(&panel[..split * PANEL], &x[..split]);
+        let b = sum(&panel[split * PANEL..kc * PANEL], &x[split..]);
+        for (i, ((f, o), x)) in f.iter_mut().zip(o.iter_mut()).zip(base).enumerate() {
+            *f = x + a[i];
+            *o = x + (a[i] + b[i]);
         }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn gemv_avx2(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
-    gemv_plain(m, c0, x, acc)
+unsafe fn gemv_avx2(
+    m: &Panels,
+    x: &[f32],
+    split: usize,
+    base: &[f32],
+    first: &mut [f32],
+    all: &mut [f32],
+) {
+    gemv_plain(m, x, split, base, first, all)
 }
 
 /// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-unsafe fn gemv_avx512(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
+unsafe fn gemv_avx512(
+    m: &Panels,
+    x: &[f32],
+    split: usize,
+    base: &[f32],
+    first: &mut [f32],
+    all: &mut [f32],
+) {
     use std::arch::x86_64::*;
-    let kc = x.len();
-    for (panel, out) in m
-        .values()
-        .chunks_exact(m.cols * PANEL)
-        .zip(acc.chunks_exact_mut(PANEL))
-    {
-        let panel = &panel[c0 * PANEL..(c0 + kc) * PANEL];
+    let (kc, n) = (x.len(), base.len());
+    assert!(split <= kc && kc <= m.cols && n == m.rows && first.len() == n && all.len() == n);
+    for (pi, panel) in m.values().chunks_exact(m.cols * PANEL).enumerate() {
         let p = panel.as_ptr();
-        // SAFETY: `panel` holds kc × 16 values, `x` kc values, `out` 16.
-        unsafe {
+        // Σ over columns from..to of this panel: four independent sums, so the adds do not wait on each other.
+        // SAFETY: the panel holds m.cols ≥ kc columns of 16 values.
+        let sum = |from: usize, to: usize| unsafe {
             let mut s = [_mm512_setzero_ps(); 4];
-            let mut k = 0;
-            while k + 4 <= kc {
+            let mut k = from;
+            while k + 4 <= to {
                 for (u, s) in s.iter_mut().enumerate() {
                     *s = _mm512_fmadd_ps(
                         _mm512_loadu_ps(p.add((k + u) * PANEL)),
@@ -394,7 +460,7 @@ unsafe fn gemv_avx512(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
                 }
                 k += 4;
             }
-            while k < kc {
+            while k < to {
                 s[0] = _mm512_fmadd_ps(
                     _mm512_loadu_ps(p.add(k * PANEL)),
                     _mm512_set1_ps(x[k]),
@@ -402,8 +468,25 @@ unsafe fn gemv_avx512(m: &Panels, c0: usize, x: &[f32], acc: &mut [f32]) {
                 );
                 k += 1;
             }
-            let sum = _mm512_add_ps(_mm512_add_ps(s[0], s[1]), _mm512_add_ps(s[2], s[3]));
-            _mm512_storeu_ps(out.as_mut_ptr(), sum);
+            _mm512_add_ps(_mm512_add_ps(s[0], s[1]), _mm512_add_ps(s[2], s[3]))
+        };
+        let (a, b) = (sum(0, split), sum(split, kc));
+        let r = pi * PANEL;
+        let count = (n - r).min(PANEL);
+        let mask: __mmask16 = if count == PANEL {
+            u16::MAX
+        } else {
+            (1u16 << count) - 1
+        };
+        // SAFETY: the lanes the mask keeps are rows r..r + count < n of base and both outputs.
+        unsafe {
+            let v = _mm512_maskz_loadu_ps(mask, base.as_ptr().add(r));
+            _mm512_mask_storeu_ps(first.as_mut_ptr().add(r), mask, _mm512_add_ps(v, a));
+            _mm512_mask_storeu_ps(
+                all.as_mut_ptr().add(r),
+                mask,
+                _mm512_add_ps(v, _mm512_add_ps(a, b)),
+            );
         }
     }
 }
@@ -575,9 +658,103 @@ unsafe fn tile_avx512<const NP: usize>(
     }
 }
 
+/// Linear blend skinning in place: `x ← (Σ_j w_j A_j) · [x, 1]` over each vertex's joints in `weights`, every
+/// `A_j` given as four columns of four f32 (rotation columns, then the offset; the fourth lanes unused).
+pub(crate) fn skin(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
+    assert!(
+        weights.rows() == vertices.len()
+            && weights.indices.iter().all(|&j| (j as usize) < mats.len())
+    );
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU has AVX-512F, the function's only requirement.
+            unsafe { skin_avx512(vertices, weights, mats) };
+            return;
+        }
+    }
+    skin_plain(vertices, weights, mats);
+}
+
+fn skin_plain(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
+    use glam::Vec3A;
+    for (v, x) in vertices.iter_mut().enumerate() {
+        // Four 4-lane multiply-adds per joint (SSE), the blend applied once.
+        let mut m = [Vec3A::ZERO; 4];
+        for (j, w) in weights.row(v) {
+            for (m, c) in m.iter_mut().zip(mats[j].chunks_exact(4)) {
+                *m += Vec3A::new(c[0], c[1], c[2]) * w;
+            }
+        }
+        *x = glam::Vec3::from(m[0] * x.x + m[1] * x.y + m[2] * x.z + m[3]);
+    }
+}
+
+/// [`skin_plain`] with one 512-bit register holding a whole 3 × 4 blend: one multiply-add per joint, then
+/// `[x x x x y y y y z z z z 1 1 1 1] ⊙ blend` summed over its four column lanes.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
+    use std::arch::x86_64::*;
+    let spread = _mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0);
+    for (v, x) in vertices.iter_mut().enumerate() {
+        let mut m = _mm512_setzero_ps();
+        for (j, w) in weights.row(v) {
+            // SAFETY: mats[j] holds 16 floats (j < mats.len(), asserted by the caller).
+            m = _mm512_fmadd_ps(
+                _mm512_set1_ps(w),
+                unsafe { _mm512_loadu_ps(mats[j].as_ptr()) },
+                m,
+            );
+        }
+        let xyz1 = _mm512_castps128_ps512(_mm_set_ps(1.0, x.z, x.y, x.x));
+        let p = _mm512_mul_ps(m, _mm512_permutexvar_ps(spread, xyz1));
+        let half = _mm256_add_ps(
+            _mm512_castps512_ps256(p),
+            _mm256_castpd_ps(_mm512_extractf64x4_pd::<1>(_mm512_castps_pd(p))),
+        );
+        let r = _mm_add_ps(
+            _mm256_castps256_ps128(half),
+            _mm256_extractf128_ps::<1>(half),
+        );
+        let mut out = [0.0f32; 4];
+        // SAFETY: out holds 4 floats.
+        unsafe { _mm_storeu_ps(out.as_mut_ptr(), r) };
+        *x = glam::Vec3::new(out[0], out[1], out[2]);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn skinning_kernels_agree_with_the_matrices() {
+        // Three vertices on two joints: a rotation about z with an offset, and a scaling.
+        let a = [
+            0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.5, 0.0, 0.0, 0.0,
+        ];
+        let b = [
+            2.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 1.0, 0.0,
+        ];
+        let weights = Csr::from_dense(&[1.0, 0.0, 0.0, 1.0, 0.25, 0.75], 3, 2);
+        let x = glam::Vec3::new(1.0, 2.0, 3.0);
+        let want = [
+            glam::Vec3::new(0.5 - 2.0, 1.0, 3.0),
+            glam::Vec3::new(2.0, 4.0, 7.0),
+            glam::Vec3::new(-1.5, 1.0, 3.0) * 0.25 + glam::Vec3::new(2.0, 4.0, 7.0) * 0.75,
+        ];
+        let mut plain = vec![x; 3];
+        skin_plain(&mut plain, &weights, &[a, b]);
+        let mut fast = vec![x; 3];
+        skin(&mut fast, &weights, &[a, b]);
+        for ((p, f), w) in plain.iter().zip(&fast).zip(&want) {
+            assert!(
+                (*p - *w).length() < 1e-6 && (*f - *w).length() < 1e-6,
+                "{p} {f} {w}"
+            );
+        }
+    }
 
     #[test]
     fn every_kernel_matches_the_plain_sum() {
