@@ -5,9 +5,9 @@ The model is random data with the official sizes (V=10,475, F=20,908, 400 shape 
 sparsity (4 skinning weights per vertex, 20 regressor entries per joint): synthetic, for timing only. Inputs:
 10 betas, 10 expressions, 45 axis-angle values per hand, batch 1 and 64.
 
-Reference: process CPU time per call with torch.set_num_threads(1) (robust on a shared machine), and wall
-time with 2 threads. Ours: wall time of `examples/smplx_forward --repeat`, with RAYON_NUM_THREADS=1 and 2.
-Medians of 20 calls (the smaller of the repeat medians is printed); outputs are compared as a sanity check.
+Both sides: wall time per call of 20 calls after 3 warm-up calls, median and best (the best is the figure least
+disturbed by other work on a shared machine), with 1 thread (torch.set_num_threads(1), RAYON_NUM_THREADS=1) and
+with 2. Ours is timed inside `examples/smplx_forward --repeat`. Outputs are compared as a sanity check.
 
 Usage: python3 scripts/compare/smplx_vs_reference.py [--runs 20]   (needs numpy, torch, smplx, cargo)
 """
@@ -63,7 +63,7 @@ def params(rng, b):
     }
 
 
-def reference(model_path, p, runs, threads, clock):
+def reference(model_path, p, runs, threads):
     torch.set_num_threads(threads)
     b = p["betas"].shape[0]
     body = smplx.create(str(model_path), model_type="smplx", batch_size=b, use_pca=False)
@@ -71,11 +71,11 @@ def reference(model_path, p, runs, threads, clock):
     times = []
     with torch.no_grad():
         for i in range(runs + 3):
-            t0 = clock()
+            t0 = time.perf_counter()
             out = body(**x)
             if i >= 3:
-                times.append((clock() - t0) * 1e3)
-    return float(np.median(times)), out.vertices.numpy()
+                times.append((time.perf_counter() - t0) * 1e3)
+    return (float(np.median(times)), float(np.min(times))), out.vertices.numpy()
 
 
 def ours(model_path, params_path, out_path, runs, threads):
@@ -83,7 +83,8 @@ def ours(model_path, params_path, out_path, runs, threads):
     cmd = ["cargo", "run", "--quiet", "--release", "--example", "smplx_forward", "--", "--model", str(model_path),
            "--params", str(params_path), "--out", str(out_path), "--no-pca", "--repeat", str(runs)]
     text = subprocess.run(cmd, cwd=ROOT, env=env, check=True, capture_output=True, text=True).stdout
-    return float(re.search(r"in ([0-9.]+) ms \(median", text).group(1)), np.load(out_path)["vertices"]
+    m = re.search(r"in ([0-9.]+) ms \(median of \d+, best ([0-9.]+) ms", text)
+    return (float(m.group(1)), float(m.group(2))), np.load(out_path)["vertices"]
 
 
 def main():
@@ -96,17 +97,20 @@ def main():
         tmp = pathlib.Path(tmp)
         model = tmp / "SMPLX_NEUTRAL.npz"
         np.savez(model, **real_size_model(rng))
-        print(f"{'batch':>5} | {'smplx 1 thr CPU':>15} | {'ours 1 thr':>10} | ratio | {'smplx 2 thr wall':>16} | "
-              f"{'ours 2 thr':>10} | ratio | max |Δv| (m)")
+        print("median / best of the calls, ms; ratio = smplx / ours")
+        print(f"{'batch':>5} | {'smplx 1 thread':>15} | {'ours 1 thread':>15} | {'ratio':>11} | "
+              f"{'smplx 2 threads':>15} | {'ours 2 threads':>15} | {'ratio':>11} | max |Δv| (m)")
         for b in (1, 64):
             p = params(rng, b)
             np.savez(tmp / "p.npz", **{k: v.astype(np.float32) for k, v in p.items()})
-            r1, ref_v = reference(model, p, args.runs, 1, time.process_time)
-            r2, _ = reference(model, p, args.runs, 2, time.perf_counter)
+            r1, ref_v = reference(model, p, args.runs, 1)
+            r2, _ = reference(model, p, args.runs, 2)
             o1, our_v = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, 1)
             o2, _ = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, 2)
-            print(f"{b:>5} | {r1:>12.2f} ms | {o1:>7.2f} ms | {r1 / o1:>4.1f}× | {r2:>13.2f} ms | {o2:>7.2f} ms | "
-                  f"{r2 / o2:>4.1f}× | {np.abs(ref_v - our_v).max():.1e}")
+            pair = lambda t: f"{t[0]:>6.2f} / {t[1]:>6.2f}"
+            ratio = lambda r, o: f"{r[0] / o[0]:>4.1f}× / {r[1] / o[1]:>3.1f}×"
+            print(f"{b:>5} | {pair(r1)} | {pair(o1)} | {ratio(r1, o1)} | {pair(r2)} | {pair(o2)} | "
+                  f"{ratio(r2, o2)} | {np.abs(ref_v - our_v).max():.1e}")
 
 
 if __name__ == "__main__":
