@@ -263,21 +263,8 @@ impl Kernel {
             let base = &task.base[start..];
             if self == Self::Avx512 {
                 // Columns in blocks whose panels stay in L1 while every group of bodies passes over them.
-                let total_panels = m.rows.div_ceil(PANEL);
                 for k0 in (0..kc).step_by(TILE_COLUMNS) {
                     let ks = k0..(k0 + TILE_COLUMNS).min(kc);
-                    // The block after this one (same panels' next columns, or the next panels' first), fetched
-                    // from memory a share per group while this block is computed from L1.
-                    let (next_panels, next_cols) = if ks.end < kc {
-                        (p0 + p..p0 + p + np, ks.end..(ks.end + TILE_COLUMNS).min(kc))
-                    } else {
-                        let q = p0 + p + np;
-                        (
-                            q..(q + TILE_PANELS).min(total_panels),
-                            0..TILE_COLUMNS.min(kc),
-                        )
-                    };
-                    let lines = next_panels.len() * next_cols.len();
                     for (g, (fs, os)) in task
                         .first
                         .chunks_mut(TILE_BODIES)
@@ -286,14 +273,6 @@ impl Kernel {
                     {
                         let a = &packed[g * kc * TILE_BODIES..(g + 1) * kc * TILE_BODIES];
                         let acc = &mut partial[g];
-                        #[cfg(target_arch = "x86_64")]
-                        prefetch(
-                            m.values(),
-                            stride,
-                            next_panels.clone(),
-                            next_cols.clone(),
-                            g * lines / groups..(g + 1) * lines / groups,
-                        );
                         // SAFETY (all three): detect() found AVX-512F; `d` holds np panels of `stride` values
                         // (asserted above: p0 + p + np ≤ p0 + panels), `a` kc × TILE_BODIES values, and every
                         // output and `base` hold the np panels' rows from `start` on.
@@ -346,26 +325,6 @@ impl Kernel {
                 }
             }
             p += np;
-        }
-    }
-}
-
-/// Asks for cache lines `lines` (numbered column by column within each panel) of `panels` × `cols` of `values`.
-#[cfg(target_arch = "x86_64")]
-fn prefetch(
-    values: &[f32],
-    stride: usize,
-    panels: std::ops::Range<usize>,
-    cols: std::ops::Range<usize>,
-    lines: std::ops::Range<usize>,
-) {
-    use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
-    let n = cols.len().max(1);
-    for l in lines {
-        let i = (panels.start + l / n) * stride + (cols.start + l % n) * PANEL;
-        if let Some(x) = values.get(i) {
-            // SAFETY: a prefetch hint of an address inside `values`; SSE is part of x86_64.
-            unsafe { _mm_prefetch::<_MM_HINT_T0>((x as *const f32).cast()) };
         }
     }
 }
