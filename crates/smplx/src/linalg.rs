@@ -375,18 +375,19 @@ fn gemv_plain(
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn gemv_avx2(
-    m: &Panels,
-    x: &[f32],
-    split: usize,
-    base: &[f32],
-    first: &mut [f32],
-    all: &mut [f32],
-) {
-    gemv_plain(m, x, split, base, first, all)
+/// `$name`: `$plain` compiled for AVX2 and FMA (the compiler vectorises the same loops eight lanes wide).
+macro_rules! avx2_version {
+    ($name:ident = $plain:ident($($arg:ident: $ty:ty),*)) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn $name($($arg: $ty),*) {
+            $plain($($arg),*)
+        }
+    };
 }
+
+avx2_version!(gemv_avx2 = gemv_plain(m: &Panels, x: &[f32], split: usize, base: &[f32], first: &mut [f32], all: &mut [f32]));
 
 /// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
 #[cfg(target_arch = "x86_64")]
@@ -488,21 +489,7 @@ fn tile_plain(
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-unsafe fn tile_avx2(
-    d: &[f32],
-    stride: usize,
-    np: usize,
-    a: &[f32],
-    split: usize,
-    kc: usize,
-    first: &mut Tile,
-    all: &mut Tile,
-) {
-    tile_plain(d, stride, np, a, split, kc, first, all)
-}
+avx2_version!(tile_avx2 = tile_plain(d: &[f32], stride: usize, np: usize, a: &[f32], split: usize, kc: usize, first: &mut Tile, all: &mut Tile));
 
 /// [`tile_plain`] for `NP` panels and the columns `ks` with intrinsics, writing `base + sum` straight into the
 /// outputs once the sums are complete (`first` at column `split`, `all` at `kc`) and keeping them in `partial`
