@@ -12,6 +12,8 @@ const TILE_PANELS: usize = 3;
 const TILE_BODIES: usize = 8;
 /// Columns per block of the many-body kernel: 3 panels × 128 columns × 64 bytes = 24 KiB stay in L1.
 const TILE_COLUMNS: usize = 128;
+/// Panels per parallel task of the one-body kernel (2 MiB of a 506-column matrix).
+const GEMV_TASK_PANELS: usize = 64;
 /// Panels per parallel task (a multiple of [`TILE_PANELS`]): enough tasks to balance two or more threads, few
 /// enough to stay cheap.
 const TASK_PANELS: usize = 30;
@@ -135,7 +137,31 @@ impl Panels {
             return;
         }
         if bodies == 1 {
-            kernel.gemv(self, &coeffs[..kc], split, base, first[0], all[0]);
+            // Row ranges in parallel: one thread streams the panels at the rate one core can fetch them, more
+            // threads fetch more.
+            let rows = GEMV_TASK_PANELS * PANEL;
+            let x = &coeffs[..kc];
+            let tasks: Vec<(usize, Task)> = base
+                .chunks(rows)
+                .zip(first[0].chunks_mut(rows))
+                .zip(all[0].chunks_mut(rows))
+                .enumerate()
+                .map(|(t, ((base, f), o))| {
+                    let (first, all) = (vec![f], vec![o]);
+                    (t, Task { base, first, all })
+                })
+                .collect();
+            let run = |(t, mut task): (usize, Task)| {
+                let (f, o) = (&mut *task.first[0], &mut *task.all[0]);
+                kernel.gemv(self, t * GEMV_TASK_PANELS, x, split, task.base, f, o)
+            };
+            #[cfg(feature = "rayon")]
+            {
+                use rayon::prelude::*;
+                tasks.into_par_iter().for_each(run);
+            }
+            #[cfg(not(feature = "rayon"))]
+            tasks.into_iter().for_each(run);
             return;
         }
         // Coefficients in groups of TILE_BODIES bodies, `packed[g][k][j]`, zero past the last body.
@@ -219,23 +245,26 @@ impl Kernel {
         Self::Plain
     }
 
-    /// [`Panels::blend`] for one body.
+    /// [`Panels::blend`] for one body and the rows `base` covers from panel `p0` on.
+    #[allow(clippy::too_many_arguments)]
     fn gemv(
         self,
         m: &Panels,
+        p0: usize,
         x: &[f32],
         split: usize,
         base: &[f32],
         first: &mut [f32],
         all: &mut [f32],
     ) {
+        let (panels, cols) = (&m.values()[p0 * m.cols * PANEL..], m.cols);
         match self {
-            Self::Plain => gemv_plain(m, x, split, base, first, all),
+            Self::Plain => gemv_plain(panels, cols, x, split, base, first, all),
             // SAFETY: detect() found the CPU features these functions are compiled for.
             #[cfg(target_arch = "x86_64")]
-            Self::Avx2 => unsafe { gemv_avx2(m, x, split, base, first, all) },
+            Self::Avx2 => unsafe { gemv_avx2(panels, cols, x, split, base, first, all) },
             #[cfg(target_arch = "x86_64")]
-            Self::Avx512 => unsafe { gemv_avx512(m, x, split, base, first, all) },
+            Self::Avx512 => unsafe { gemv_avx512(panels, cols, x, split, base, first, all) },
         }
     }
 
@@ -333,7 +362,8 @@ impl Kernel {
 /// in one pass; four independent sums over `k` per panel, so the adds do not wait on each other.
 #[inline(always)]
 fn gemv_plain(
-    m: &Panels,
+    panels: &[f32],
+    cols: usize,
     x: &[f32],
     split: usize,
     base: &[f32],
@@ -359,9 +389,8 @@ fn gemv_plain(
         std::array::from_fn(|i| (sums[0][i] + sums[1][i]) + (sums[2][i] + sums[3][i]))
     };
     let kc = x.len();
-    for (((panel, base), f), o) in m
-        .values()
-        .chunks_exact(m.cols * PANEL)
+    for (((panel, base), f), o) in panels
+        .chunks_exact(cols * PANEL)
         .zip(base.chunks(PANEL))
         .zip(first.chunks_mut(PANEL))
         .zip(all.chunks_mut(PANEL))
@@ -387,13 +416,14 @@ macro_rules! avx2_version {
     };
 }
 
-avx2_version!(gemv_avx2 = gemv_plain(m: &Panels, x: &[f32], split: usize, base: &[f32], first: &mut [f32], all: &mut [f32]));
+avx2_version!(gemv_avx2 = gemv_plain(panels: &[f32], cols: usize, x: &[f32], split: usize, base: &[f32], first: &mut [f32], all: &mut [f32]));
 
 /// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn gemv_avx512(
-    m: &Panels,
+    panels: &[f32],
+    cols: usize,
     x: &[f32],
     split: usize,
     base: &[f32],
@@ -402,8 +432,18 @@ unsafe fn gemv_avx512(
 ) {
     use std::arch::x86_64::*;
     let (kc, n) = (x.len(), base.len());
-    assert!(split <= kc && kc <= m.cols && n == m.rows && first.len() == n && all.len() == n);
-    for (pi, panel) in m.values().chunks_exact(m.cols * PANEL).enumerate() {
+    assert!(
+        split <= kc
+            && kc <= cols
+            && panels.len() >= n.div_ceil(PANEL) * cols * PANEL
+            && first.len() == n
+            && all.len() == n
+    );
+    for (pi, panel) in panels
+        .chunks_exact(cols * PANEL)
+        .take(n.div_ceil(PANEL))
+        .enumerate()
+    {
         let p = panel.as_ptr();
         // Σ over columns from..to of this panel: four independent sums, so the adds do not wait on each other.
         // SAFETY: the panel holds m.cols ≥ kc columns of 16 values.
@@ -705,9 +745,9 @@ mod tests {
     #[test]
     fn every_kernel_matches_the_plain_sum() {
         // Two blocks of 4 and 15 columns (the first 6 summed apart, 13 used) exercise the 4-column remainder;
-        // 37 rows the padded last panel and one 3-panel tile; 1000 rows three parallel tasks and 1- and 2-panel
-        // tiles; 1/3/8/17 bodies one, a partial, a full and an odd group.
-        for rows in [37, 1000] {
+        // 37 rows the padded last panel and one 3-panel tile; 1100 rows several parallel tasks of both kernels
+        // and 1- and 2-panel tiles; 1/3/8/17 bodies one, a partial, a full and an odd group.
+        for rows in [37, 1100] {
             let block = |cols: usize, seed: usize| -> Vec<f32> {
                 (0..rows * cols)
                     .map(|i| ((i * 7919 + seed) % 13) as f32 - 6.0)
