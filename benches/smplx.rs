@@ -111,6 +111,9 @@ fn forward(c: &mut Criterion) {
         g.sample_size(20);
         let p1 = random_params(1);
         g.throughput(Throughput::Elements(1));
+        g.bench_function("batch1_1thread", |b| {
+            b.iter(|| one_thread.install(|| model.forward(black_box(&p1[0])).unwrap()))
+        });
         g.bench_function("batch1", |b| {
             b.iter(|| model.forward(black_box(&p1[0])).unwrap())
         });
