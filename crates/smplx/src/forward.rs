@@ -349,7 +349,7 @@ impl Model {
         world
     }
 
-    /// Skins `posed` (the shaped, expressed and pose-corrected mesh) in place into the output vertices.
+    /// Skins `vertices` (the shaped, expressed and pose-corrected mesh) in place and assembles the output.
     fn finish(&self, p: &Prepared, mut vertices: Vec<Vec3>, v_shaped: Vec<Vec3>) -> Output {
         let rest = self.rest_joints(&p.coeffs);
         let world = self.kinematics(&p.rotations, &rest);
