@@ -57,6 +57,31 @@ proptest! {
 }
 
 #[test]
+fn a_batch_of_several_blocks_equals_one_body_at_a_time() {
+    // 70 bodies: a full block of 64 and a partial one, through the tiled kernel; one body at a time takes the
+    // streaming kernel. With and without pose correctives (the blend then stops before their columns).
+    let mut m = flat().clone();
+    let params: Vec<Params> = (0..70).map(|s| builtin::sample_params(&m, s)).collect();
+    for correctives in [true, false] {
+        m.set_pose_correctives(correctives);
+        let batch = m.forward_batch(&params).unwrap();
+        assert_eq!(batch.len(), params.len());
+        for i in [0, 7, 63, 64, 69] {
+            let one = m.forward(&params[i]).unwrap();
+            let most = |a: &[Vec3], b: &[Vec3]| {
+                a.iter()
+                    .zip(b)
+                    .map(|(p, q)| p.distance(*q))
+                    .fold(0.0f32, f32::max)
+            };
+            assert!(most(&batch[i].vertices, &one.vertices) < 1e-5, "body {i}");
+            assert!(most(&batch[i].v_shaped, &one.v_shaped) < 1e-5, "body {i}");
+            assert!(most(&batch[i].joints, &one.joints) < 1e-5, "body {i}");
+        }
+    }
+}
+
+#[test]
 fn pose_correctives_can_be_switched_off() {
     let mut m = flat().clone();
     let mut params = Params {
