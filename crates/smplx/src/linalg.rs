@@ -24,10 +24,12 @@ const TASK_PANELS: usize = 30;
 /// A product with one coefficient vector streams the panels once with one broadcast multiply-add per 16 rows;
 /// with many it keeps a few panels in cache and registers while every body's coefficients pass over them, and
 /// each result register is 16 consecutive rows of one body's output (no transposition).
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Panels {
     rows: usize,
     cols: usize,
+    /// The instruction set the products use, detected when the matrix is packed.
+    kernel: Kernel,
     /// Whole panel columns, cache-line aligned so that no load straddles two lines.
     data: Vec<Line>,
 }
@@ -59,7 +61,12 @@ impl Panels {
             }
             c0 += n;
         }
-        Self { rows, cols, data }
+        Self {
+            rows,
+            cols,
+            kernel: Kernel::detect(),
+            data,
+        }
     }
 
     /// Entry `(r, k)`.
@@ -96,21 +103,6 @@ impl Panels {
         first: &mut [&mut [f32]],
         all: &mut [&mut [f32]],
     ) {
-        self.blend_with(Kernel::detect(), base, coeffs, ldc, split, kc, first, all);
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn blend_with(
-        &self,
-        kernel: Kernel,
-        base: &[f32],
-        coeffs: &[f32],
-        ldc: usize,
-        split: usize,
-        kc: usize,
-        first: &mut [&mut [f32]],
-        all: &mut [&mut [f32]],
-    ) {
         let bodies = all.len();
         if bodies == 0 || self.rows == 0 {
             return;
@@ -136,45 +128,24 @@ impl Panels {
             }
             return;
         }
-        if bodies == 1 {
-            // Row ranges in parallel: one thread streams the panels at the rate one core can fetch them, more
-            // threads fetch more.
-            let rows = GEMV_TASK_PANELS * PANEL;
-            let x = &coeffs[..kc];
-            let tasks: Vec<(usize, Task)> = base
-                .chunks(rows)
-                .zip(first[0].chunks_mut(rows))
-                .zip(all[0].chunks_mut(rows))
-                .enumerate()
-                .map(|(t, ((base, f), o))| {
-                    let (first, all) = (vec![f], vec![o]);
-                    (t, Task { base, first, all })
-                })
-                .collect();
-            let run = |(t, mut task): (usize, Task)| {
-                let (f, o) = (&mut *task.first[0], &mut *task.all[0]);
-                kernel.gemv(self, t * GEMV_TASK_PANELS, x, split, task.base, f, o)
-            };
-            #[cfg(feature = "rayon")]
-            {
-                use rayon::prelude::*;
-                tasks.into_par_iter().for_each(run);
+        // One body: the streaming kernel. Several: coefficients in groups of TILE_BODIES bodies,
+        // `packed[g][k][j]`, zero past the last body, for the tiled kernel.
+        let (task_panels, packed) = if bodies == 1 {
+            (GEMV_TASK_PANELS, Vec::new())
+        } else {
+            let groups = bodies.div_ceil(TILE_BODIES);
+            let mut packed = vec![0.0f32; groups * kc * TILE_BODIES];
+            for (b, c) in coeffs.chunks(ldc).take(bodies).enumerate() {
+                let (g, j) = (b / TILE_BODIES, b % TILE_BODIES);
+                for (k, &x) in c[..kc].iter().enumerate() {
+                    packed[(g * kc + k) * TILE_BODIES + j] = x;
+                }
             }
-            #[cfg(not(feature = "rayon"))]
-            tasks.into_iter().for_each(run);
-            return;
-        }
-        // Coefficients in groups of TILE_BODIES bodies, `packed[g][k][j]`, zero past the last body.
-        let groups = bodies.div_ceil(TILE_BODIES);
-        let mut packed = vec![0.0f32; groups * kc * TILE_BODIES];
-        for (b, c) in coeffs.chunks(ldc).take(bodies).enumerate() {
-            let (g, j) = (b / TILE_BODIES, b % TILE_BODIES);
-            for (k, &x) in c[..kc].iter().enumerate() {
-                packed[(g * kc + k) * TILE_BODIES + j] = x;
-            }
-        }
-        // Task t owns panels t·TASK_PANELS.. (those rows of every body's outputs).
-        let task_rows = TASK_PANELS * PANEL;
+            (TASK_PANELS, packed)
+        };
+        // Task t owns panels t·task_panels.. (those rows of every body's outputs); tasks run in parallel, so
+        // even one body's stream is fetched by every thread.
+        let task_rows = task_panels * PANEL;
         let mut tasks: Vec<Task> = base
             .chunks(task_rows)
             .map(|base| Task {
@@ -193,9 +164,16 @@ impl Panels {
                 t.all.push(o);
             }
         }
-        let packed = &packed;
-        let run =
-            |(t, task): (usize, Task)| kernel.gemm(self, packed, split, kc, t * TASK_PANELS, task);
+        let (kernel, packed) = (self.kernel, &packed);
+        let run = |(t, mut task): (usize, Task)| {
+            let p0 = t * task_panels;
+            if bodies == 1 {
+                let (f, o) = (&mut *task.first[0], &mut *task.all[0]);
+                kernel.gemv(self, p0, &coeffs[..kc], split, task.base, f, o)
+            } else {
+                kernel.gemm(self, packed, split, kc, p0, task)
+            }
+        };
         #[cfg(feature = "rayon")]
         {
             use rayon::prelude::*;
@@ -216,7 +194,7 @@ struct Task<'a> {
 /// A register tile's results: panel `q`, body `j` at `[q·TILE_BODIES + j]`.
 type Tile = [[f32; PANEL]; TILE_PANELS * TILE_BODIES];
 
-/// Which instruction set the kernels use, detected once per product.
+/// Which instruction set the kernels use.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Kernel {
     /// Plain loops (the compiler's baseline vectorisation).
@@ -786,12 +764,15 @@ mod tests {
                     }
                 }
                 for kernel in kernels {
+                    let m = Panels {
+                        kernel,
+                        ..m.clone()
+                    };
                     let (mut first, mut all) = (
                         vec![vec![0.0f32; rows]; bodies],
                         vec![vec![0.0f32; rows]; bodies],
                     );
-                    m.blend_with(
-                        kernel,
+                    m.blend(
                         &base,
                         &coeffs[1..],
                         15,
