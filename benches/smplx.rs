@@ -127,14 +127,42 @@ fn forward(c: &mut Criterion) {
         });
         g.finish();
     }
-    // The floor for batch 1: read 10,475 × 3 × 486 f32 (61 MB) once.
-    let stream = vec![1.0f32; 10_475 * 3 * 486];
+    // The floor for batch 1: read 10,475 × 3 × 486 f32 (61 MB) once, from 4 KiB pages and from 2 MiB pages
+    // (as the model stores its directions).
+    let n = 10_475 * 3 * 486;
+    let stream = vec![1.0f32; n];
     let mut g = c.benchmark_group("smplx_forward/floor");
     g.sample_size(20);
     g.bench_function("stream_posedirs_61MB", |b| {
         b.iter(|| stream_sum(black_box(&stream)))
     });
+    #[cfg(target_os = "linux")]
+    {
+        let huge = huge_page_ones(n);
+        g.bench_function("stream_posedirs_61MB_huge_pages", |b| {
+            b.iter(|| stream_sum(black_box(huge)))
+        });
+    }
     g.finish();
+}
+
+/// `n` ones in memory aligned to 2 MiB and marked for transparent huge pages before first touch (leaked).
+#[cfg(target_os = "linux")]
+fn huge_page_ones(n: usize) -> &'static [f32] {
+    const HUGE: usize = 2 << 20;
+    let layout = std::alloc::Layout::array::<f32>(n)
+        .and_then(|l| l.align_to(HUGE))
+        .unwrap();
+    // SAFETY: a non-empty layout; the range advised and filled is the allocation.
+    unsafe {
+        let ptr = std::alloc::alloc(layout).cast::<f32>();
+        assert!(!ptr.is_null());
+        libc::madvise(ptr.cast(), layout.size(), libc::MADV_HUGEPAGE);
+        for i in 0..n {
+            ptr.add(i).write(1.0);
+        }
+        std::slice::from_raw_parts(ptr, n)
+    }
 }
 
 /// Sum of all values with 32 independent partial sums, bound by memory bandwidth, not by the latency of the adds

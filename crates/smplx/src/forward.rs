@@ -1,6 +1,8 @@
 //! The forward pass: parameters → posed mesh, keypoints and joint transforms, exactly as the reference package
 //! (`smplx.SMPLX.forward` → `lbs`), one body or a batch.
 
+use std::mem::MaybeUninit;
+
 use glam::{DMat3, DVec3, Mat4, Vec3};
 
 use crate::error::{check_finite, shape_error};
@@ -288,18 +290,23 @@ impl Model {
                 }
             }
         }
+        // Outputs left uninitialised (blend writes every value), which saves zeroing 2 × 126 KB per body.
         let nv = self.num_vertices();
-        let zeros = || -> Vec<Vec<Vec3>> { (0..b).map(|_| vec![Vec3::ZERO; nv]).collect() };
-        let (mut v_shaped, mut posed) = (zeros(), zeros());
+        let empty = || -> Vec<Vec<Vec3>> { (0..b).map(|_| Vec::with_capacity(nv)).collect() };
+        let (mut v_shaped, mut posed) = (empty(), empty());
         self.dirs.blend(
             &self.v_template,
             &coeff_block,
             kc,
             nb,
             kc,
-            &mut floats(&mut v_shaped),
-            &mut floats(&mut posed),
+            &mut spare_floats(&mut v_shaped, nv),
+            &mut spare_floats(&mut posed, nv),
         );
+        for mesh in v_shaped.iter_mut().chain(posed.iter_mut()) {
+            // SAFETY: `blend` initialised all 3 · nv floats of every output (its contract), i.e. nv `Vec3`s.
+            unsafe { mesh.set_len(nv) };
+        }
 
         let work: Vec<_> = block.iter().zip(posed).zip(v_shaped).collect();
         let finish = |((p, posed), v_shaped): ((&Prepared, Vec<Vec3>), Vec<Vec3>)| {
@@ -366,7 +373,7 @@ impl Model {
                 m
             })
             .collect();
-        crate::linalg::skin(&mut vertices, &self.weights, &skin);
+        crate::linalg::skin(&mut vertices, &self.skin_weights, &skin);
 
         let transl = Vec3::from(p.transl);
         let mut joints: Vec<Vec3> = Vec::with_capacity(self.num_keypoints());
@@ -417,11 +424,16 @@ impl Model {
     }
 }
 
-/// Each mesh's coordinates as one flat slice, for the products.
-fn floats(meshes: &mut [Vec<Vec3>]) -> Vec<&mut [f32]> {
+/// The first `n` unused vertices of each mesh's capacity as `3n` flat floats, for the products to fill.
+fn spare_floats(meshes: &mut [Vec<Vec3>], n: usize) -> Vec<&mut [MaybeUninit<f32>]> {
     meshes
         .iter_mut()
-        .map(|m| bytemuck::cast_slice_mut(m.as_mut_slice()))
+        .map(|m| {
+            const { assert!(size_of::<Vec3>() == 12 && align_of::<Vec3>() == 4) };
+            let spare = &mut m.spare_capacity_mut()[..n];
+            // SAFETY: `Vec3` is three f32 (`repr(C)`, size 12, align 4), so n of them are 3n f32 in place.
+            unsafe { std::slice::from_raw_parts_mut(spare.as_mut_ptr().cast(), 3 * n) }
+        })
         .collect()
 }
 

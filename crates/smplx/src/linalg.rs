@@ -2,7 +2,9 @@
 //! panels of 16 rows, the layout both the one-body and the many-body kernels stream and vectorise over; and
 //! the skinning loop.
 
-use crate::sparse::Csr;
+use std::mem::MaybeUninit;
+
+use crate::sparse::{Chunked, CHUNK};
 
 /// Rows per panel: one 512-bit register of f32.
 pub(crate) const PANEL: usize = 16;
@@ -31,7 +33,7 @@ pub(crate) struct Panels {
     /// The instruction set the products use, detected when the matrix is packed.
     kernel: Kernel,
     /// Whole panel columns, cache-line aligned so that no load straddles two lines.
-    data: Vec<Line>,
+    data: Lines,
 }
 
 /// One panel column: 16 f32, one 64-byte cache line.
@@ -44,12 +46,107 @@ unsafe impl bytemuck::Zeroable for Line {}
 // SAFETY: as above.
 unsafe impl bytemuck::Pod for Line {}
 
+/// Bytes of a huge page (x86-64 and AArch64 Linux).
+const HUGE_PAGE: usize = 2 << 20;
+
+/// Zero-initialised panel columns in one allocation. From [`HUGE_PAGE`] up it is aligned to huge pages and, on
+/// Linux, marked for transparent huge pages before anything touches it: the one-body product streams the whole
+/// matrix, and with 4 KiB pages the page walks cost a fifth of that stream (2.7 → 2.2 ms for 61 MB here).
+struct Lines {
+    ptr: std::ptr::NonNull<Line>,
+    len: usize,
+}
+
+// SAFETY: `Lines` owns its values like a `Vec<Line>` (no shared state, no interior mutability).
+unsafe impl Send for Lines {}
+// SAFETY: as above.
+unsafe impl Sync for Lines {}
+
+impl Lines {
+    fn zeroed(len: usize) -> Self {
+        let Some(layout) = Self::layout(len) else {
+            return Self {
+                ptr: std::ptr::NonNull::dangling(),
+                len: 0,
+            };
+        };
+        // SAFETY: `layout` has a non-zero size.
+        let ptr = unsafe { std::alloc::alloc(layout) }.cast::<Line>();
+        let Some(ptr) = std::ptr::NonNull::new(ptr) else {
+            std::alloc::handle_alloc_error(layout)
+        };
+        #[cfg(target_os = "linux")]
+        if layout.align() == HUGE_PAGE {
+            // A hint: where transparent huge pages are off it fails or does nothing, and 4 KiB pages serve.
+            // SAFETY: the range is the allocation just made.
+            unsafe { libc::madvise(ptr.as_ptr().cast(), layout.size(), libc::MADV_HUGEPAGE) };
+        }
+        // SAFETY: the allocation holds `len` lines; all-zero bits are a valid `Line`.
+        unsafe { ptr.as_ptr().write_bytes(0, len) };
+        Self { ptr, len }
+    }
+
+    /// The allocation's layout (`None` when empty).
+    fn layout(len: usize) -> Option<std::alloc::Layout> {
+        let layout = std::alloc::Layout::array::<Line>(len).expect("matrix size overflows memory");
+        match layout.size() {
+            0 => None,
+            n if n >= HUGE_PAGE => Some(layout.align_to(HUGE_PAGE).expect("huge page alignment")),
+            _ => Some(layout),
+        }
+    }
+}
+
+impl Drop for Lines {
+    fn drop(&mut self) {
+        if let Some(layout) = Self::layout(self.len) {
+            // SAFETY: allocated in `zeroed` with this layout.
+            unsafe { std::alloc::dealloc(self.ptr.as_ptr().cast(), layout) };
+        }
+    }
+}
+
+impl std::ops::Deref for Lines {
+    type Target = [Line];
+    fn deref(&self) -> &[Line] {
+        // SAFETY: `len` initialised lines (or a dangling pointer with length 0).
+        unsafe { std::slice::from_raw_parts(self.ptr.as_ptr(), self.len) }
+    }
+}
+
+impl std::ops::DerefMut for Lines {
+    fn deref_mut(&mut self) -> &mut [Line] {
+        // SAFETY: as above, borrowed uniquely.
+        unsafe { std::slice::from_raw_parts_mut(self.ptr.as_ptr(), self.len) }
+    }
+}
+
+impl Clone for Lines {
+    fn clone(&self) -> Self {
+        let mut copy = Self::zeroed(self.len);
+        copy.copy_from_slice(self);
+        copy
+    }
+}
+
+impl PartialEq for Lines {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
+}
+
+impl std::fmt::Debug for Lines {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Lines({} panel columns)", self.len)
+    }
+}
+
 impl Panels {
     /// Packs row-major blocks side by side: `parts[i]` is `rows × cols_i`, its columns follow those of the
     /// blocks before it.
     pub(crate) fn side_by_side(rows: usize, parts: &[(&[f32], usize)]) -> Self {
         let cols: usize = parts.iter().map(|p| p.1).sum();
-        let mut data = vec![Line::default(); rows.div_ceil(PANEL) * cols];
+        let mut data = Lines::zeroed(rows.div_ceil(PANEL) * cols);
         let mut c0 = 0;
         for &(m, n) in parts {
             assert_eq!(m.len(), rows * n, "row-major block of the wrong size");
@@ -88,7 +185,7 @@ impl Panels {
 
     /// For every body `b` with coefficients `c = coeffs[b·ldc..][..kc]`, every row `r`:
     /// `first[b][r] = base[r] + Σ_{k < split} self[r][k] · c[k]` and `all[b][r] = base[r] + Σ_{k < kc} …`,
-    /// in one pass (each output written once).
+    /// in one pass (each output written once: every row of every output is initialised on return, none read).
     ///
     /// AVX-512 kernels where the CPU has it (checked at run time), else the same loops left to the compiler's
     /// vectoriser (AVX2/FMA where available). Several bodies run in parallel over row ranges with `rayon`.
@@ -100,8 +197,8 @@ impl Panels {
         ldc: usize,
         split: usize,
         kc: usize,
-        first: &mut [&mut [f32]],
-        all: &mut [&mut [f32]],
+        first: &mut [&mut [MaybeUninit<f32>]],
+        all: &mut [&mut [MaybeUninit<f32>]],
     ) {
         let bodies = all.len();
         if bodies == 0 || self.rows == 0 {
@@ -123,8 +220,10 @@ impl Panels {
         );
         if kc == 0 {
             for (f, o) in first.iter_mut().zip(all.iter_mut()) {
-                f.copy_from_slice(base);
-                o.copy_from_slice(base);
+                for ((f, o), &b) in f.iter_mut().zip(o.iter_mut()).zip(base) {
+                    f.write(b);
+                    o.write(b);
+                }
             }
             return;
         }
@@ -187,8 +286,8 @@ impl Panels {
 /// One parallel task of [`Panels::blend`]: a range of rows of the base and of every body's outputs.
 struct Task<'a> {
     base: &'a [f32],
-    first: Vec<&'a mut [f32]>,
-    all: Vec<&'a mut [f32]>,
+    first: Vec<&'a mut [MaybeUninit<f32>]>,
+    all: Vec<&'a mut [MaybeUninit<f32>]>,
 }
 
 /// A register tile's results: panel `q`, body `j` at `[q·TILE_BODIES + j]`.
@@ -232,8 +331,8 @@ impl Kernel {
         x: &[f32],
         split: usize,
         base: &[f32],
-        first: &mut [f32],
-        all: &mut [f32],
+        first: &mut [MaybeUninit<f32>],
+        all: &mut [MaybeUninit<f32>],
     ) {
         let (panels, cols) = (&m.values()[p0 * m.cols * PANEL..], m.cols);
         match self {
@@ -325,8 +424,8 @@ impl Kernel {
                     for (j, (f, o)) in fs.iter_mut().zip(os.iter_mut()).enumerate() {
                         let (tf, to) = (&first[q * TILE_BODIES + j], &all[q * TILE_BODIES + j]);
                         for (i, r) in rows.clone().enumerate() {
-                            f[start + r] = base[r] + tf[i];
-                            o[start + r] = base[r] + to[i];
+                            f[start + r].write(base[r] + tf[i]);
+                            o[start + r].write(base[r] + to[i]);
                         }
                     }
                 }
@@ -345,8 +444,8 @@ fn gemv_plain(
     x: &[f32],
     split: usize,
     base: &[f32],
-    first: &mut [f32],
-    all: &mut [f32],
+    first: &mut [MaybeUninit<f32>],
+    all: &mut [MaybeUninit<f32>],
 ) {
     let sum = |cols: &[f32], x: &[f32]| -> [f32; PANEL] {
         let mut sums = [[0.0f32; PANEL]; 4];
@@ -376,8 +475,8 @@ fn gemv_plain(
         let a = sum(&panel[..split * PANEL], &x[..split]);
         let b = sum(&panel[split * PANEL..kc * PANEL], &x[split..]);
         for (i, ((f, o), x)) in f.iter_mut().zip(o.iter_mut()).zip(base).enumerate() {
-            *f = x + a[i];
-            *o = x + (a[i] + b[i]);
+            f.write(x + a[i]);
+            o.write(x + (a[i] + b[i]));
         }
     }
 }
@@ -394,7 +493,7 @@ macro_rules! avx2_version {
     };
 }
 
-avx2_version!(gemv_avx2 = gemv_plain(panels: &[f32], cols: usize, x: &[f32], split: usize, base: &[f32], first: &mut [f32], all: &mut [f32]));
+avx2_version!(gemv_avx2 = gemv_plain(panels: &[f32], cols: usize, x: &[f32], split: usize, base: &[f32], first: &mut [MaybeUninit<f32>], all: &mut [MaybeUninit<f32>]));
 
 /// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
 #[cfg(target_arch = "x86_64")]
@@ -405,8 +504,8 @@ unsafe fn gemv_avx512(
     x: &[f32],
     split: usize,
     base: &[f32],
-    first: &mut [f32],
-    all: &mut [f32],
+    first: &mut [MaybeUninit<f32>],
+    all: &mut [MaybeUninit<f32>],
 ) {
     use std::arch::x86_64::*;
     let (kc, n) = (x.len(), base.len());
@@ -459,9 +558,9 @@ unsafe fn gemv_avx512(
         // SAFETY: the lanes the mask keeps are rows r..r + count < n of base and both outputs.
         unsafe {
             let v = _mm512_maskz_loadu_ps(mask, base.as_ptr().add(r));
-            _mm512_mask_storeu_ps(first.as_mut_ptr().add(r), mask, _mm512_add_ps(v, a));
+            _mm512_mask_storeu_ps(first.as_mut_ptr().add(r).cast(), mask, _mm512_add_ps(v, a));
             _mm512_mask_storeu_ps(
-                all.as_mut_ptr().add(r),
+                all.as_mut_ptr().add(r).cast(),
                 mask,
                 _mm512_add_ps(v, _mm512_add_ps(a, b)),
             );
@@ -526,8 +625,8 @@ unsafe fn tile_avx512<const NP: usize>(
     partial: &mut [[[f32; PANEL]; TILE_BODIES]; TILE_PANELS],
     base: &[f32],
     start: usize,
-    first: &mut [&mut [f32]],
-    all: &mut [&mut [f32]],
+    first: &mut [&mut [MaybeUninit<f32>]],
+    all: &mut [&mut [MaybeUninit<f32>]],
 ) {
     use std::arch::x86_64::*;
     assert!(
@@ -547,12 +646,14 @@ unsafe fn tile_avx512<const NP: usize>(
     );
 
     /// `out[j][start + 16q + i] = base[16q + i] + acc[q][j][i]` for the rows `base` has (masked in the last).
-    #[target_feature(enable = "avx512f")]
+    /// Inlined (so no target feature of its own): a call would keep the accumulators in memory, copied in and
+    /// out of the stack on every block.
+    #[inline(always)]
     fn write<const NP: usize>(
         acc: &[[__m512; TILE_BODIES]; NP],
         base: &[f32],
         start: usize,
-        outs: &mut [&mut [f32]],
+        outs: &mut [&mut [MaybeUninit<f32>]],
     ) {
         for (q, acc) in acc.iter().enumerate() {
             let count = (base.len() - PANEL * q).min(PANEL);
@@ -567,7 +668,7 @@ unsafe fn tile_avx512<const NP: usize>(
                 let b = _mm512_maskz_loadu_ps(mask, base.as_ptr().add(PANEL * q));
                 for (acc, out) in acc.iter().zip(outs.iter_mut()) {
                     _mm512_mask_storeu_ps(
-                        out.as_mut_ptr().add(start + PANEL * q),
+                        out.as_mut_ptr().add(start + PANEL * q).cast(),
                         mask,
                         _mm512_add_ps(b, *acc),
                     );
@@ -624,15 +725,19 @@ unsafe fn tile_avx512<const NP: usize>(
 
 /// Linear blend skinning in place: `x ← (Σ_j w_j A_j) · [x, 1]` over each vertex's joints in `weights`, every
 /// `A_j` given as four columns of four f32 (rotation columns, then the offset; the fourth lanes unused).
-pub(crate) fn skin(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
+pub(crate) fn skin(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
     assert!(
         weights.rows() == vertices.len()
-            && weights.indices.iter().all(|&j| (j as usize) < mats.len())
+            && weights
+                .columns
+                .iter()
+                .flatten()
+                .all(|&j| (j as usize) < mats.len())
     );
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU has AVX-512F, the function's only requirement.
+            // SAFETY: the CPU has AVX-512F; every column indexes `mats` (asserted above).
             unsafe { skin_avx512(vertices, weights, mats) };
             return;
         }
@@ -640,14 +745,16 @@ pub(crate) fn skin(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]
     skin_plain(vertices, weights, mats);
 }
 
-fn skin_plain(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
+fn skin_plain(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
     use glam::Vec3A;
     for (v, x) in vertices.iter_mut().enumerate() {
         // Four 4-lane multiply-adds per joint (SSE), the blend applied once.
         let mut m = [Vec3A::ZERO; 4];
-        for (j, w) in weights.row(v) {
-            for (m, c) in m.iter_mut().zip(mats[j].chunks_exact(4)) {
-                *m += Vec3A::new(c[0], c[1], c[2]) * w;
+        for c in weights.row(v) {
+            for (&j, &w) in weights.columns[c].iter().zip(&weights.values[c]) {
+                for (m, col) in m.iter_mut().zip(mats[j as usize].chunks_exact(4)) {
+                    *m += Vec3A::new(col[0], col[1], col[2]) * w;
+                }
             }
         }
         *x = glam::Vec3::from(m[0] * x.x + m[1] * x.y + m[2] * x.z + m[3]);
@@ -656,20 +763,26 @@ fn skin_plain(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
 
 /// [`skin_plain`] with one 512-bit register holding a whole 3 × 4 blend: one multiply-add per joint, then
 /// `[x x x x y y y y z z z z 1 1 1 1] ⊙ blend` summed over its four column lanes.
+///
+/// # Safety
+/// The CPU has AVX-512F and every column of `weights` indexes `mats`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 16]]) {
+unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
     use std::arch::x86_64::*;
     let spread = _mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0);
     for (v, x) in vertices.iter_mut().enumerate() {
         let mut m = _mm512_setzero_ps();
-        for (j, w) in weights.row(v) {
-            // SAFETY: mats[j] holds 16 floats (j < mats.len(), asserted by the caller).
-            m = _mm512_fmadd_ps(
-                _mm512_set1_ps(w),
-                unsafe { _mm512_loadu_ps(mats[j].as_ptr()) },
-                m,
-            );
+        for c in weights.row(v) {
+            let (joints, w) = (&weights.columns[c], &weights.values[c]);
+            for i in 0..CHUNK {
+                // SAFETY: joints[i] < mats.len() (the caller's promise), and mats[j] holds 16 floats.
+                m = _mm512_fmadd_ps(
+                    _mm512_set1_ps(w[i]),
+                    unsafe { _mm512_loadu_ps(mats.get_unchecked(joints[i] as usize).as_ptr()) },
+                    m,
+                );
+            }
         }
         let xyz1 = _mm512_castps128_ps512(_mm_set_ps(1.0, x.z, x.y, x.x));
         let p = _mm512_mul_ps(m, _mm512_permutexvar_ps(spread, xyz1));
@@ -691,27 +804,37 @@ unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Csr, mats: &[[f32; 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sparse::Csr;
 
     #[test]
     fn skinning_kernels_agree_with_the_matrices() {
-        // Three vertices on two joints: a rotation about z with an offset, and a scaling.
+        // Four vertices on six joints, alternately a rotation about z with an offset and a scaling; the last
+        // vertex has six weights (two chunks, the second padded).
         let a = [
             0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.5, 0.0, 0.0, 0.0,
         ];
         let b = [
             2.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 1.0, 0.0,
         ];
-        let weights = Csr::from_dense(&[1.0, 0.0, 0.0, 1.0, 0.25, 0.75], 3, 2);
-        let x = glam::Vec3::new(1.0, 2.0, 3.0);
-        let want = [
-            glam::Vec3::new(0.5 - 2.0, 1.0, 3.0),
-            glam::Vec3::new(2.0, 4.0, 7.0),
-            glam::Vec3::new(-1.5, 1.0, 3.0) * 0.25 + glam::Vec3::new(2.0, 4.0, 7.0) * 0.75,
+        #[rustfmt::skip]
+        let dense = [
+            1.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            0.0, 1.0, 0.0, 0.0, 0.0, 0.0,
+            0.25, 0.75, 0.0, 0.0, 0.0, 0.0,
+            0.1, 0.2, 0.1, 0.2, 0.3, 0.1,
         ];
-        let mut plain = vec![x; 3];
-        skin_plain(&mut plain, &weights, &[a, b]);
-        let mut fast = vec![x; 3];
-        skin(&mut fast, &weights, &[a, b]);
+        let weights = Chunked::new(&Csr::from_dense(&dense, 4, 6));
+        let x = glam::Vec3::new(1.0, 2.0, 3.0);
+        let (ax, bx) = (
+            glam::Vec3::new(-1.5, 1.0, 3.0),
+            glam::Vec3::new(2.0, 4.0, 7.0),
+        );
+        let want = [ax, bx, ax * 0.25 + bx * 0.75, ax * 0.5 + bx * 0.5];
+        let mats = [a, b, a, b, a, b];
+        let mut plain = vec![x; 4];
+        skin_plain(&mut plain, &weights, &mats);
+        let mut fast = vec![x; 4];
+        skin(&mut fast, &weights, &mats);
         for ((p, f), w) in plain.iter().zip(&fast).zip(&want) {
             assert!(
                 (*p - *w).length() < 1e-6 && (*f - *w).length() < 1e-6,
@@ -769,8 +892,8 @@ mod tests {
                         ..m.clone()
                     };
                     let (mut first, mut all) = (
-                        vec![vec![0.0f32; rows]; bodies],
-                        vec![vec![0.0f32; rows]; bodies],
+                        vec![vec![MaybeUninit::<f32>::uninit(); rows]; bodies],
+                        vec![vec![MaybeUninit::<f32>::uninit(); rows]; bodies],
                     );
                     m.blend(
                         &base,
@@ -778,12 +901,15 @@ mod tests {
                         15,
                         6,
                         13,
-                        &mut first
-                            .iter_mut()
-                            .map(|v| v.as_mut_slice())
-                            .collect::<Vec<_>>(),
-                        &mut all.iter_mut().map(|v| v.as_mut_slice()).collect::<Vec<_>>(),
+                        &mut first.iter_mut().map(|v| &mut v[..]).collect::<Vec<_>>(),
+                        &mut all.iter_mut().map(|v| &mut v[..]).collect::<Vec<_>>(),
                     );
+                    // SAFETY: blend initialises every row of every output.
+                    let [first, all] = [first, all].map(|v| {
+                        v.into_iter()
+                            .map(|v| v.into_iter().map(|x| unsafe { x.assume_init() }).collect())
+                            .collect::<Vec<Vec<f32>>>()
+                    });
                     for b in 0..bodies {
                         for r in 0..rows {
                             let (f, a) = (sum(b, r, 6), sum(b, r, 13));

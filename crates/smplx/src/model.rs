@@ -8,7 +8,7 @@ use manikin_io::npz::{Array, Npz};
 use crate::error::{check_finite, shape_error, value_error};
 use crate::joints::{SMPLH_VERTEX_JOINT_IDS, SMPLX_VERTEX_JOINT_IDS};
 use crate::linalg::Panels;
-use crate::sparse::Csr;
+use crate::sparse::{Chunked, Csr};
 use crate::{Error, Result};
 
 /// Shape directions in the official v1.1 SMPL-X layout before the expression block.
@@ -164,6 +164,8 @@ pub struct Model {
     pub(crate) dirs: Panels,
     pub(crate) j_regressor: Csr,
     pub(crate) weights: Csr,
+    /// The same weights chunked for the skinning loop.
+    pub(crate) skin_weights: Chunked,
     pub(crate) parents: Vec<Option<usize>>,
     /// Rest joints of the template and their shape/expression directions, `J_regressor` applied (f64).
     pub(crate) joint_template: Vec<f64>,
@@ -448,6 +450,7 @@ impl Model {
             faces,
             dirs,
             j_regressor,
+            skin_weights: Chunked::new(&weights),
             weights,
             parents,
             joint_template: Vec::new(),
@@ -648,6 +651,7 @@ impl Model {
             + self.faces.len() * 12
             + csr(&self.j_regressor)
             + csr(&self.weights)
+            + self.skin_weights.memory_bytes()
             + (self.joint_template.len() + self.joint_shape_dirs.len()) * 8
             + self
                 .uv

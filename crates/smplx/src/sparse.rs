@@ -67,3 +67,62 @@ impl Csr {
         self.values.len()
     }
 }
+
+/// Entries per chunk of [`Chunked`].
+pub(crate) const CHUNK: usize = 4;
+
+/// The rows of a [`Csr`] in zero-padded chunks of [`CHUNK`] entries, for loops that run a fixed number of
+/// multiply-adds per chunk instead of branching on each row's length (skinning: most vertices have at most
+/// four joints, so one chunk each, and the loop no longer mispredicts at every vertex).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Chunked {
+    /// Row `r` holds chunks `offsets[r]..offsets[r + 1]`.
+    offsets: Vec<u32>,
+    /// Columns of each chunk (padding repeats the row's first column, with value 0).
+    pub(crate) columns: Vec<[u32; CHUNK]>,
+    /// Values of each chunk.
+    pub(crate) values: Vec<[f32; CHUNK]>,
+}
+
+impl Chunked {
+    /// The same entries, in the same order, chunked.
+    pub(crate) fn new(m: &Csr) -> Self {
+        let mut offsets = Vec::with_capacity(m.rows() + 1);
+        let (mut columns, mut values) = (Vec::new(), Vec::new());
+        offsets.push(0);
+        for r in 0..m.rows() {
+            let entries: Vec<(usize, f32)> = m.row(r).collect();
+            for chunk in entries.chunks(CHUNK) {
+                let mut c = [chunk[0].0 as u32; CHUNK];
+                let mut v = [0.0; CHUNK];
+                for (i, &(col, val)) in chunk.iter().enumerate() {
+                    (c[i], v[i]) = (col as u32, val);
+                }
+                columns.push(c);
+                values.push(v);
+            }
+            offsets.push(columns.len() as u32);
+        }
+        Self {
+            offsets,
+            columns,
+            values,
+        }
+    }
+
+    /// Number of rows.
+    pub(crate) fn rows(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// The chunks of row `r`.
+    #[inline]
+    pub(crate) fn row(&self, r: usize) -> std::ops::Range<usize> {
+        self.offsets[r] as usize..self.offsets[r + 1] as usize
+    }
+
+    /// Bytes of the arrays.
+    pub(crate) fn memory_bytes(&self) -> usize {
+        self.offsets.len() * 4 + self.columns.len() * 8 * CHUNK
+    }
+}
