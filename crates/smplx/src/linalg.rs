@@ -646,16 +646,14 @@ unsafe fn tile_avx512<const NP: usize>(
     );
 
     /// `out[j][start + 16q + i] = base[16q + i] + acc[q][j][i]` for the rows `base` has (masked in the last).
-    /// Inlined (so no target feature of its own): a call would keep the accumulators in memory, copied in and
-    /// out of the stack on every block.
     #[inline(always)]
     fn write<const NP: usize>(
-        acc: &[[__m512; TILE_BODIES]; NP],
+        acc: &[[[f32; PANEL]; TILE_BODIES]],
         base: &[f32],
         start: usize,
         outs: &mut [&mut [MaybeUninit<f32>]],
     ) {
-        for (q, acc) in acc.iter().enumerate() {
+        for (q, acc) in acc.iter().take(NP).enumerate() {
             let count = (base.len() - PANEL * q).min(PANEL);
             let mask: __mmask16 = if count == PANEL {
                 u16::MAX
@@ -670,30 +668,27 @@ unsafe fn tile_avx512<const NP: usize>(
                     _mm512_mask_storeu_ps(
                         out.as_mut_ptr().add(start + PANEL * q).cast(),
                         mask,
-                        _mm512_add_ps(b, *acc),
+                        _mm512_add_ps(b, _mm512_loadu_ps(acc.as_ptr())),
                     );
                 }
             }
         }
     }
 
+    // The sums live in `partial` between column blocks; within a block the compiler keeps them in registers
+    // (`partial` is borrowed uniquely, so nothing else in the loop can touch it).
     let (dp, ap) = (d.as_ptr(), a.as_ptr());
-    let mut acc = [[_mm512_setzero_ps(); TILE_BODIES]; NP];
-    if ks.start > 0 {
-        for (acc, mem) in acc.iter_mut().zip(partial.iter()) {
-            for (acc, mem) in acc.iter_mut().zip(mem) {
-                // SAFETY: mem holds 16 floats.
-                *acc = unsafe { _mm512_loadu_ps(mem.as_ptr()) };
-            }
-        }
+    if ks.start == 0 {
+        *partial = [[[0.0; PANEL]; TILE_BODIES]; TILE_PANELS];
     }
     // This block writes `first` if the split column ends in it (a split at 0 belongs to the first block).
     let owns_split = (ks.start < split && split <= ks.end) || (split == 0 && ks.start == 0);
     let mid = if owns_split { split } else { ks.start };
     for (from, to) in [(ks.start, mid), (mid, ks.end)] {
+        let acc = partial.as_mut_ptr().cast::<f32>();
         for k in from..to {
             // SAFETY: panel q's column k is d[q·stride + 16k ..][..16] and body j's coefficient a[8k + j],
-            // inside the slices (asserted above).
+            // inside the slices (asserted above); sum (q, j) is partial[q][j], 16 floats.
             unsafe {
                 let mut v = [_mm512_setzero_ps(); NP];
                 for (q, v) in v.iter_mut().enumerate() {
@@ -701,39 +696,26 @@ unsafe fn tile_avx512<const NP: usize>(
                 }
                 for j in 0..TILE_BODIES {
                     let x = _mm512_set1_ps(*ap.add(k * TILE_BODIES + j));
-                    for (acc, v) in acc.iter_mut().zip(&v) {
-                        acc[j] = _mm512_fmadd_ps(*v, x, acc[j]);
+                    for (q, v) in v.iter().enumerate() {
+                        let s = acc.add((q * TILE_BODIES + j) * PANEL);
+                        _mm512_storeu_ps(s, _mm512_fmadd_ps(*v, x, _mm512_loadu_ps(s)));
                     }
                 }
             }
         }
         if owns_split && to == mid {
-            write(&acc, base, start, first);
+            write::<NP>(partial, base, start, first);
         }
     }
     if ks.end == kc {
-        write(&acc, base, start, all);
-    } else {
-        for (acc, mem) in acc.iter().zip(partial.iter_mut()) {
-            for (acc, mem) in acc.iter().zip(mem) {
-                // SAFETY: mem holds 16 floats.
-                unsafe { _mm512_storeu_ps(mem.as_mut_ptr(), *acc) };
-            }
-        }
+        write::<NP>(partial, base, start, all);
     }
 }
 
 /// Linear blend skinning in place: `x ← (Σ_j w_j A_j) · [x, 1]` over each vertex's joints in `weights`, every
 /// `A_j` given as four columns of four f32 (rotation columns, then the offset; the fourth lanes unused).
 pub(crate) fn skin(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
-    assert!(
-        weights.rows() == vertices.len()
-            && weights
-                .columns
-                .iter()
-                .flatten()
-                .all(|&j| (j as usize) < mats.len())
-    );
+    assert!(weights.rows() == vertices.len() && weights.cols <= mats.len());
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
@@ -764,40 +746,73 @@ fn skin_plain(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]
 /// [`skin_plain`] with one 512-bit register holding a whole 3 × 4 blend: one multiply-add per joint, then
 /// `[x x x x y y y y z z z z 1 1 1 1] ⊙ blend` summed over its four column lanes.
 ///
+/// Vertices are read and written 16 bytes at a time, the fourth float being the next vertex's `x`: each vertex
+/// is loaded before the store of the one before it overwrites that float (with the blend's unused lane), and
+/// the last vertex, whose 16 bytes would pass the end, is read and written alone.
+///
 /// # Safety
 /// The CPU has AVX-512F and every column of `weights` indexes `mats`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
     use std::arch::x86_64::*;
-    let spread = _mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0);
-    for (v, x) in vertices.iter_mut().enumerate() {
-        let mut m = _mm512_setzero_ps();
-        for c in weights.row(v) {
-            let (joints, w) = (&weights.columns[c], &weights.values[c]);
-            for i in 0..CHUNK {
-                // SAFETY: joints[i] < mats.len() (the caller's promise), and mats[j] holds 16 floats.
-                m = _mm512_fmadd_ps(
-                    _mm512_set1_ps(w[i]),
-                    unsafe { _mm512_loadu_ps(mats.get_unchecked(joints[i] as usize).as_ptr()) },
-                    m,
-                );
+
+    /// Vertex `v`'s blend applied to `[x, y, z, 1]`: lanes 0–2 the skinned position, lane 3 zero.
+    #[inline(always)]
+    fn skinned(v: usize, x: __m128, weights: &Chunked, mats: &[[f32; 16]]) -> __m128 {
+        // SAFETY: AVX-512F is enabled where this is inlined; joints index `mats` (the caller's promise), each
+        // matrix 16 floats.
+        unsafe {
+            let mut m = _mm512_setzero_ps();
+            for c in weights.row(v) {
+                let (joints, w) = (&weights.columns[c], &weights.values[c]);
+                for i in 0..CHUNK {
+                    m = _mm512_fmadd_ps(
+                        _mm512_set1_ps(w[i]),
+                        _mm512_loadu_ps(mats.get_unchecked(joints[i] as usize).as_ptr()),
+                        m,
+                    );
+                }
             }
+            let spread = _mm512_set_epi32(3, 3, 3, 3, 2, 2, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0);
+            let xyz1 = _mm_blend_ps::<0b1000>(x, _mm_set1_ps(1.0));
+            let p = _mm512_mul_ps(
+                m,
+                _mm512_permutexvar_ps(spread, _mm512_castps128_ps512(xyz1)),
+            );
+            let half = _mm256_add_ps(
+                _mm512_castps512_ps256(p),
+                _mm256_castpd_ps(_mm512_extractf64x4_pd::<1>(_mm512_castps_pd(p))),
+            );
+            _mm_add_ps(
+                _mm256_castps256_ps128(half),
+                _mm256_extractf128_ps::<1>(half),
+            )
         }
-        let xyz1 = _mm512_castps128_ps512(_mm_set_ps(1.0, x.z, x.y, x.x));
-        let p = _mm512_mul_ps(m, _mm512_permutexvar_ps(spread, xyz1));
-        let half = _mm256_add_ps(
-            _mm512_castps512_ps256(p),
-            _mm256_castpd_ps(_mm512_extractf64x4_pd::<1>(_mm512_castps_pd(p))),
-        );
-        let r = _mm_add_ps(
-            _mm256_castps256_ps128(half),
-            _mm256_extractf128_ps::<1>(half),
-        );
+    }
+
+    let n = vertices.len();
+    let Some(last) = n.checked_sub(1) else {
+        return;
+    };
+    let xs = vertices.as_mut_ptr().cast::<f32>();
+    // SAFETY: vertex v is the floats 3v..3v + 3 < 3n; a 16-byte access at vertex v < last ends at 3v + 4 ≤ 3n.
+    unsafe {
+        let alone =
+            |v: usize| _mm_set_ps(0.0, *xs.add(3 * v + 2), *xs.add(3 * v + 1), *xs.add(3 * v));
+        let mut x = if last > 0 { _mm_loadu_ps(xs) } else { alone(0) };
+        for v in 0..last {
+            let next = if v + 1 < last {
+                _mm_loadu_ps(xs.add(3 * (v + 1)))
+            } else {
+                alone(last)
+            };
+            _mm_storeu_ps(xs.add(3 * v), skinned(v, x, weights, mats));
+            x = next;
+        }
         let mut out = [0.0f32; 4];
-        // SAFETY: out holds 4 floats.
-        unsafe { _mm_storeu_ps(out.as_mut_ptr(), r) };
-        *x = glam::Vec3::new(out[0], out[1], out[2]);
+        _mm_storeu_ps(out.as_mut_ptr(), skinned(last, x, weights, mats));
+        std::ptr::copy_nonoverlapping(out.as_ptr(), xs.add(3 * last), 3);
     }
 }
 
@@ -823,7 +838,6 @@ mod tests {
             0.25, 0.75, 0.0, 0.0, 0.0, 0.0,
             0.1, 0.2, 0.1, 0.2, 0.3, 0.1,
         ];
-        let weights = Chunked::new(&Csr::from_dense(&dense, 4, 6));
         let x = glam::Vec3::new(1.0, 2.0, 3.0);
         let (ax, bx) = (
             glam::Vec3::new(-1.5, 1.0, 3.0),
@@ -831,15 +845,19 @@ mod tests {
         );
         let want = [ax, bx, ax * 0.25 + bx * 0.75, ax * 0.5 + bx * 0.5];
         let mats = [a, b, a, b, a, b];
-        let mut plain = vec![x; 4];
-        skin_plain(&mut plain, &weights, &mats);
-        let mut fast = vec![x; 4];
-        skin(&mut fast, &weights, &mats);
-        for ((p, f), w) in plain.iter().zip(&fast).zip(&want) {
-            assert!(
-                (*p - *w).length() < 1e-6 && (*f - *w).length() < 1e-6,
-                "{p} {f} {w}"
-            );
+        // Every length from one vertex (read and written alone) to four (16-byte accesses but the last).
+        for n in 1..=4 {
+            let weights = Chunked::new(&Csr::from_dense(&dense[..6 * n], n, 6));
+            let mut plain = vec![x; n];
+            skin_plain(&mut plain, &weights, &mats);
+            let mut fast = vec![x; n];
+            skin(&mut fast, &weights, &mats);
+            for ((p, f), w) in plain.iter().zip(&fast).zip(&want) {
+                assert!(
+                    (*p - *w).length() < 1e-6 && (*f - *w).length() < 1e-6,
+                    "{n} vertices: {p} {f} {w}"
+                );
+            }
         }
     }
 

@@ -76,6 +76,8 @@ pub(crate) const CHUNK: usize = 4;
 /// four joints, so one chunk each, and the loop no longer mispredicts at every vertex).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Chunked {
+    /// Number of columns: every stored column is below it.
+    pub(crate) cols: usize,
     /// Row `r` holds chunks `offsets[r]..offsets[r + 1]`.
     offsets: Vec<u32>,
     /// Columns of each chunk (padding repeats the row's first column, with value 0).
@@ -104,6 +106,9 @@ impl Chunked {
             offsets.push(columns.len() as u32);
         }
         Self {
+            cols: (m.indices.iter().map(|&c| c as usize + 1).max())
+                .unwrap_or(0)
+                .max(m.cols),
             offsets,
             columns,
             values,
