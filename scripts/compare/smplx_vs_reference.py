@@ -5,11 +5,13 @@ The model is random data with the official sizes (V=10,475, F=20,908, 400 shape 
 sparsity (4 skinning weights per vertex, 20 regressor entries per joint): synthetic, for timing only. Inputs:
 10 betas, 10 expressions, 45 axis-angle values per hand, batch 1 and 64.
 
-Both sides: wall time per call of 20 calls after 3 warm-up calls, median and best (the best is the figure least
-disturbed by other work on a shared machine), with 1 thread (torch.set_num_threads(1), RAYON_NUM_THREADS=1) and
-with 2. Ours is timed inside `examples/smplx_forward --repeat`. Outputs are compared as a sanity check.
+Both sides: wall time per call of 20 calls after 3 warm-up calls, with 1 thread (torch.set_num_threads(1),
+RAYON_NUM_THREADS=1) and with 2. Ours is timed inside `examples/smplx_forward --repeat`. The two sides take
+turns, `--rounds` times each, so that bursts of other work on a shared machine fall on both; printed: the median
+of the rounds' medians and the best call of all (the figure least disturbed). Outputs are compared as a sanity
+check.
 
-Usage: python3 scripts/compare/smplx_vs_reference.py [--runs 20]   (needs numpy, torch, smplx, cargo)
+Usage: python3 scripts/compare/smplx_vs_reference.py [--runs 20] [--rounds 3]   (needs numpy, torch, smplx, cargo)
 """
 import argparse
 import os
@@ -90,6 +92,7 @@ def ours(model_path, params_path, out_path, runs, threads):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=20)
+    ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
     rng = np.random.default_rng(0)
     subprocess.run(["cargo", "build", "--quiet", "--release", "--example", "smplx_forward"], cwd=ROOT, check=True)
@@ -97,16 +100,21 @@ def main():
         tmp = pathlib.Path(tmp)
         model = tmp / "SMPLX_NEUTRAL.npz"
         np.savez(model, **real_size_model(rng))
-        print("median / best of the calls, ms; ratio = smplx / ours")
+        print(f"median of {args.rounds} rounds' medians / best call, ms; ratio = smplx / ours")
         print(f"{'batch':>5} | {'smplx 1 thread':>15} | {'ours 1 thread':>15} | {'ratio':>11} | "
               f"{'smplx 2 threads':>15} | {'ours 2 threads':>15} | {'ratio':>11} | max |Δv| (m)")
         for b in (1, 64):
             p = params(rng, b)
             np.savez(tmp / "p.npz", **{k: v.astype(np.float32) for k, v in p.items()})
-            r1, ref_v = reference(model, p, args.runs, 1)
-            r2, _ = reference(model, p, args.runs, 2)
-            o1, our_v = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, 1)
-            o2, _ = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, 2)
+            rounds = {(side, t): [] for side in ("ref", "ours") for t in (1, 2)}
+            for _ in range(args.rounds):
+                for t in (1, 2):
+                    r, ref_v = reference(model, p, args.runs, t)
+                    o, our_v = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, t)
+                    rounds["ref", t].append(r)
+                    rounds["ours", t].append(o)
+            summary = lambda k: (float(np.median([m for m, _ in rounds[k]])), min(b for _, b in rounds[k]))
+            r1, r2, o1, o2 = (summary(k) for k in [("ref", 1), ("ref", 2), ("ours", 1), ("ours", 2)])
             pair = lambda t: f"{t[0]:>6.2f} / {t[1]:>6.2f}"
             ratio = lambda r, o: f"{r[0] / o[0]:>4.1f}× / {r[1] / o[1]:>3.1f}×"
             print(f"{b:>5} | {pair(r1)} | {pair(o1)} | {ratio(r1, o1)} | {pair(r2)} | {pair(o2)} | "

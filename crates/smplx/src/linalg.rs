@@ -186,6 +186,7 @@ impl Panels {
     /// For every body `b` with coefficients `c = coeffs[b·ldc..][..kc]`, every row `r`:
     /// `first[b][r] = base[r] + Σ_{k < split} self[r][k] · c[k]` and `all[b][r] = base[r] + Σ_{k < kc} …`,
     /// in one pass (each output written once: every row of every output is initialised on return, none read).
+    /// Columns whose coefficient is zero for every body are skipped.
     ///
     /// AVX-512 kernels where the CPU has it (checked at run time), else the same loops left to the compiler's
     /// vectoriser (AVX2/FMA where available). Several bodies run in parallel over row ranges with `rayon`.
@@ -263,14 +264,15 @@ impl Panels {
                 t.all.push(o);
             }
         }
-        let (kernel, packed) = (self.kernel, &packed);
+        let runs = Runs::new(coeffs, ldc, bodies, split, kc);
+        let (kernel, packed, runs) = (self.kernel, &packed, &runs);
         let run = |(t, mut task): (usize, Task)| {
             let p0 = t * task_panels;
             if bodies == 1 {
                 let (f, o) = (&mut *task.first[0], &mut *task.all[0]);
-                kernel.gemv(self, p0, &coeffs[..kc], split, task.base, f, o)
+                kernel.gemv(self, p0, &coeffs[..kc], runs, task.base, f, o)
             } else {
-                kernel.gemm(self, packed, split, kc, p0, task)
+                kernel.gemm(self, packed, runs, split, kc, p0, task)
             }
         };
         #[cfg(feature = "rayon")]
@@ -288,6 +290,42 @@ struct Task<'a> {
     base: &'a [f32],
     first: Vec<&'a mut [MaybeUninit<f32>]>,
     all: Vec<&'a mut [MaybeUninit<f32>]>,
+}
+
+/// The columns a blend sums: runs of columns whose coefficient is non-zero for some body, those before the
+/// split column and those after it. A joint left at rest has an all-zero pose feature, so its nine pose
+/// corrective columns are neither read nor multiplied (zero eyes skip 18 of 506; flat hands 270).
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Runs {
+    head: Vec<std::ops::Range<usize>>,
+    tail: Vec<std::ops::Range<usize>>,
+}
+
+impl Runs {
+    /// The runs of `coeffs[b·ldc + k] != 0` for some body `b`, over `k < kc`, split at `split`.
+    fn new(coeffs: &[f32], ldc: usize, bodies: usize, split: usize, kc: usize) -> Self {
+        let mut runs = Self::default();
+        for k in 0..kc {
+            if (0..bodies).all(|b| coeffs[b * ldc + k] == 0.0) {
+                continue;
+            }
+            let side = if k < split {
+                &mut runs.head
+            } else {
+                &mut runs.tail
+            };
+            match side.last_mut() {
+                Some(r) if r.end == k => r.end += 1,
+                _ => side.push(k..k + 1),
+            }
+        }
+        runs
+    }
+
+    /// One past the last column summed (0 when none is).
+    fn end(&self) -> usize {
+        self.tail.last().or(self.head.last()).map_or(0, |r| r.end)
+    }
 }
 
 /// A register tile's results: panel `q`, body `j` at `[q·TILE_BODIES + j]`.
@@ -329,25 +367,35 @@ impl Kernel {
         m: &Panels,
         p0: usize,
         x: &[f32],
-        split: usize,
+        runs: &Runs,
         base: &[f32],
         first: &mut [MaybeUninit<f32>],
         all: &mut [MaybeUninit<f32>],
     ) {
         let (panels, cols) = (&m.values()[p0 * m.cols * PANEL..], m.cols);
         match self {
-            Self::Plain => gemv_plain(panels, cols, x, split, base, first, all),
+            Self::Plain => gemv_plain(panels, cols, x, runs, base, first, all),
             // SAFETY: detect() found the CPU features these functions are compiled for.
             #[cfg(target_arch = "x86_64")]
-            Self::Avx2 => unsafe { gemv_avx2(panels, cols, x, split, base, first, all) },
+            Self::Avx2 => unsafe { gemv_avx2(panels, cols, x, runs, base, first, all) },
             #[cfg(target_arch = "x86_64")]
-            Self::Avx512 => unsafe { gemv_avx512(panels, cols, x, split, base, first, all) },
+            Self::Avx512 => unsafe { gemv_avx512(panels, cols, x, runs, base, first, all) },
         }
     }
 
     /// [`Panels::blend`] for the panels from `p0` on that `task` covers; `packed` holds the bodies'
     /// coefficients in groups.
-    fn gemm(self, m: &Panels, packed: &[f32], split: usize, kc: usize, p0: usize, mut task: Task) {
+    #[allow(clippy::too_many_arguments)]
+    fn gemm(
+        self,
+        m: &Panels,
+        packed: &[f32],
+        runs: &Runs,
+        split: usize,
+        kc: usize,
+        p0: usize,
+        mut task: Task,
+    ) {
         let n = task.base.len();
         let panels = n.div_ceil(PANEL);
         let stride = m.cols * PANEL;
@@ -387,13 +435,13 @@ impl Kernel {
                             let ks = ks.clone();
                             match np {
                                 3 => tile_avx512::<3>(
-                                    d, stride, a, ks, split, kc, acc, base, start, fs, os,
+                                    d, stride, a, ks, runs, split, kc, acc, base, start, fs, os,
                                 ),
                                 2 => tile_avx512::<2>(
-                                    d, stride, a, ks, split, kc, acc, base, start, fs, os,
+                                    d, stride, a, ks, runs, split, kc, acc, base, start, fs, os,
                                 ),
                                 _ => tile_avx512::<1>(
-                                    d, stride, a, ks, split, kc, acc, base, start, fs, os,
+                                    d, stride, a, ks, runs, split, kc, acc, base, start, fs, os,
                                 ),
                             }
                         }
@@ -415,9 +463,9 @@ impl Kernel {
                     #[cfg(target_arch = "x86_64")]
                     // SAFETY: detect() found AVX2 and FMA.
                     Self::Avx2 => unsafe {
-                        tile_avx2(d, stride, np, a, split, kc, &mut first, &mut all)
+                        tile_avx2(d, stride, np, a, runs, &mut first, &mut all)
                     },
-                    _ => tile_plain(d, stride, np, a, split, kc, &mut first, &mut all),
+                    _ => tile_plain(d, stride, np, a, runs, &mut first, &mut all),
                 }
                 for q in 0..np {
                     let rows = PANEL * q..(PANEL * (q + 1)).min(base.len());
@@ -435,45 +483,45 @@ impl Kernel {
     }
 }
 
-/// One body: `first[r] = base[r] + Σ_{k < split} m[r][k] · x[k]` and `all[r]` the same over every column of `x`,
+/// One body: `first[r] = base[r] + Σ_{k in runs.head} m[r][k] · x[k]` and `all[r]` the same over both run lists,
 /// in one pass; four independent sums over `k` per panel, so the adds do not wait on each other.
 #[inline(always)]
 fn gemv_plain(
     panels: &[f32],
     cols: usize,
     x: &[f32],
-    split: usize,
+    runs: &Runs,
     base: &[f32],
     first: &mut [MaybeUninit<f32>],
     all: &mut [MaybeUninit<f32>],
 ) {
-    let sum = |cols: &[f32], x: &[f32]| -> [f32; PANEL] {
+    let sum = |panel: &[f32], runs: &[std::ops::Range<usize>]| -> [f32; PANEL] {
         let mut sums = [[0.0f32; PANEL]; 4];
-        let mut cs = cols.chunks_exact(4 * PANEL);
-        let mut xs = x.chunks_exact(4);
-        for (c, xk) in (&mut cs).zip(&mut xs) {
-            for (u, s) in sums.iter_mut().enumerate() {
-                for (s, &d) in s.iter_mut().zip(&c[u * PANEL..(u + 1) * PANEL]) {
-                    *s += d * xk[u];
+        for r in runs {
+            let mut cs = panel[r.start * PANEL..r.end * PANEL].chunks_exact(4 * PANEL);
+            let mut xs = x[r.clone()].chunks_exact(4);
+            for (c, xk) in (&mut cs).zip(&mut xs) {
+                for (u, s) in sums.iter_mut().enumerate() {
+                    for (s, &d) in s.iter_mut().zip(&c[u * PANEL..(u + 1) * PANEL]) {
+                        *s += d * xk[u];
+                    }
                 }
             }
-        }
-        for (c, &xk) in cs.remainder().chunks_exact(PANEL).zip(xs.remainder()) {
-            for (s, &d) in sums[0].iter_mut().zip(c) {
-                *s += d * xk;
+            for (c, &xk) in cs.remainder().chunks_exact(PANEL).zip(xs.remainder()) {
+                for (s, &d) in sums[0].iter_mut().zip(c) {
+                    *s += d * xk;
+                }
             }
         }
         std::array::from_fn(|i| (sums[0][i] + sums[1][i]) + (sums[2][i] + sums[3][i]))
     };
-    let kc = x.len();
     for (((panel, base), f), o) in panels
         .chunks_exact(cols * PANEL)
         .zip(base.chunks(PANEL))
         .zip(first.chunks_mut(PANEL))
         .zip(all.chunks_mut(PANEL))
     {
-        let a = sum(&panel[..split * PANEL], &x[..split]);
-        let b = sum(&panel[split * PANEL..kc * PANEL], &x[split..]);
+        let (a, b) = (sum(panel, &runs.head), sum(panel, &runs.tail));
         for (i, ((f, o), x)) in f.iter_mut().zip(o.iter_mut()).zip(base).enumerate() {
             f.write(x + a[i]);
             o.write(x + (a[i] + b[i]));
@@ -493,7 +541,7 @@ macro_rules! avx2_version {
     };
 }
 
-avx2_version!(gemv_avx2 = gemv_plain(panels: &[f32], cols: usize, x: &[f32], split: usize, base: &[f32], first: &mut [MaybeUninit<f32>], all: &mut [MaybeUninit<f32>]));
+avx2_version!(gemv_avx2 = gemv_plain(panels: &[f32], cols: usize, x: &[f32], runs: &Runs, base: &[f32], first: &mut [MaybeUninit<f32>], all: &mut [MaybeUninit<f32>]));
 
 /// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
 #[cfg(target_arch = "x86_64")]
@@ -502,7 +550,7 @@ unsafe fn gemv_avx512(
     panels: &[f32],
     cols: usize,
     x: &[f32],
-    split: usize,
+    runs: &Runs,
     base: &[f32],
     first: &mut [MaybeUninit<f32>],
     all: &mut [MaybeUninit<f32>],
@@ -510,7 +558,7 @@ unsafe fn gemv_avx512(
     use std::arch::x86_64::*;
     let (kc, n) = (x.len(), base.len());
     assert!(
-        split <= kc
+        runs.end() <= kc
             && kc <= cols
             && panels.len() >= n.div_ceil(PANEL) * cols * PANEL
             && first.len() == n
@@ -522,32 +570,35 @@ unsafe fn gemv_avx512(
         .enumerate()
     {
         let p = panel.as_ptr();
-        // Σ over columns from..to of this panel: four independent sums, so the adds do not wait on each other.
-        // SAFETY: the panel holds m.cols ≥ kc columns of 16 values.
-        let sum = |from: usize, to: usize| unsafe {
+        // Σ over the columns of `runs` of this panel: four independent sums, so the adds do not wait on each
+        // other.
+        // SAFETY: the panel holds cols ≥ kc ≥ runs.end() columns of 16 values.
+        let sum = |runs: &[std::ops::Range<usize>]| unsafe {
             let mut s = [_mm512_setzero_ps(); 4];
-            let mut k = from;
-            while k + 4 <= to {
-                for (u, s) in s.iter_mut().enumerate() {
-                    *s = _mm512_fmadd_ps(
-                        _mm512_loadu_ps(p.add((k + u) * PANEL)),
-                        _mm512_set1_ps(x[k + u]),
-                        *s,
-                    );
+            for r in runs {
+                let (mut k, to) = (r.start, r.end);
+                while k + 4 <= to {
+                    for (u, s) in s.iter_mut().enumerate() {
+                        *s = _mm512_fmadd_ps(
+                            _mm512_loadu_ps(p.add((k + u) * PANEL)),
+                            _mm512_set1_ps(x[k + u]),
+                            *s,
+                        );
+                    }
+                    k += 4;
                 }
-                k += 4;
-            }
-            while k < to {
-                s[0] = _mm512_fmadd_ps(
-                    _mm512_loadu_ps(p.add(k * PANEL)),
-                    _mm512_set1_ps(x[k]),
-                    s[0],
-                );
-                k += 1;
+                while k < to {
+                    s[0] = _mm512_fmadd_ps(
+                        _mm512_loadu_ps(p.add(k * PANEL)),
+                        _mm512_set1_ps(x[k]),
+                        s[0],
+                    );
+                    k += 1;
+                }
             }
             _mm512_add_ps(_mm512_add_ps(s[0], s[1]), _mm512_add_ps(s[2], s[3]))
         };
-        let (a, b) = (sum(0, split), sum(split, kc));
+        let (a, b) = (sum(&runs.head), sum(&runs.tail));
         let r = pi * PANEL;
         let count = (n - r).min(PANEL);
         let mask: __mmask16 = if count == PANEL {
@@ -568,45 +619,42 @@ unsafe fn gemv_avx512(
     }
 }
 
-/// `all[q·TILE_BODIES + j][i] = Σ_{k < kc} d[q·stride + 16k + i] · a[TILE_BODIES·k + j]` for `np` panels `q`
-/// and every body `j` of the group, and `first` the same sum up to `split`.
+/// `all[q·TILE_BODIES + j][i] = Σ_k d[q·stride + 16k + i] · a[TILE_BODIES·k + j]` over the columns of both
+/// run lists for `np` panels `q` and every body `j` of the group, and `first` the same sum over `runs.head`.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn tile_plain(
     d: &[f32],
     stride: usize,
     np: usize,
     a: &[f32],
-    split: usize,
-    kc: usize,
+    runs: &Runs,
     first: &mut Tile,
     all: &mut Tile,
 ) {
     for q in 0..np {
-        let panel = &d[q * stride..q * stride + kc * PANEL];
+        let panel = &d[q * stride..q * stride + runs.end() * PANEL];
         let mut acc = [[0.0f32; PANEL]; TILE_BODIES];
-        for (k, (col, ak)) in panel
-            .chunks_exact(PANEL)
-            .zip(a.chunks_exact(TILE_BODIES))
-            .enumerate()
-        {
-            if k == split {
-                first[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
-            }
-            for (acc, &x) in acc.iter_mut().zip(ak) {
-                for (s, &v) in acc.iter_mut().zip(col) {
-                    *s += v * x;
+        let add = |acc: &mut [[f32; PANEL]; TILE_BODIES], runs: &[std::ops::Range<usize>]| {
+            for k in runs.iter().flat_map(|r| r.clone()) {
+                let (col, ak) = (
+                    &panel[k * PANEL..(k + 1) * PANEL],
+                    &a[k * TILE_BODIES..(k + 1) * TILE_BODIES],
+                );
+                for (acc, &x) in acc.iter_mut().zip(ak) {
+                    for (s, &v) in acc.iter_mut().zip(col) {
+                        *s += v * x;
+                    }
                 }
             }
-        }
-        if split == kc {
-            first[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
-        }
+        };
+        add(&mut acc, &runs.head);
+        first[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
+        add(&mut acc, &runs.tail);
         all[q * TILE_BODIES..(q + 1) * TILE_BODIES].copy_from_slice(&acc);
     }
 }
 
-avx2_version!(tile_avx2 = tile_plain(d: &[f32], stride: usize, np: usize, a: &[f32], split: usize, kc: usize, first: &mut Tile, all: &mut Tile));
+avx2_version!(tile_avx2 = tile_plain(d: &[f32], stride: usize, np: usize, a: &[f32], runs: &Runs, first: &mut Tile, all: &mut Tile));
 
 /// [`tile_plain`] for `NP` panels and the columns `ks` with intrinsics, writing `base + sum` straight into the
 /// outputs once the sums are complete (`first` at column `split`, `all` at `kc`) and keeping them in `partial`
@@ -620,6 +668,7 @@ unsafe fn tile_avx512<const NP: usize>(
     stride: usize,
     a: &[f32],
     ks: std::ops::Range<usize>,
+    runs: &Runs,
     split: usize,
     kc: usize,
     partial: &mut [[[f32; PANEL]; TILE_BODIES]; TILE_PANELS],
@@ -634,7 +683,7 @@ unsafe fn tile_avx512<const NP: usize>(
             && (NP - 1) * stride + kc * PANEL <= d.len()
             && a.len() >= kc * TILE_BODIES
     );
-    assert!(ks.end <= kc && split <= kc);
+    assert!(ks.end <= kc && split <= kc && runs.end() <= kc);
     assert!(
         base.len() > PANEL * (NP - 1)
             && first.len() <= TILE_BODIES
@@ -681,14 +730,23 @@ unsafe fn tile_avx512<const NP: usize>(
     if ks.start == 0 {
         *partial = [[[0.0; PANEL]; TILE_BODIES]; TILE_PANELS];
     }
-    // This block writes `first` if the split column ends in it (a split at 0 belongs to the first block).
-    let owns_split = (ks.start < split && split <= ks.end) || (split == 0 && ks.start == 0);
-    let mid = if owns_split { split } else { ks.start };
-    for (from, to) in [(ks.start, mid), (mid, ks.end)] {
-        let acc = partial.as_mut_ptr().cast::<f32>();
+    /// Adds columns `from..to` to the sums: NP panel loads and 8 broadcast coefficients feed NP × 8
+    /// multiply-adds per column.
+    ///
+    /// # Safety
+    /// AVX-512F is enabled where this is inlined; panel q's column k is `dp[q·stride + 16k ..][..16]` and body
+    /// j's coefficient `ap[8k + j]` for every k in `from..to`; `acc` holds NP × 8 sums of 16 floats.
+    #[inline(always)]
+    unsafe fn columns<const NP: usize>(
+        dp: *const f32,
+        ap: *const f32,
+        stride: usize,
+        acc: *mut f32,
+        from: usize,
+        to: usize,
+    ) {
         for k in from..to {
-            // SAFETY: panel q's column k is d[q·stride + 16k ..][..16] and body j's coefficient a[8k + j],
-            // inside the slices (asserted above); sum (q, j) is partial[q][j], 16 floats.
+            // SAFETY: as the function's contract.
             unsafe {
                 let mut v = [_mm512_setzero_ps(); NP];
                 for (q, v) in v.iter_mut().enumerate() {
@@ -703,9 +761,30 @@ unsafe fn tile_avx512<const NP: usize>(
                 }
             }
         }
-        if owns_split && to == mid {
-            write::<NP>(partial, base, start, first);
-        }
+    }
+
+    /// The runs' parts inside the block of columns `ks`.
+    fn clip<'a>(
+        runs: &'a [std::ops::Range<usize>],
+        ks: &'a std::ops::Range<usize>,
+    ) -> impl Iterator<Item = (usize, usize)> + 'a {
+        runs.iter()
+            .map(|r| (r.start.max(ks.start), r.end.min(ks.end)))
+            .filter(|(from, to)| from < to)
+    }
+    // SAFETY (both loops): the columns are below runs.end() ≤ kc, inside `d` and `a` (asserted above); the
+    // sums are `partial`'s NP × 8 × 16 floats.
+    let acc = partial.as_mut_ptr().cast::<f32>();
+    for (from, to) in clip(&runs.head, &ks) {
+        unsafe { columns::<NP>(dp, ap, stride, acc, from, to) };
+    }
+    // This block writes `first` if the split column ends in it (a split at 0 belongs to the first block).
+    if (ks.start < split && split <= ks.end) || (split == 0 && ks.start == 0) {
+        write::<NP>(partial, base, start, first);
+    }
+    let acc = partial.as_mut_ptr().cast::<f32>();
+    for (from, to) in clip(&runs.tail, &ks) {
+        unsafe { columns::<NP>(dp, ap, stride, acc, from, to) };
     }
     if ks.end == kc {
         write::<NP>(partial, base, start, all);
@@ -861,88 +940,119 @@ mod tests {
         }
     }
 
-    #[test]
-    fn every_kernel_matches_the_plain_sum() {
-        // Two blocks of 4 and 15 columns (the first 6 summed apart, 13 used) exercise the 4-column remainder;
-        // 37 rows the padded last panel and one 3-panel tile; 1100 rows several parallel tasks of both kernels
-        // and 1- and 2-panel tiles; 1/3/8/17 bodies one, a partial, a full and an odd group.
-        for rows in [37, 1100] {
-            let block = |cols: usize, seed: usize| -> Vec<f32> {
-                (0..rows * cols)
-                    .map(|i| ((i * 7919 + seed) % 13) as f32 - 6.0)
-                    .collect()
-            };
-            let (left, right) = (block(4, 0), block(15, 5));
-            let m = Panels::side_by_side(rows, &[(&left, 4), (&right, 15)]);
-            let entry = |r: usize, k: usize| {
-                if k < 4 {
-                    left[r * 4 + k]
-                } else {
-                    right[r * 15 + k - 4]
+    /// Every kernel against the plain sum, for a matrix of a 4-column and a `wide`-column block side by side,
+    /// `ldc`/`split`/`kc` as [`Panels::blend`], once as given and once with `zeros` columns left at zero by every
+    /// body (skipped runs) and column 5 by body 0 alone (summed).
+    fn check_kernels(
+        rows: usize,
+        wide: usize,
+        split: usize,
+        kc: usize,
+        zeros: &[usize],
+        bodies: &[usize],
+    ) {
+        let block = |cols: usize, seed: usize| -> Vec<f32> {
+            (0..rows * cols)
+                .map(|i| ((i * 7919 + seed) % 13) as f32 - 6.0)
+                .collect()
+        };
+        let (left, right) = (block(4, 0), block(wide, 5));
+        let m = Panels::side_by_side(rows, &[(&left, 4), (&right, wide)]);
+        let entry = |r: usize, k: usize| {
+            if k < 4 {
+                left[r * 4 + k]
+            } else {
+                right[r * wide + k - 4]
+            }
+        };
+        assert_eq!(m.get(rows - 1, 7), entry(rows - 1, 7));
+        let ldc = wide;
+        let base: Vec<f32> = (0..rows).map(|r| r as f32 * 0.5).collect();
+        let mut kernels = vec![Kernel::Plain];
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("fma") {
+                kernels.push(Kernel::Avx2);
+            }
+            if has!("avx512f") {
+                kernels.push(Kernel::Avx512);
+            }
+        }
+        for (bodies, with_zeros) in bodies.iter().flat_map(|&b| [(b, false), (b, true)]) {
+            let mut coeffs: Vec<f32> = (0..bodies * ldc + 1)
+                .map(|i| (i as f32 * 0.37).sin())
+                .collect();
+            if with_zeros {
+                for b in 0..bodies {
+                    for &k in zeros {
+                        coeffs[1 + ldc * b + k] = 0.0;
+                    }
                 }
+                coeffs[1 + 5] = 0.0;
+            }
+            // The sum and a bound on its rounding error.
+            let sum = |b: usize, r: usize, upto: usize| {
+                let terms = (0..upto).map(|k| entry(r, k) * coeffs[1 + ldc * b + k]);
+                let size = base[r].abs() + terms.clone().map(f32::abs).sum::<f32>();
+                (base[r] + terms.sum::<f32>(), 1e-5 * size + 1e-4)
             };
-            assert_eq!(m.get(rows - 1, 7), entry(rows - 1, 7));
-            let base: Vec<f32> = (0..rows).map(|r| r as f32 * 0.5).collect();
-            for bodies in [1, 3, 8, 17] {
-                let coeffs: Vec<f32> = (0..bodies * 15 + 1)
-                    .map(|i| (i as f32 * 0.37).sin())
-                    .collect();
-                let sum = |b: usize, r: usize, upto: usize| {
-                    base[r]
-                        + (0..upto)
-                            .map(|k| entry(r, k) * coeffs[1 + 15 * b + k])
-                            .sum::<f32>()
+            for &kernel in &kernels {
+                let m = Panels {
+                    kernel,
+                    ..m.clone()
                 };
-                let mut kernels = vec![Kernel::Plain];
-                #[cfg(target_arch = "x86_64")]
-                {
-                    use std::arch::is_x86_feature_detected as has;
-                    if has!("avx2") && has!("fma") {
-                        kernels.push(Kernel::Avx2);
-                    }
-                    if has!("avx512f") {
-                        kernels.push(Kernel::Avx512);
-                    }
-                }
-                for kernel in kernels {
-                    let m = Panels {
-                        kernel,
-                        ..m.clone()
-                    };
-                    let (mut first, mut all) = (
-                        vec![vec![MaybeUninit::<f32>::uninit(); rows]; bodies],
-                        vec![vec![MaybeUninit::<f32>::uninit(); rows]; bodies],
-                    );
-                    m.blend(
-                        &base,
-                        &coeffs[1..],
-                        15,
-                        6,
-                        13,
-                        &mut first.iter_mut().map(|v| &mut v[..]).collect::<Vec<_>>(),
-                        &mut all.iter_mut().map(|v| &mut v[..]).collect::<Vec<_>>(),
-                    );
-                    // SAFETY: blend initialises every row of every output.
-                    let [first, all] = [first, all].map(|v| {
-                        v.into_iter()
-                            .map(|v| v.into_iter().map(|x| unsafe { x.assume_init() }).collect())
-                            .collect::<Vec<Vec<f32>>>()
-                    });
-                    for b in 0..bodies {
-                        for r in 0..rows {
-                            let (f, a) = (sum(b, r, 6), sum(b, r, 13));
+                let (mut first, mut all) = (
+                    vec![vec![MaybeUninit::<f32>::uninit(); rows]; bodies],
+                    vec![vec![MaybeUninit::<f32>::uninit(); rows]; bodies],
+                );
+                m.blend(
+                    &base,
+                    &coeffs[1..],
+                    ldc,
+                    split,
+                    kc,
+                    &mut first.iter_mut().map(|v| &mut v[..]).collect::<Vec<_>>(),
+                    &mut all.iter_mut().map(|v| &mut v[..]).collect::<Vec<_>>(),
+                );
+                // SAFETY: blend initialises every row of every output.
+                let [first, all] = [first, all].map(|v| {
+                    v.into_iter()
+                        .map(|v| v.into_iter().map(|x| unsafe { x.assume_init() }).collect())
+                        .collect::<Vec<Vec<f32>>>()
+                });
+                for b in 0..bodies {
+                    for r in 0..rows {
+                        for (got, (want, tol)) in
+                            [(first[b][r], sum(b, r, split)), (all[b][r], sum(b, r, kc))]
+                        {
                             assert!(
-                                (first[b][r] - f).abs() < 1e-3,
-                                "{kernel:?}, {bodies} bodies, body {b} row {r}"
-                            );
-                            assert!(
-                                (all[b][r] - a).abs() < 1e-3,
-                                "{kernel:?}, {bodies} bodies, body {b} row {r}"
+                                (got - want).abs() <= tol,
+                                "{kernel:?}, {bodies} bodies, zeros {with_zeros}, body {b} row {r}: {got} vs {want}"
                             );
                         }
                     }
                 }
             }
         }
+    }
+
+    #[test]
+    fn every_kernel_matches_the_plain_sum() {
+        // 4 + 15 columns (the first 6 summed apart, 13 used) exercise the 4-column remainder; 37 rows the padded
+        // last panel and one 3-panel tile; 1100 rows several parallel tasks of both kernels and 1- and 2-panel
+        // tiles; 1/3/8/17 bodies one, a partial, a full and an odd group. Zero runs on both sides of the split,
+        // at the very start and at the end.
+        for rows in [37, 1100] {
+            check_kernels(rows, 15, 6, 13, &[0, 2, 3, 7, 8, 12], &[1, 3, 8, 17]);
+        }
+        // 4 + 300 columns: three column blocks of the many-body kernel, the split inside the second, zero runs
+        // across both block boundaries and the split.
+        let zeros: Vec<usize> = (0..3)
+            .chain(120..140)
+            .chain(250..260)
+            .chain([299])
+            .collect();
+        check_kernels(37, 300, 130, 300, &zeros, &[1, 9]);
     }
 }
