@@ -811,8 +811,9 @@ fn skin_plain(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]
     for (v, x) in vertices.iter_mut().enumerate() {
         // Four 4-lane multiply-adds per joint (SSE), the blend applied once.
         let mut m = [Vec3A::ZERO; 4];
-        for c in weights.row(v) {
-            for (&j, &w) in weights.columns[c].iter().zip(&weights.values[c]) {
+        let (joints, w) = weights.row(v);
+        for (joints, w) in joints.iter().zip(w) {
+            for (&j, &w) in joints.iter().zip(w) {
                 for (m, col) in m.iter_mut().zip(mats[j as usize].chunks_exact(4)) {
                     *m += Vec3A::new(col[0], col[1], col[2]) * w;
                 }
@@ -843,8 +844,8 @@ unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f
         // matrix 16 floats.
         unsafe {
             let mut m = _mm512_setzero_ps();
-            for c in weights.row(v) {
-                let (joints, w) = (&weights.columns[c], &weights.values[c]);
+            let (joints, w) = weights.row(v);
+            for (joints, w) in joints.iter().zip(w) {
                 for i in 0..CHUNK {
                     m = _mm512_fmadd_ps(
                         _mm512_set1_ps(w[i]),

@@ -81,9 +81,9 @@ pub(crate) struct Chunked {
     /// Row `r` holds chunks `offsets[r]..offsets[r + 1]`.
     offsets: Vec<u32>,
     /// Columns of each chunk (padding repeats the row's first column, with value 0).
-    pub(crate) columns: Vec<[u32; CHUNK]>,
+    columns: Vec<[u32; CHUNK]>,
     /// Values of each chunk.
-    pub(crate) values: Vec<[f32; CHUNK]>,
+    values: Vec<[f32; CHUNK]>,
 }
 
 impl Chunked {
@@ -120,10 +120,11 @@ impl Chunked {
         self.offsets.len() - 1
     }
 
-    /// The chunks of row `r`.
+    /// The chunks of row `r`: their columns and their values.
     #[inline]
-    pub(crate) fn row(&self, r: usize) -> std::ops::Range<usize> {
-        self.offsets[r] as usize..self.offsets[r + 1] as usize
+    pub(crate) fn row(&self, r: usize) -> (&[[u32; CHUNK]], &[[f32; CHUNK]]) {
+        let range = self.offsets[r] as usize..self.offsets[r + 1] as usize;
+        (&self.columns[range.clone()], &self.values[range])
     }
 
     /// Bytes of the arrays.
