@@ -4,12 +4,13 @@ Same networks as `manikin_texgan::gan` (U-Net depth 7 in the back view's frame, 
 convolutions in the decoder, zero-initialised output; conditional PatchGAN 4 conv layers + logits), same losses
 (BCE adversarial + 100·L1 + 10·feature matching), Adam β1 0.5; ngf 32, 128², batch 4, CPU, same thread count.
 
-    python3 scripts/compare/pix2pix_vs_torch.py [--threads 2] [--steps 20] [--folded]
+    python3 scripts/compare/pix2pix_vs_torch.py [--threads 2] [--steps 20] [--rounds 3] [--folded]
 
 Ours computes each "nearest ×2 + 3×3 conv" as the equal 4×4 stride-2 transposed convolution (`gan::up_conv`);
 `--folded` makes the PyTorch side do the same, for a like-for-like implementation as well as a like-for-like network.
 
-Needs torch; runs `cargo bench --bench texgan -- "G\\+D step"` for our time and prints both and the ratio.
+Needs torch; runs `cargo bench --bench texgan -- "G\\+D step"` for our time, the two sides taking turns
+`--rounds` times, and prints both (medians of the rounds) and the ratio.
 """
 import argparse, re, subprocess, time
 import torch, torch.nn as nn, torch.nn.functional as F
@@ -109,6 +110,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--steps", type=int, default=20)
+    ap.add_argument("--rounds", type=int, default=3, help="turns of each side, alternating")
     ap.add_argument("--folded", action="store_true", help="PyTorch decoder as a folded transposed conv too")
     a = ap.parse_args()
     global FOLDED
@@ -127,28 +129,35 @@ def main():
     mask = (torch.rand(4, 1, 128, 128) > 0.5).float()
     for _ in range(3):
         step(g, d, og, od, front, mask, back)
-    times = []
-    for _ in range(a.steps):
-        t = time.perf_counter()
-        step(g, d, og, od, front, mask, back)
-        times.append(time.perf_counter() - t)
-    times.sort()
-    torch_s = times[len(times) // 2]
-    form = "folded transposed-conv decoder" if a.folded else "nearest ×2 + conv decoder"
-    print(f"PyTorch {torch.__version__} ({form}), {a.threads} threads: {torch_s * 1e3:.0f} ms per G+D step (median of {a.steps})")
-    env = {"RAYON_NUM_THREADS": str(a.threads)}
     import os
-    out = subprocess.run(
-        ["cargo", "bench", "--bench", "texgan", "--", "G\\+D step"],
-        capture_output=True, text=True, env={**os.environ, **env},
-    ).stdout
-    m = re.search(r"time:\s+\[\S+ \S+ (\S+) (\S+)", out)
-    if not m:
-        print(out)
-        raise SystemExit("could not read the criterion result")
-    value, unit = float(m.group(1)), m.group(2)
-    ours = value * {"s": 1.0, "ms": 1e-3, "µs": 1e-6}[unit]
-    print(f"manikin (burn Flex), {a.threads} threads: {ours * 1e3:.0f} ms per G+D step (criterion median)")
+    env = {**os.environ, "RAYON_NUM_THREADS": str(a.threads)}
+    form = "folded transposed-conv decoder" if a.folded else "nearest ×2 + conv decoder"
+    torch_rounds, our_rounds = [], []
+    # The two sides take turns so that bursts of other work on a shared machine fall on both.
+    for r in range(a.rounds):
+        times = []
+        for _ in range(a.steps):
+            t = time.perf_counter()
+            step(g, d, og, od, front, mask, back)
+            times.append(time.perf_counter() - t)
+        times.sort()
+        torch_rounds.append(times[len(times) // 2])
+        out = subprocess.run(
+            ["cargo", "bench", "--bench", "texgan", "--", "G\\+D step"], capture_output=True, text=True, env=env,
+        ).stdout
+        m = re.search(r"time:\s+\[\S+ \S+ (\S+) (\S+)", out)
+        if not m:
+            print(out)
+            raise SystemExit("could not read the criterion result")
+        value, unit = float(m.group(1)), m.group(2)
+        our_rounds.append(value * {"s": 1.0, "ms": 1e-3, "µs": 1e-6}[unit])
+        print(f"round {r + 1}: PyTorch {torch_rounds[-1] * 1e3:.0f} ms, manikin {our_rounds[-1] * 1e3:.0f} ms, "
+              f"ratio {our_rounds[-1] / torch_rounds[-1]:.2f}")
+    torch_s, ours = sorted(torch_rounds)[a.rounds // 2], sorted(our_rounds)[a.rounds // 2]
+    print(f"PyTorch {torch.__version__} ({form}), {a.threads} threads: {torch_s * 1e3:.0f} ms per G+D step "
+          f"(median of {a.rounds} rounds' medians of {a.steps} steps)")
+    print(f"manikin (burn Flex), {a.threads} threads: {ours * 1e3:.0f} ms per G+D step (median of {a.rounds} rounds' "
+          f"criterion medians)")
     print(f"ratio ours / PyTorch: {ours / torch_s:.2f}")
 
 

@@ -624,6 +624,19 @@ impl Trainer {
         back: Tensor<4>,
         lr_scale: f64,
     ) -> StepLosses {
+        // On a worker of rayon's pool (joined with nothing): the step's many parallel regions (convolutions,
+        // products, large copies) then start from a worker's own queue instead of each waking the pool from
+        // outside and blocking this thread until it is done.
+        rayon::join(|| self.step_here(front, mask, back, lr_scale), || ()).0
+    }
+
+    fn step_here(
+        &mut self,
+        front: Tensor<4>,
+        mask: Tensor<4>,
+        back: Tensor<4>,
+        lr_scale: f64,
+    ) -> StepLosses {
         let lr = self.config.lr * lr_scale;
         let fake = self.g.forward(front.clone(), mask.clone());
         let (real_logits, real_features) = self.d.forward(front.clone(), back.clone());
