@@ -11,13 +11,15 @@ use burn::module::Module;
 use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::Initializer;
 use burn::nn::{BatchNorm, BatchNormConfig, Dropout, DropoutConfig, PaddingConfig2d};
-use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::optim::{GradientsParams, ModuleOptimizer};
 use burn::tensor::module::conv_transpose2d;
 use burn::tensor::ops::ConvTransposeOptions;
 #[cfg(test)]
 use burn::tensor::ops::{InterpolateMode, InterpolateOptions};
 use burn::tensor::{activation, Device, Tensor, TensorData};
 use manikin_io::RgbaImage;
+
+use crate::adam::adam;
 
 /// burn's CPU backend keeps one random generator per process; whoever seeds it holds this lock until done
 /// drawing, so two trainings (or tests) in one process cannot interleave their draws.
@@ -551,15 +553,6 @@ impl Default for TrainConfig {
             adversarial: Adversarial::Bce,
         }
     }
-}
-
-/// pix2pix's Adam: β₁ 0.5, β₂ 0.999, ε 1e-8.
-pub(crate) fn adam() -> ModuleOptimizer {
-    AdamConfig::new()
-        .with_beta_1(0.5)
-        .with_beta_2(0.999)
-        .with_epsilon(1e-8)
-        .init()
 }
 
 /// Both networks and their optimisers.

@@ -11,6 +11,8 @@
 
 #![warn(missing_docs)]
 
+#[cfg(feature = "gan")]
+mod adam;
 pub mod atlas;
 pub mod dataset;
 mod error;

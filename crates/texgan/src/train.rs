@@ -200,7 +200,7 @@ pub fn train_baseline(
     let mut g = with_seed(&device, options.seed, || {
         Generator::of_kind(kind, options.depth, options.width, &device)
     });
-    let mut opt = crate::gan::adam();
+    let mut opt = crate::adam::adam();
     for step in 0..options.steps {
         let (front, mask, back) = batch(data, options, step, &device);
         let lr = options.config.lr * lr_scale(step, options.steps);
