@@ -139,6 +139,8 @@ fn run(args: &Args) -> Result<(), String> {
     let mut times = Vec::with_capacity(args.repeat);
     let mut outs = Vec::new();
     for _ in 0..args.repeat {
+        // The previous result is freed before the clock starts (as the reference script does on its side).
+        drop(std::mem::take(&mut outs));
         let t0 = std::time::Instant::now();
         outs = model.forward_batch(&params).map_err(|e| e.to_string())?;
         times.push(t0.elapsed().as_secs_f64() * 1e3);

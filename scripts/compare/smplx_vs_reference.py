@@ -5,11 +5,11 @@ The model is random data with the official sizes (V=10,475, F=20,908, 400 shape 
 sparsity (4 skinning weights per vertex, 20 regressor entries per joint): synthetic, for timing only. Inputs:
 10 betas, 10 expressions, 45 axis-angle values per hand, batch 1 and 64.
 
-Both sides: wall time per call of 20 calls after 3 warm-up calls, with 1 thread (torch.set_num_threads(1),
-RAYON_NUM_THREADS=1) and with 2. Ours is timed inside `examples/smplx_forward --repeat`. The two sides take
-turns, `--rounds` times each, so that bursts of other work on a shared machine fall on both; printed: the median
-of the rounds' medians and the best call of all (the figure least disturbed). Outputs are compared as a sanity
-check.
+Both sides: wall time per call of 20 calls after 3 warm-up calls (the previous call's result freed before the
+clock starts), with 1 thread (torch.set_num_threads(1), RAYON_NUM_THREADS=1) and with 2. Ours is timed inside
+`examples/smplx_forward --repeat`. The two sides take turns, `--rounds` times each, so that bursts of other work
+on a shared machine fall on both; printed: the median of the rounds' medians and the best call of all (the
+figure least disturbed). Outputs are compared as a sanity check.
 
 Usage: python3 scripts/compare/smplx_vs_reference.py [--runs 20] [--rounds 3]   (needs numpy, torch, smplx, cargo)
 """
@@ -71,8 +71,10 @@ def reference(model_path, p, runs, threads):
     body = smplx.create(str(model_path), model_type="smplx", batch_size=b, use_pca=False)
     x = {k: torch.from_numpy(v.astype(np.float32)) for k, v in p.items()}
     times = []
+    out = None
     with torch.no_grad():
         for i in range(runs + 3):
+            out = None  # the previous result is freed before the clock starts (so on our side too)
             t0 = time.perf_counter()
             out = body(**x)
             if i >= 3:
