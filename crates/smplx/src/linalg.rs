@@ -292,6 +292,31 @@ struct Task<'a> {
     all: Vec<&'a mut [MaybeUninit<f32>]>,
 }
 
+/// One group of [`TILE_BODIES`] bodies of a [`Task`]: its index, its packed coefficients and its rows of both
+/// outputs.
+type Group<'s, 'a> = (
+    usize,
+    &'s [f32],
+    &'s mut [&'a mut [MaybeUninit<f32>]],
+    &'s mut [&'a mut [MaybeUninit<f32>]],
+);
+
+impl<'a> Task<'a> {
+    /// The task's bodies in groups, with their coefficients from `packed` (`kc` × [`TILE_BODIES`] per group).
+    fn groups<'s>(
+        &'s mut self,
+        packed: &'s [f32],
+        kc: usize,
+    ) -> impl Iterator<Item = Group<'s, 'a>> + 's {
+        let group = kc * TILE_BODIES;
+        self.first
+            .chunks_mut(TILE_BODIES)
+            .zip(self.all.chunks_mut(TILE_BODIES))
+            .enumerate()
+            .map(move |(g, (fs, os))| (g, &packed[g * group..(g + 1) * group], fs, os))
+    }
+}
+
 /// The columns a blend sums: runs of columns whose coefficient is non-zero for some body, those before the
 /// split column and those after it. A joint left at rest has an all-zero pose feature, so its nine pose
 /// corrective columns are neither read nor multiplied (zero eyes skip 18 of 506; flat hands 270).
@@ -419,13 +444,7 @@ impl Kernel {
                 // Columns in blocks whose panels stay in L1 while every group of bodies passes over them.
                 for k0 in (0..kc).step_by(TILE_COLUMNS) {
                     let ks = k0..(k0 + TILE_COLUMNS).min(kc);
-                    for (g, (fs, os)) in task
-                        .first
-                        .chunks_mut(TILE_BODIES)
-                        .zip(task.all.chunks_mut(TILE_BODIES))
-                        .enumerate()
-                    {
-                        let a = &packed[g * kc * TILE_BODIES..(g + 1) * kc * TILE_BODIES];
+                    for (g, a, fs, os) in task.groups(packed, kc) {
                         let acc = &mut partial[g];
                         // SAFETY (all three): detect() found AVX-512F; `d` holds np panels of `stride` values
                         // (asserted above: p0 + p + np ≤ p0 + panels), `a` kc × TILE_BODIES values, and every
@@ -452,13 +471,7 @@ impl Kernel {
                 p += np;
                 continue;
             }
-            for (g, (fs, os)) in task
-                .first
-                .chunks_mut(TILE_BODIES)
-                .zip(task.all.chunks_mut(TILE_BODIES))
-                .enumerate()
-            {
-                let a = &packed[g * kc * TILE_BODIES..(g + 1) * kc * TILE_BODIES];
+            for (_, a, fs, os) in task.groups(packed, kc) {
                 match self {
                     #[cfg(target_arch = "x86_64")]
                     // SAFETY: detect() found AVX2 and FMA.
