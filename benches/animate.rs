@@ -6,7 +6,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use glam::{DQuat, DVec3};
 use manikin::animate::library::{self, Action, Variation};
-use manikin::animate::{Clip, Fit, MotionCurves, Retarget, Skeleton};
+use manikin::animate::{Clip, CurveFit, MotionCurves, Retarget, Skeleton};
 
 /// A 22-joint source with CMU/MotionBuilder names (synthetic, T-pose rest, metres).
 fn source() -> Skeleton {
@@ -81,7 +81,7 @@ fn bench(c: &mut Criterion) {
         },
     )
     .unwrap();
-    let long = MotionCurves::fit_loop(&rec.clip, Fit::ControlPoints(30))
+    let long = MotionCurves::fit_loop(&rec.clip, CurveFit::ControlPoints(30))
         .unwrap()
         .resample(30.0, Some(999.0 / 30.0))
         .unwrap();
@@ -94,11 +94,11 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("smooth_fit_1000_frames_55_joints", |b| {
         b.iter(|| {
-            MotionCurves::fit(black_box(&smplx_clip), Fit::Smooth { noise_deg: 1.0 }).unwrap()
+            MotionCurves::fit(black_box(&smplx_clip), CurveFit::Smooth { noise_deg: 1.0 }).unwrap()
         })
     });
     g.bench_function("fit_40_control_points_1000_frames_55_joints", |b| {
-        b.iter(|| MotionCurves::fit(black_box(&smplx_clip), Fit::ControlPoints(40)).unwrap())
+        b.iter(|| MotionCurves::fit(black_box(&smplx_clip), CurveFit::ControlPoints(40)).unwrap())
     });
     g.finish();
     let comp = MotionCurves::compress(&smplx_clip, 0.5, 1e-3).unwrap();

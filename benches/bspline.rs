@@ -3,32 +3,14 @@
 //! `cargo bench --bench bspline` (all), or e.g. `cargo bench --bench bspline -- curve_eval`.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use manikin::rng::SplitMix64;
 use manikin::bspline::{
     fit_tolerance, interpolate, least_squares, Curve, Knots, LeastSquares, Parameterization,
     Surface, SurfaceFit, ToleranceFit,
 };
 
-/// A small deterministic generator (SplitMix64) so inputs are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Standard normal by Box–Muller.
-    fn normal(&mut self) -> f64 {
-        let (a, b) = (self.next_f64().max(1e-300), self.next_f64());
-        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    }
-}
-
 fn random_walk_curve(n: usize) -> Curve<3> {
-    let mut rng = Rng(1);
+    let mut rng = SplitMix64::new(1);
     let mut acc = [0.0; 3];
     let ctrl = (0..n)
         .map(|_| {
@@ -48,7 +30,7 @@ fn bezier_samples(m: usize, sigma: f64) -> Vec<[f64; 3]> {
         [0.75, -0.25, 0.5],
         [1.0, 0.5, 0.0],
     ];
-    let mut rng = Rng(0);
+    let mut rng = SplitMix64::new(0);
     (0..m)
         .map(|i| {
             let t = i as f64 / (m - 1) as f64;
@@ -82,7 +64,7 @@ fn torso_grid(rows: usize, cols: usize) -> Vec<[f64; 3]> {
 fn curve_evaluation(c: &mut Criterion) {
     let curve = random_walk_curve(1000);
     let sorted: Vec<f64> = (0..1_000_000).map(|i| i as f64 / 999_999.0).collect();
-    let mut rng = Rng(3);
+    let mut rng = SplitMix64::new(3);
     let unsorted: Vec<f64> = (0..1_000_000).map(|_| rng.next_f64()).collect();
     let mut out = vec![[0.0; 3]; sorted.len()];
     let mut g = c.benchmark_group("curve_eval_1e6");
@@ -138,7 +120,7 @@ fn curve_fitting(c: &mut Criterion) {
 }
 
 fn surfaces(c: &mut Criterion) {
-    let mut rng = Rng(5);
+    let mut rng = SplitMix64::new(5);
     let net: Vec<[f64; 3]> = torso_grid(50, 50)
         .into_iter()
         .map(|p| std::array::from_fn(|k| p[k] + 1e-3 * rng.normal()))

@@ -10,7 +10,7 @@ use manikin::texgan::burn::tensor::Device;
 use manikin::texgan::gan::{
     predict_back, shipped, to_tensor, with_seed, Generator, TrainConfig, Trainer,
 };
-use manikin::texture::synthetic_pair;
+use manikin::avatar::demo::synthetic_pair;
 
 fn benches(c: &mut Criterion) {
     let model = builtin::model(&LoadOptions::default()).unwrap();

@@ -20,7 +20,7 @@ use std::time::Instant;
 
 use manikin::animate::classify::{evaluate, Method, Report, Sequence};
 use manikin::animate::library::{self, Action, KINECT_FROM_SMPLX};
-use manikin::animate::{gltf_clip, gltf_model, smooth, Clip, ExportOptions, Retarget, Skeleton};
+use manikin::animate::{gltf_animation, gltf_model, smooth, Clip, ExportOptions, Retarget, Skeleton};
 use manikin::io::gltf::{glb_bytes, read_glb};
 use manikin::smplx::{builtin, LoadOptions};
 use plotters::prelude::*;
@@ -86,7 +86,7 @@ fn parse() -> Args {
 /// Source → rotations → SMPL-X → smoothed → GLB → read back → 20 Kinect joints per frame.
 struct Pipeline {
     target: Skeleton,
-    base: manikin::io::gltf::Model,
+    base: manikin::io::gltf::Document,
     smooth_deg: f64,
     worst_bone_deg: f64,
     lowest_foot_m: f64,
@@ -104,9 +104,9 @@ impl Pipeline {
         self.lowest_foot_m = self.lowest_foot_m.min(q.lowest_foot_m);
         self.source_lowest_foot_m = self.source_lowest_foot_m.min(q.source_lowest_foot_m);
         let smoothed = smooth(&moved, self.smooth_deg)?;
-        self.base.clips = vec![gltf_clip(&smoothed, "motion")];
+        self.base.animations = vec![gltf_animation(&smoothed, "motion")];
         let back = read_glb(&glb_bytes(&self.base)?)?;
-        let anim = &back.clips[0];
+        let anim = &back.animations[0];
         let frames = (0..smoothed.frames())
             .map(|f| {
                 let world = back.pose(anim, (f as f64 / smoothed.fps) as f32);
@@ -218,14 +218,7 @@ fn main() {
     println!("Sources: {} recordings ({what}).", sources.len());
     let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
     let target = Skeleton::smplx(&model, &[]).unwrap_or_else(|e| fail(&e.to_string()));
-    let base = gltf_model(
-        &model,
-        None,
-        &ExportOptions {
-            expressions: 10,
-            ..Default::default()
-        },
-    )
+    let base = gltf_model(&model, &[], 10, None, &ExportOptions::default())
     .unwrap_or_else(|e| fail(&e.to_string()));
     let mut pipeline = Pipeline {
         target,
@@ -256,13 +249,8 @@ fn main() {
     );
     let labels: Vec<Action> = sources.iter().map(|s| s.action).collect();
     let mut shuffled = labels.clone();
-    let mut state = 0x5EED_u64;
-    for i in (1..shuffled.len()).rev() {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        shuffled.swap(i, (state >> 33) as usize % (i + 1));
-    }
+    // Chance level: the same labels in a fixed random order.
+    manikin::rng::Lcg64::new(0x5EED).shuffle(&mut shuffled);
     let mut results = Vec::new();
     for method in [Method::Dtw, Method::Covariance] {
         let run = |queries: &[Sequence], labels: &[Action]| {

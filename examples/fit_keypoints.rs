@@ -1,369 +1,49 @@
-//! Fits the SMPL-X body to keypoints.
-//!
-//! Without `--openpose`: the synthetic experiment. Random plausible bodies of the built-in model
-//! (`builtin::sample_params`, synthetic) are posed; their 127 keypoints are the targets of a 3-D fit, and their
-//! projections (1000 × 1000 image, focal length 1500 px, about 3.2 m away) the targets of 2-D fits with Gaussian
-//! pixel noise σ = 0, 0.5, 1, 2 and 4 px. Reported: 3-D error of the 3-D fit; for the 2-D fits, reprojection
-//! error against the noise-free pixels and PA-MPJPE (mean keypoint error after the best similarity transform:
-//! what one view cannot tell — global depth, scale — factored out). Writes `out/fit_keypoints.png` (error
-//! against noise).
-//!
-//! With `--openpose FILE.json`: fits the first person of an OpenPose file (BODY_25 + hands + face) and writes
-//! the parameters (`FIT.npz`, the reference package's names) and the mesh (`FIT.obj`).
+//! Fitting SMPL-X to keypoints: a random plausible body of the built-in model (synthetic ground truth) is
+//! posed, its 127 keypoints are fitted in 3-D, and their projections in a 1000 × 1000 image in 2-D.
 //!
 //! ```text
-//! cargo run --release --example fit_keypoints                                   # table + out/fit_keypoints.png
-//! cargo run --release --example fit_keypoints -- --bodies 50 --json out/fit_keypoints.json
-//! cargo run --release --example fit_keypoints -- --openpose pose.json --width 1080 --height 1920 \
-//!     [--focal 2000] [--model SMPLX_NEUTRAL.npz] [--out out/fit]
+//! cargo run --release --example fit_keypoints
 //! ```
+//! The `manikin fit` command (`crates/cli`) fits OpenPose files and runs the full experiment with noise levels.
 
-use std::path::PathBuf;
-use std::process::exit;
-use std::time::Instant;
+use manikin::smplx::fit::{aligned_error, Camera, FitOptions, Target2, Target3};
+use manikin::smplx::{builtin, LoadOptions};
 
-use manikin::io::npz::{Array, Npz};
-use manikin::io::openpose::Keypoints;
-use manikin::smplx::fit::{aligned_error, openpose_targets, Camera, FitOptions, Target2, Target3};
-use manikin::smplx::{builtin, LoadOptions, Model, Params};
-use plotters::prelude::*;
+fn main() -> Result<(), manikin::smplx::Error> {
+    let model = builtin::model(&LoadOptions::default())?;
+    let truth = model.forward(&builtin::sample_params(&model, 3))?;
 
-const NOISE: [f32; 5] = [0.0, 0.5, 1.0, 2.0, 4.0];
-
-#[derive(serde::Serialize)]
-struct Row {
-    fit: String,
-    noise_px: f32,
-    /// 3-D fit: mean keypoint error (m); 2-D fits: PA-MPJPE over the 127 keypoints (m).
-    error_3d_m: f64,
-    /// 2-D fits: PA-MPJPE over the 55 skeleton joints (m).
-    skeleton_error_3d_m: f64,
-    /// 2-D fits: mean reprojection error against the noise-free pixels (px).
-    reprojection_px: f64,
-    median_ms: f64,
-    max_ms: f64,
-}
-
-fn fail(msg: &str) -> ! {
-    eprintln!("error: {msg}");
-    exit(1)
-}
-
-/// A small deterministic normal sampler for the pixel noise.
-struct Noise(u64);
-
-impl Noise {
-    fn normal(&mut self) -> f32 {
-        let mut u = || {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64).max(1e-300)
-        };
-        let (a, b) = (u(), u());
-        ((-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()) as f32
-    }
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-fn experiment(bodies: usize) -> Vec<Row> {
-    let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
-    let camera = Camera::for_image(1000, 1000, 1500.0);
-    let truths: Vec<Params> = (0..bodies as u64)
-        .map(|s| builtin::sample_params(&model, s))
+    // 3-D: every keypoint a target of weight 1.
+    let targets: Vec<Target3> = (0..truth.joints.len())
+        .map(|k| Target3 {
+            keypoint: k,
+            position: truth.joints[k],
+            weight: 1.0,
+        })
         .collect();
-    let outs: Vec<_> = truths.iter().map(|p| model.forward(p).unwrap()).collect();
-    let mut rows = Vec::new();
+    let fit = model.fit_3d(&targets, &FitOptions::for_3d())?;
+    println!("3-D fit: {:.3} mm mean keypoint error", 1e3 * fit.mean_error);
 
-    let (mut errors, mut times) = (Vec::new(), Vec::new());
-    for out in &outs {
-        let targets: Vec<Target3> = out
-            .joints
-            .iter()
-            .enumerate()
-            .map(|(k, &p)| Target3 {
-                keypoint: k,
-                position: p,
-                weight: 1.0,
-            })
-            .collect();
-        let t0 = Instant::now();
-        let fit = model
-            .fit_3d(&targets, &FitOptions::for_3d())
-            .unwrap_or_else(|e| fail(&e.to_string()));
-        times.push(t0.elapsed().as_secs_f64() * 1e3);
-        let got = model.forward(&fit.params).unwrap();
-        errors.push(
-            got.joints
-                .iter()
-                .zip(&out.joints)
-                .map(|(a, b)| f64::from(a.distance(*b)))
-                .sum::<f64>()
-                / 127.0,
-        );
-    }
-    rows.push(Row {
-        fit: "3-D keypoints".into(),
-        noise_px: 0.0,
-        error_3d_m: errors.iter().sum::<f64>() / errors.len() as f64,
-        skeleton_error_3d_m: f64::NAN,
-        reprojection_px: f64::NAN,
-        max_ms: times.iter().copied().fold(0.0, f64::max),
-        median_ms: median(&mut times),
-    });
-
-    for sigma in NOISE {
-        let mut noise = Noise(0x9E37_79B9 ^ (sigma.to_bits() as u64));
-        let (mut pa, mut pa55, mut reproj, mut times) =
-            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        for (i, out) in outs.iter().enumerate() {
-            let at = glam::Vec3::new(0.1 * ((i % 5) as f32 - 2.0), 0.3, -3.2);
-            let clean: Vec<glam::Vec2> =
-                out.joints.iter().map(|&p| camera.project(p, at)).collect();
-            let targets: Vec<Target2> = clean
-                .iter()
-                .enumerate()
-                .map(|(k, &px)| Target2 {
-                    keypoint: k,
-                    pixel: px + glam::Vec2::new(noise.normal(), noise.normal()) * sigma,
-                    weight: 1.0,
-                })
-                .collect();
-            let t0 = Instant::now();
-            let fit = model
-                .fit_2d(&targets, &camera, &FitOptions::for_2d())
-                .unwrap_or_else(|e| fail(&e.to_string()));
-            times.push(t0.elapsed().as_secs_f64() * 1e3);
-            let got = model
-                .forward(&Params {
-                    transl: [0.0; 3],
-                    ..fit.params.clone()
-                })
-                .unwrap();
-            let shift = glam::Vec3::from(fit.params.transl);
-            reproj.push(
-                got.joints
-                    .iter()
-                    .zip(&clean)
-                    .map(|(p, c)| f64::from(camera.project(*p, shift).distance(*c)))
-                    .sum::<f64>()
-                    / 127.0,
-            );
-            pa.push(aligned_error(&got.joints, &out.joints));
-            pa55.push(aligned_error(&got.joints[..55], &out.joints[..55]));
-        }
-        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-        rows.push(Row {
-            fit: "2-D keypoints".into(),
-            noise_px: sigma,
-            error_3d_m: mean(&pa),
-            skeleton_error_3d_m: mean(&pa55),
-            reprojection_px: mean(&reproj),
-            max_ms: times.iter().copied().fold(0.0, f64::max),
-            median_ms: median(&mut times),
-        });
-    }
-    rows
-}
-
-fn plot(rows: &[Row], path: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
-    let root = BitMapBackend::new(path, (900, 420)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (left, right) = root.split_horizontally(450);
-    let two_d: Vec<&Row> = rows.iter().filter(|r| r.fit.starts_with("2-D")).collect();
-    for (area, title, value, unit) in [
-        (
-            &left,
-            "PA-MPJPE (127 keypoints)",
-            &(|r: &Row| r.error_3d_m * 1000.0) as &dyn Fn(&Row) -> f64,
-            "mm",
-        ),
-        (
-            &right,
-            "reprojection error vs clean pixels",
-            &|r: &Row| r.reprojection_px,
-            "px",
-        ),
-    ] {
-        let top = two_d.iter().map(|r| value(r)).fold(0.0, f64::max) * 1.2 + 1e-9;
-        let mut chart = ChartBuilder::on(area)
-            .caption(title, ("sans-serif", 18))
-            .margin(12)
-            .x_label_area_size(36)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0f64..4.2, 0f64..top)?;
-        chart
-            .configure_mesh()
-            .x_desc("keypoint noise σ (px)")
-            .y_desc(unit)
-            .draw()?;
-        chart.draw_series(LineSeries::new(
-            two_d.iter().map(|r| (f64::from(r.noise_px), value(r))),
-            &BLUE,
-        ))?;
-        chart.draw_series(
-            two_d
-                .iter()
-                .map(|r| Circle::new((f64::from(r.noise_px), value(r)), 4, BLUE.filled())),
-        )?;
-    }
-    root.present()?;
-    Ok(())
-}
-
-fn fit_openpose(
-    file: &str,
-    width: u32,
-    height: u32,
-    focal: Option<f32>,
-    model: Option<PathBuf>,
-    out: PathBuf,
-) {
-    let keypoints = Keypoints::read(file).unwrap_or_else(|e| fail(&e.to_string()));
-    let Some(person) = keypoints.people.first() else {
-        fail(&format!("{file}: the file has keypoints for no person"))
-    };
-    let model = match model {
-        Some(p) => Model::read(p, &LoadOptions::default()),
-        None => builtin::model(&LoadOptions::default()),
-    }
-    .unwrap_or_else(|e| fail(&e.to_string()));
-    let targets = openpose_targets(person, true, true);
-    let camera = Camera::for_image(
-        width,
-        height,
-        focal.unwrap_or(1.2 * width.max(height) as f32),
-    );
-    let t0 = Instant::now();
-    let fit = model
-        .fit_2d(&targets, &camera, &FitOptions::for_2d())
-        .unwrap_or_else(|e| fail(&e.to_string()));
+    // 2-D: the keypoints seen by a camera 3.2 m away; depth and scale are what one view cannot tell, so the
+    // 3-D error is measured after the best similarity transform (PA-MPJPE).
+    let camera = Camera::for_image(1000, 1000, 1500.0);
+    let at = glam::Vec3::new(0.0, 0.3, -3.2);
+    let targets: Vec<Target2> = (0..truth.joints.len())
+        .map(|k| Target2 {
+            keypoint: k,
+            pixel: camera.project(truth.joints[k], at),
+            weight: 1.0,
+        })
+        .collect();
+    let fit = model.fit_2d(&targets, &camera, &FitOptions::for_2d())?;
+    let got = model.forward(&manikin::smplx::Params {
+        transl: [0.0; 3],
+        ..fit.params
+    })?;
     println!(
-        "{} targets, fitted in {:.0} ms: mean reprojection error {:.2} px (max {:.2})",
-        targets.len(),
-        t0.elapsed().as_secs_f64() * 1e3,
+        "2-D fit: {:.2} px mean reprojection error, {:.1} mm PA-MPJPE",
         fit.mean_error,
-        fit.max_error
+        1e3 * aligned_error(&got.joints, &truth.joints)
     );
-    let p = &fit.params;
-    let mut npz = Npz::default();
-    for (name, v) in [
-        ("betas", p.betas.clone()),
-        ("expression", p.expression.clone()),
-        ("global_orient", p.global_orient.to_vec()),
-        ("body_pose", p.body_pose.clone()),
-        ("jaw_pose", p.jaw_pose.to_vec()),
-        ("left_hand_pose", p.left_hand_pose.clone()),
-        ("right_hand_pose", p.right_hand_pose.clone()),
-        ("transl", p.transl.to_vec()),
-    ] {
-        npz.insert(name, Array::f32(&[1, v.len()], v).unwrap());
-    }
-    let (npz_path, obj_path) = (out.with_extension("npz"), out.with_extension("obj"));
-    npz.write(&npz_path)
-        .unwrap_or_else(|e| fail(&e.to_string()));
-    let posed = model.forward(p).unwrap_or_else(|e| fail(&e.to_string()));
-    let mesh = manikin::io::Mesh {
-        positions: posed.vertices.iter().map(|v| v.to_array()).collect(),
-        normals: None,
-        uvs: None,
-        triangles: model.faces().to_vec(),
-    };
-    manikin::io::obj::write_obj(&obj_path, &mesh).unwrap_or_else(|e| fail(&e.to_string()));
-    println!("wrote {} and {}", npz_path.display(), obj_path.display());
-}
-
-fn main() {
-    let (mut bodies, mut json, mut openpose, mut model, mut out) = (
-        20usize,
-        None::<PathBuf>,
-        None,
-        None,
-        PathBuf::from("out/fit"),
-    );
-    let (mut width, mut height, mut focal) = (None, None, None);
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let mut value = || {
-            args.next()
-                .unwrap_or_else(|| fail(&format!("{a} needs a value")))
-        };
-        match a.as_str() {
-            "--bodies" => {
-                bodies = value()
-                    .parse()
-                    .unwrap_or_else(|_| fail("--bodies needs a number"))
-            }
-            "--json" => json = Some(value().into()),
-            "--openpose" => openpose = Some(value()),
-            "--model" => model = Some(PathBuf::from(value())),
-            "--out" => out = value().into(),
-            "--width" => {
-                width = Some(
-                    value()
-                        .parse()
-                        .unwrap_or_else(|_| fail("--width needs a number")),
-                )
-            }
-            "--height" => {
-                height = Some(
-                    value()
-                        .parse()
-                        .unwrap_or_else(|_| fail("--height needs a number")),
-                )
-            }
-            "--focal" => {
-                focal = Some(
-                    value()
-                        .parse()
-                        .unwrap_or_else(|_| fail("--focal needs a number")),
-                )
-            }
-            other => fail(&format!("unknown argument {other}")),
-        }
-    }
-    if let Some(file) = openpose {
-        let (Some(w), Some(h)) = (width, height) else {
-            fail("--openpose needs --width and --height of the image")
-        };
-        fit_openpose(&file, w, h, focal, model, out);
-        return;
-    }
-    println!("Fitting {bodies} random plausible bodies of the built-in model (synthetic ground truth).\n");
-    let rows = experiment(bodies.max(1));
-    println!("| fit | noise σ (px) | 3-D error (mm) | skeleton PA (mm) | reprojection (px) | median ms | max ms |");
-    println!("|---|---|---|---|---|---|---|");
-    for r in &rows {
-        let opt = |v: f64, scale: f64| {
-            if v.is_nan() {
-                "–".to_string()
-            } else {
-                format!("{:.3}", v * scale)
-            }
-        };
-        println!(
-            "| {} | {} | {} | {} | {} | {:.0} | {:.0} |",
-            r.fit,
-            r.noise_px,
-            opt(r.error_3d_m, 1000.0),
-            opt(r.skeleton_error_3d_m, 1000.0),
-            opt(r.reprojection_px, 1.0),
-            r.median_ms,
-            r.max_ms
-        );
-    }
-    println!("\n3-D error: mean keypoint distance for the 3-D fit, PA-MPJPE over the 127 keypoints for 2-D fits.");
-    std::fs::create_dir_all("out").unwrap_or_else(|e| fail(&e.to_string()));
-    let png = PathBuf::from("out/fit_keypoints.png");
-    plot(&rows, &png).unwrap_or_else(|e| fail(&e.to_string()));
-    println!("wrote {}", png.display());
-    if let Some(path) = json {
-        let text = serde_json::to_string_pretty(&rows).unwrap();
-        manikin::io::write_atomic(&path, text.as_bytes()).unwrap_or_else(|e| fail(&e.to_string()));
-        println!("wrote {}", path.display());
-    }
+    Ok(())
 }

@@ -15,7 +15,7 @@ use std::process::exit;
 
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::dataset::write_pair;
-use manikin::texture::synthetic_pair;
+use manikin::avatar::demo::synthetic_pair;
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");

@@ -12,7 +12,7 @@ use std::process::exit;
 use glam::Vec3;
 use manikin::io::obj;
 use manikin::smplx::{builtin, LoadOptions};
-use manikin::stitch::{replace_hands, HandOptions, HandSource, PartMesh};
+use manikin::avatar::{replace_hands, BodyMesh, HandOptions, HandSource};
 use manikin::texgan::render::{render, Frame, View};
 
 fn fail(msg: &str) -> ! {
@@ -46,10 +46,10 @@ fn main() {
         }
     }
     let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
-    let body = PartMesh::of_model(&model, &[], 0).unwrap_or_else(|e| fail(&e.to_string()));
+    let body = BodyMesh::of_model(&model, &[], 0).unwrap_or_else(|e| fail(&e.to_string()));
     if let Some(path) = hand_file {
         let mesh = obj::read_obj(&path).unwrap_or_else(|e| fail(&e.to_string()));
-        let part = |flip: f32| PartMesh {
+        let part = |flip: f32| manikin::io::Mesh {
             positions: mesh
                 .positions
                 .iter()
@@ -61,8 +61,7 @@ fn main() {
                 .iter()
                 .map(|t| if flip < 0.0 { [t[0], t[2], t[1]] } else { *t })
                 .collect(),
-            attributes: Vec::new(),
-            stride: body.stride,
+            ..Default::default()
         };
         options.source = HandSource::Meshes {
             left: part(1.0),
@@ -73,7 +72,7 @@ fn main() {
     for s in &out.seams {
         println!(
             "{:>5} hand: forearm loop {} vertices, hand loop {}, bridge {} new vertices; largest bend across the bridge {:.1}° (the forearm's own facets: {:.1}°)",
-            s.side,
+            s.side.name(),
             s.loop_vertices[0],
             s.loop_vertices[1],
             s.bridge_vertices.len(),

@@ -1,6 +1,6 @@
-//! One error type for the pipeline: each member crate's error, or bad input found by the facade itself.
+//! One error type for programs that use several member crates: each crate's own error, unchanged.
 
-/// Errors of the facade.
+/// An error of any member crate.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// Reading or writing a file failed.
@@ -23,9 +23,10 @@ pub enum Error {
     #[cfg(feature = "bspline")]
     #[error(transparent)]
     Bspline(#[from] manikin_bspline::Error),
-    /// The input does not make sense (says what and why).
-    #[error("{0}")]
-    Input(String),
+    /// Body assembly or the pipeline failed (bad images, keypoints, meshes, or a stage's crate).
+    #[cfg(feature = "pipeline")]
+    #[error(transparent)]
+    Avatar(#[from] manikin_avatar::Error),
 }
 
 /// Results of the facade.

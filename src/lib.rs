@@ -4,17 +4,18 @@
 //! parameters or fitted to keypoints, parts of the mesh replaced and stitched with smooth B-spline blends, the
 //! unseen back predicted by a conditional GAN, and motion retargeted onto the skeleton and exported as glTF.
 //!
-//! This crate is the facade: it re-exports the member crates (each usable on its own) and adds what needs
-//! several of them — the end-to-end [`pipeline`], hand replacement ([`stitch`]), the synthetic texture data set
-//! on the built-in body ([`texture`]), one [`fit`] module and a [`prelude`].
+//! This crate is the facade: it re-exports the member crates (each usable on its own), sets their feature
+//! flags, and holds the [`prelude`] and one [`Error`] for programs that use several of them.
 //!
 //! | module | crate | what it does |
 //! |---|---|---|
 //! | [`bspline`] | `manikin-bspline` | B-spline curves and surfaces, error-bounded fitting, closed curves, mesh stitching |
 //! | [`io`] | `manikin-io` | npz, glTF 2.0/GLB (skinned, morphs, textures, animation), BVH, OBJ, PNG/EXR, OpenPose JSON |
-//! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
-//! | [`texgan`] | `manikin-texgan` | back textures: the conditional GAN in burn, image metrics, the synthetic front/back data set, texture atlas baking |
 //! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
+//! | [`texgan`] | `manikin-texgan` | back textures: the conditional GAN in burn, image metrics, the synthetic front/back data set, texture atlas baking |
+//! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
+//! | [`avatar`] | `manikin-avatar` | body assembly: the attributed body mesh, hand replacement, the UV rule, the photo's camera, the synthetic demo, the [`pipeline`] |
+//! | [`rng`] | `manikin-rng` | the one seeded generator every synthetic input is drawn from |
 //!
 //! # Example: the whole pipeline on its defaults
 //! ```no_run
@@ -43,17 +44,23 @@
 //! * `smplx` (default): the [`smplx`] module.
 //! * `animate` (default): the [`animate`] module.
 //! * `texgan` (default): the [`texgan`] module (the GAN on burn's Flex CPU backend).
-//! * `pipeline` (default): the [`pipeline`] module (needs all of the above).
+//! * `pipeline` (default): the [`avatar`] crate and its [`pipeline`] (needs all of the above).
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
+//! * `ndarray`, `wgpu`, `cuda`: further backends for the GAN (`texgan::gan::Backend`).
 
 #![warn(missing_docs)]
 
 #[cfg(feature = "animate")]
 pub use manikin_animate as animate;
+#[cfg(feature = "pipeline")]
+pub use manikin_avatar as avatar;
+#[cfg(feature = "pipeline")]
+pub use manikin_avatar::pipeline;
 #[cfg(feature = "bspline")]
 pub use manikin_bspline as bspline;
 #[cfg(feature = "io")]
 pub use manikin_io as io;
+pub use manikin_rng as rng;
 #[cfg(feature = "smplx")]
 pub use manikin_smplx as smplx;
 #[cfg(feature = "texgan")]
@@ -61,16 +68,8 @@ pub use manikin_texgan as texgan;
 
 mod error;
 pub use error::{Error, Result};
-#[cfg(all(feature = "smplx", feature = "bspline"))]
-pub mod fit;
-#[cfg(feature = "pipeline")]
-pub mod pipeline;
 #[cfg(feature = "pipeline")]
 pub mod prelude;
-#[cfg(all(feature = "smplx", feature = "bspline"))]
-pub mod stitch;
-#[cfg(all(feature = "smplx", feature = "texgan"))]
-pub mod texture;
 
 /// The README's library example, compiled and run as a doctest so it stays true.
 #[cfg(doctest)]

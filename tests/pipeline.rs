@@ -2,7 +2,8 @@
 //! with expression morphs and one animation whose bones, read back, follow the retargeted motion.
 
 use manikin::io::gltf::read_glb;
-use manikin::pipeline::{AvatarBuilder, Motion};
+use manikin::avatar::Error;
+use manikin::pipeline::{AvatarBuilder, Motion, Stage};
 
 #[test]
 fn the_default_avatar_is_watertight_textured_and_animated() {
@@ -10,10 +11,7 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
     let avatar = AvatarBuilder::default()
         .build(|s| stages.push(s.name))
         .expect("defaults run");
-    assert_eq!(
-        stages,
-        ["body", "front", "hands", "back", "texture", "motion", "export"]
-    );
+    assert_eq!(stages, Stage::ALL);
     // The same input gives the same file, byte for byte.
     let again = AvatarBuilder::default()
         .build(|_| {})
@@ -33,7 +31,7 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
         assert!(
             seam.bridge_dihedral <= 1.25 * seam.forearm_dihedral,
             "{} seam bends {:.1}° vs forearm {:.1}°",
-            seam.side,
+            seam.side.name(),
             seam.bridge_dihedral.to_degrees(),
             seam.forearm_dihedral.to_degrees()
         );
@@ -43,7 +41,7 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
 
     let back = read_glb(&avatar.glb().unwrap()).expect("our GLB reads back");
     assert_eq!(back.skeleton.len(), 55);
-    assert_eq!(back.clips.len(), 1);
+    assert_eq!(back.animations.len(), 1);
     assert_eq!(back.morphs.len(), 10);
     let tex = back.texture.as_ref().expect("texture");
     assert_eq!(tex.dimensions(), (512, 512));
@@ -51,7 +49,7 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
     let mut worst = 0.0f64;
     for f in [0, avatar.clip.frames() / 3, avatar.clip.frames() - 1] {
         let t = (f as f64 / avatar.clip.fps) as f32;
-        let file = back.pose(&back.clips[0], t);
+        let file = back.pose(&back.animations[0], t);
         let ours = avatar.clip.positions(&avatar.skeleton, f);
         for (j, m) in file.iter().enumerate() {
             let p = m.w_axis.truncate().as_dvec3();
@@ -74,7 +72,7 @@ fn bad_inputs_get_clear_errors() {
     .build(|_| {})
     .err()
     .expect("needs a mask");
-    assert!(err.to_string().contains("mask"), "{err}");
+    assert!(matches!(err, Error::NoMask), "{err}");
     // Not square.
     let wide = manikin::io::RgbaImage::new(80, 64);
     let err = AvatarBuilder {
@@ -84,7 +82,16 @@ fn bad_inputs_get_clear_errors() {
     .build(|_| {})
     .err()
     .expect("square only");
-    assert!(err.to_string().contains("square"), "{err}");
+    assert!(
+        matches!(
+            err,
+            Error::FrontImage {
+                width: 80,
+                height: 64
+            }
+        ),
+        "{err}"
+    );
     // Keypoints for no person.
     let err = AvatarBuilder {
         front: Some(opaque),
@@ -94,7 +101,10 @@ fn bad_inputs_get_clear_errors() {
     .build(|_| {})
     .err()
     .expect("no person");
-    assert!(err.to_string().contains("no person"), "{err}");
+    assert!(
+        matches!(err, Error::TooFewKeypoints { found: 0, .. }),
+        "{err}"
+    );
     // A motion of an unknown skeleton lists what it could not map.
     let bvh = manikin::io::bvh::Bvh::parse(
         "HIERARCHY\nROOT Thing\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.033\n0 0 0\n",
@@ -107,7 +117,13 @@ fn bad_inputs_get_clear_errors() {
     .build(|_| {})
     .err()
     .expect("unknown skeleton");
-    assert!(err.to_string().contains("could not map"), "{err}");
+    assert!(
+        matches!(
+            err,
+            Error::Animate(manikin::animate::Error::UnknownSkeleton { .. })
+        ),
+        "{err}"
+    );
 }
 
 #[test]

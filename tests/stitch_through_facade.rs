@@ -1,7 +1,7 @@
 //! Cross-crate check through the facade: two open tubes (an "arm" and a "hand") stitched into one watertight
 //! mesh, whose bridge leaves both tubes along their surfaces.
 
-use manikin::bspline::{boundary_loops, max_dihedral, stitch, Stitch, StitchOptions};
+use manikin::bspline::{boundary_loops, max_dihedral, stitch, OpenPart, StitchOptions};
 
 /// A tube around the z axis from `z0` to `z1`, `n` vertices around, capped at one end and open at the other.
 fn tube(n: usize, r: f32, z0: f32, z1: f32, open_top: bool) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
@@ -46,12 +46,12 @@ fn arm_and_hand_become_one_closed_mesh() {
     let arm_loop = boundary_loops(&arm_tris, arm.len()).unwrap().remove(0);
     let hand_loop = boundary_loops(&hand_tris, hand.len()).unwrap().remove(0);
     let out = stitch(
-        &Stitch {
+        &OpenPart {
             positions: &arm,
             triangles: &arm_tris,
             boundary: &arm_loop,
         },
-        &Stitch {
+        &OpenPart {
             positions: &hand,
             triangles: &hand_tris,
             boundary: &hand_loop,

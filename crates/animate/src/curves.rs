@@ -154,7 +154,7 @@ impl RotationCurve {
 
 /// How [`MotionCurves::fit`] chooses the number of control points of each curve.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Fit {
+pub enum CurveFit {
     /// Through every frame (one control point per frame).
     Interpolate,
     /// This many control points per curve (at least 4).
@@ -297,20 +297,20 @@ fn smallest(lo: usize, hi: usize, mut ok: impl FnMut(usize) -> Result<bool>) -> 
 
 impl MotionCurves {
     /// Fits curves to a clip.
-    pub fn fit(clip: &Clip, how: Fit) -> Result<Self> {
+    pub fn fit(clip: &Clip, how: CurveFit) -> Result<Self> {
         Self::fit_inner(clip, how, false).map(|(c, _, _)| c)
     }
 
     /// Fits periodic curves, so the clip loops without a seam (the root's net displacement per period is kept
     /// as [`MotionCurves::drift`]).
-    pub fn fit_loop(clip: &Clip, how: Fit) -> Result<Self> {
+    pub fn fit_loop(clip: &Clip, how: CurveFit) -> Result<Self> {
         Self::fit_inner(clip, how, true).map(|(c, _, _)| c)
     }
 
     /// Compresses a clip: the fewest control points per curve within `max_deg` degrees and `root_m` metres.
     pub fn compress(clip: &Clip, max_deg: f64, root_m: f64) -> Result<Compressed> {
         let (curves, max_error, root_error) =
-            Self::fit_inner(clip, Fit::Tolerance { max_deg, root_m }, false)?;
+            Self::fit_inner(clip, CurveFit::Tolerance { max_deg, root_m }, false)?;
         let keys_after = curves
             .joints
             .iter()
@@ -326,7 +326,7 @@ impl MotionCurves {
         })
     }
 
-    fn fit_inner(clip: &Clip, how: Fit, closed: bool) -> Result<(Self, f64, f64)> {
+    fn fit_inner(clip: &Clip, how: CurveFit, closed: bool) -> Result<(Self, f64, f64)> {
         let nf = clip.frames();
         if nf < 4 {
             return Err(shape_error("clip", "at least 4 frames", nf.to_string()));
@@ -386,13 +386,13 @@ impl MotionCurves {
                 Ok(rotation_errors(&curve(n)?, frames, &params))
             };
             let n = match how {
-                Fit::Interpolate => nf,
-                Fit::ControlPoints(n) => n,
-                Fit::Smooth { noise_deg } => {
+                CurveFit::Interpolate => nf,
+                CurveFit::ControlPoints(n) => n,
+                CurveFit::Smooth { noise_deg } => {
                     let noise = noise_deg.to_radians() * 3f64.sqrt();
                     smallest(4, max_n, |n| Ok(errors(n)?.1 <= noise))?
                 }
-                Fit::Tolerance { max_deg, .. } => {
+                CurveFit::Tolerance { max_deg, .. } => {
                     let tol = max_deg.to_radians();
                     let mut n = smallest(4, max_n, |n| Ok(errors(n)?.0 <= tol))?;
                     // Binary search assumes monotone errors: step up until the bound really holds.
@@ -410,7 +410,7 @@ impl MotionCurves {
             joints.push(c);
         }
         let root_n = match how {
-            Fit::Tolerance { root_m, .. } => {
+            CurveFit::Tolerance { root_m, .. } => {
                 let mut n = smallest(4, max_n, |n| {
                     Ok(
                         position_error(&fit_track(&root, &params, n, closed)?, &root, &params)
@@ -425,9 +425,9 @@ impl MotionCurves {
                 }
                 n
             }
-            Fit::Interpolate => nf,
-            Fit::ControlPoints(n) => n,
-            Fit::Smooth { .. } => pelvis_n,
+            CurveFit::Interpolate => nf,
+            CurveFit::ControlPoints(n) => n,
+            CurveFit::Smooth { .. } => pelvis_n,
         };
         let root_curve = fit_track(&root, &params, root_n, closed)?;
         worst_root = worst_root.max(position_error(&root_curve, &root, &params));
@@ -569,7 +569,7 @@ impl MotionCurves {
 
 /// Smooths a noisy clip (noise σ in degrees per rotation axis) and returns it at the same frames.
 pub fn smooth(clip: &Clip, noise_deg: f64) -> Result<Clip> {
-    MotionCurves::fit(clip, Fit::Smooth { noise_deg })?.resample(clip.fps, Some(clip.duration()))
+    MotionCurves::fit(clip, CurveFit::Smooth { noise_deg })?.resample(clip.fps, Some(clip.duration()))
 }
 
 /// A blend of two clips on the same skeleton: `b` is stretched to `a`'s length, rotations slerped with weight
@@ -582,7 +582,7 @@ pub fn blend(a: &Clip, b: &Clip, w: f64) -> Result<Clip> {
             b.joints.to_string(),
         ));
     }
-    let cb = MotionCurves::fit(b, Fit::Interpolate)?;
+    let cb = MotionCurves::fit(b, CurveFit::Interpolate)?;
     let mut rotations = Vec::with_capacity(a.rotations.len());
     let mut root = Vec::with_capacity(a.frames());
     for f in 0..a.frames() {

@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 use manikin_io::gltf::{
-    top4_weights, Channel, Clip as GltfClip, Interpolation, Joint, Model as GltfModel, MorphTarget,
+    top4_weights, Channel, Animation, Interpolation, Joint, Document, MorphTarget,
     Property,
 };
 use manikin_io::{Mesh, RgbaImage};
@@ -17,14 +17,10 @@ use crate::Result;
 pub struct ExportOptions {
     /// The model's name.
     pub name: String,
-    /// Shape coefficients of the body (empty: the mean shape).
-    pub betas: Vec<f32>,
-    /// Expression morph targets to include (the first ones of the model; 0 for none).
-    pub expressions: usize,
     /// Base-colour texture (needs the model's UV layout).
     pub texture: Option<RgbaImage>,
     /// Name of the animation.
-    pub clip_name: String,
+    pub animation_name: String,
 }
 
 /// Per-corner texture coordinates: `vt`, and for each triangle the indices of its corners in `vt`.
@@ -53,33 +49,42 @@ pub fn expression_morph_name(e: usize) -> String {
         .map_or(format!("expression{e}"), |n| n.replace(' ', "_"))
 }
 
-/// The glTF model of `model` with `options.betas`, animated by `clip` (on [`Skeleton::smplx`] of the same betas).
+/// The glTF document of `model` shaped by `betas`, with its first `expressions` expression directions as morph
+/// targets, animated by `clip` (on [`Skeleton::smplx`] of the same betas).
 ///
 /// The mesh is the shaped rest mesh (all joints at identity: flat hands, T-pose) split at UV seams when the
 /// model has a UV layout; pose correctives are not part of glTF skinning and are left out.
+///
+/// # Errors
+/// When the forward pass refuses `betas`, or `clip` does not fit the skeleton.
+///
+/// ```
+/// use manikin_animate::{gltf_model, ExportOptions};
+/// use manikin_smplx::{builtin, LoadOptions};
+/// let model = builtin::model(&LoadOptions::default())?;
+/// let doc = gltf_model(&model, &[], 4, None, &ExportOptions::default())?;
+/// assert_eq!((doc.skeleton.len(), doc.morphs.len()), (55, 4));
+/// # Ok::<(), manikin_animate::Error>(())
+/// ```
 pub fn gltf_model(
     model: &Model,
+    betas: &[f32],
+    expressions: usize,
     clip: Option<&Clip>,
     options: &ExportOptions,
-) -> Result<GltfModel> {
-    let skeleton = Skeleton::smplx(model, &options.betas)?;
+) -> Result<Document> {
+    let skeleton = Skeleton::smplx(model, betas)?;
     let rest = model.forward(&manikin_smplx::Params {
-        betas: options.betas.clone(),
+        betas: betas.to_vec(),
         ..Default::default()
     })?;
     let positions: Vec<[f32; 3]> = rest.v_shaped.iter().map(|v| v.to_array()).collect();
-    let nj = model.num_joints();
-    let mut dense = vec![0.0f32; positions.len() * nj];
-    for v in 0..positions.len() {
-        for (j, w) in model.skinning_weights().row(v) {
-            dense[v * nj + j] = w;
-        }
-    }
-    let morphs: Vec<(String, Vec<[f32; 3]>)> = (0..options.expressions.min(model.num_expression()))
-        .map(|e| {
-            let dir = model
-                .blend_direction(model.num_betas() + e)
-                .expect("in range");
+    let dense = model.dense_skinning_weights();
+    let morphs: Vec<(String, Vec<[f32; 3]>)> = model
+        .expression_directions(expressions)
+        .into_iter()
+        .enumerate()
+        .map(|(e, dir)| {
             (
                 expression_morph_name(e),
                 dir.iter().map(|d| d.to_array()).collect(),
@@ -96,14 +101,13 @@ pub fn gltf_model(
     gltf_skinned(&skeleton, &mesh, clip, options)
 }
 
-/// The glTF model of a skinned `mesh` on `skeleton` (its rest pose), animated by `clip`; `options.betas` and
-/// `options.expressions` are not used (the mesh carries its shape and morphs).
+/// The glTF model of a skinned `mesh` on `skeleton` (its rest pose), animated by `clip`.
 pub fn gltf_skinned(
     skeleton: &Skeleton,
     mesh: &SkinnedMesh,
     clip: Option<&Clip>,
     options: &ExportOptions,
-) -> Result<GltfModel> {
+) -> Result<Document> {
     let nj = skeleton.len();
     let nv = mesh.positions.len();
     if mesh.weights.len() != nv * nj
@@ -193,18 +197,18 @@ pub fn gltf_skinned(
         }
         other => other,
     };
-    let clips = match clip {
+    let animations = match clip {
         None => Vec::new(),
-        Some(c) => vec![gltf_clip(
+        Some(c) => vec![gltf_animation(
             c,
-            if options.clip_name.is_empty() {
+            if options.animation_name.is_empty() {
                 "motion"
             } else {
-                &options.clip_name
+                &options.animation_name
             },
         )],
     };
-    Ok(GltfModel {
+    Ok(Document {
         name: if options.name.is_empty() {
             "body".into()
         } else {
@@ -215,13 +219,13 @@ pub fn gltf_skinned(
         skin: Some(skin),
         morphs,
         texture: options.texture.clone(),
-        clips,
+        animations,
     })
 }
 
 /// A clip on the SMPL-X skeleton as a glTF animation: LINEAR rotation channels for every joint, the root's
 /// translation (its world position, the pelvis having no parent node).
-pub fn gltf_clip(clip: &Clip, name: &str) -> GltfClip {
+pub fn gltf_animation(clip: &Clip, name: &str) -> Animation {
     let times: Vec<f32> = (0..clip.frames())
         .map(|f| (f as f64 / clip.fps) as f32)
         .collect();
@@ -254,7 +258,7 @@ pub fn gltf_clip(clip: &Clip, name: &str) -> GltfClip {
             .flat_map(|p| p.as_vec3().to_array())
             .collect(),
     });
-    GltfClip {
+    Animation {
         name: name.to_string(),
         channels,
     }

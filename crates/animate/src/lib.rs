@@ -11,6 +11,23 @@
 //! | action matching | [`classify::evaluate`] (DTW and covariance 1-NN, leave one subject out), [`utkinect::load`] |
 //!
 //! Conventions: metres, seconds, Y up, characters face +Z with their left on +X (the SMPL-X rest pose).
+//!
+//! ```
+//! use manikin_animate::library::{record, Action, Variation};
+//! use manikin_animate::{smooth, Clip, Retarget, Skeleton};
+//! use manikin_smplx::{builtin, LoadOptions};
+//! // A synthetic walk as BVH, retargeted onto the built-in SMPL-X body and smoothed.
+//! let take = Variation { subject: 1, trial: 1, noise_m: 0.0 };
+//! let (source, clip) = Clip::from_bvh(&record(Action::Walk, take)?.to_bvh())?;
+//! let body = builtin::model(&LoadOptions::default())?;
+//! let target = Skeleton::smplx(&body, &[])?;
+//! let retarget = Retarget::new(&source, &target, None)?;
+//! let moved = smooth(&retarget.apply(&source, &clip)?, 1.0)?;
+//! let quality = retarget.quality(&source, &clip, &moved);
+//! assert_eq!(moved.joints, 55);
+//! assert!(quality.max_bone_deg < 10.0, "bones follow the source: {:.1}°", quality.max_bone_deg);
+//! # Ok::<(), manikin_animate::Error>(())
+//! ```
 
 #![warn(missing_docs)]
 
@@ -25,11 +42,11 @@ pub mod utkinect;
 
 pub use clip::{Clip, Skeleton};
 pub use curves::{
-    angle_between, blend, largest_step_deg, smooth, Compressed, Fit, MotionCurves, RotationCurve,
+    angle_between, blend, largest_step_deg, smooth, Compressed, CurveFit, MotionCurves, RotationCurve,
 };
 pub use error::{Error, Result};
 pub use export::{
-    expression_morph_name, gltf_clip, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh,
+    expression_morph_name, gltf_animation, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh,
     UvCorners,
 };
 pub use retarget::{

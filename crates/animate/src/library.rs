@@ -4,6 +4,7 @@
 
 use glam::{DQuat, DVec3};
 use manikin_io::bvh::{Bvh, Channel as BvhChannel, Joint as BvhJoint};
+use manikin_rng::SplitMix64;
 
 use crate::clip::{Clip, Skeleton};
 use crate::Result;
@@ -158,29 +159,9 @@ pub struct Variation {
     pub noise_m: f64,
 }
 
-/// A small deterministic generator (SplitMix64).
-pub(crate) struct Rng(pub u64);
-
-impl Rng {
-    pub fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    pub fn normal(&mut self) -> f64 {
-        let (a, b) = (self.uniform(1e-300, 1.0), self.uniform(0.0, 1.0));
-        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    }
-}
-
 /// A subject's body: scale of the whole, of the arms, of the legs.
 fn subject_skeleton(subject: u32) -> Skeleton {
-    let mut r = Rng(0xB0D1_0000 + u64::from(subject));
+    let mut r = SplitMix64::new(0xB0D1_0000 + u64::from(subject));
     let (s, arm, leg) = (
         r.uniform(0.88, 1.1),
         r.uniform(0.94, 1.06),
@@ -389,9 +370,9 @@ fn action_pose(action: Action, u: f64, a: f64, style: f64) -> (Pose, DVec3) {
 /// One synthetic recording of `action` (deterministic in the variation).
 pub fn record(action: Action, v: Variation) -> Result<Recording> {
     let skeleton = subject_skeleton(v.subject);
-    let mut style_rng = Rng(0x57_1E00 + u64::from(v.subject));
+    let mut style_rng = SplitMix64::new(0x57_1E00 + u64::from(v.subject));
     let style = style_rng.uniform(-1.0, 1.0);
-    let mut take = Rng(
+    let mut take = SplitMix64::new(
         ((u64::from(v.subject) << 32) | (u64::from(v.trial) << 8) | action as u64) ^ 0xACE0_0000,
     );
     let speed = style_rng.uniform(0.85, 1.15) * take.uniform(0.92, 1.08);
@@ -432,7 +413,7 @@ pub fn record(action: Action, v: Variation) -> Result<Recording> {
         root.push(r);
     }
     let clip = Clip::new(FPS, 20, rotations, root)?;
-    let mut noise = Rng(take.next());
+    let mut noise = SplitMix64::new(take.next_u64());
     let positions = (0..frames)
         .map(|f| {
             clip.positions(&skeleton, f)

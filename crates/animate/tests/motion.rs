@@ -5,7 +5,7 @@ use glam::{DQuat, DVec3};
 use manikin_animate::classify::{dtw, evaluate, features, Method, Sequence};
 use manikin_animate::library::{self, Action, Variation};
 use manikin_animate::{
-    angle_between, blend, gltf_model, largest_step_deg, smooth, Clip, ExportOptions, Fit,
+    angle_between, blend, gltf_model, largest_step_deg, smooth, Clip, ExportOptions, CurveFit,
     MotionCurves, Skeleton,
 };
 
@@ -93,7 +93,7 @@ fn compression_keeps_every_joint_within_the_tolerance() {
 #[test]
 fn resampling_time_warps_and_blends() {
     let clip = recording(Action::WaveHands, 0.0).clip;
-    let curves = MotionCurves::fit(&clip, Fit::Interpolate).unwrap();
+    let curves = MotionCurves::fit(&clip, CurveFit::Interpolate).unwrap();
     // Interpolation passes through the frames; resampling at the same rate gives them back.
     let same = curves.resample(clip.fps, None).unwrap();
     assert!(max_angle(&same, &clip) < 1e-6);
@@ -114,7 +114,7 @@ fn resampling_time_warps_and_blends() {
 fn a_looped_clip_has_no_seam() {
     let clip = recording(Action::Walk, 0.0).clip;
     let seam_before = largest_step_deg(&clip, true);
-    let looped = MotionCurves::fit_loop(&clip, Fit::ControlPoints(24)).unwrap();
+    let looped = MotionCurves::fit_loop(&clip, CurveFit::ControlPoints(24)).unwrap();
     let once = looped
         .resample(clip.fps, Some(looped.duration - 1.0 / clip.fps))
         .unwrap();
@@ -191,22 +191,15 @@ fn exported_animation_reads_back_as_retargeted() {
     let rec = recording(Action::Push, 0.0);
     let r = manikin_animate::Retarget::new(&rec.skeleton, &target, None).unwrap();
     let clip = r.apply(&rec.skeleton, &rec.clip).unwrap();
-    let m = gltf_model(
-        &model,
-        Some(&clip),
-        &ExportOptions {
-            expressions: 10,
-            ..Default::default()
-        },
-    )
+    let m = gltf_model(&model, &[], 10, Some(&clip), &ExportOptions::default())
     .unwrap();
     let back = manikin_io::gltf::read_glb(&manikin_io::gltf::glb_bytes(&m).unwrap()).unwrap();
     assert_eq!(
-        (back.skeleton.len(), back.morphs.len(), back.clips.len()),
+        (back.skeleton.len(), back.morphs.len(), back.animations.len()),
         (55, 10, 1)
     );
     for f in [0, 17, clip.frames() - 1] {
-        let world = back.pose(&back.clips[0], (f as f64 / clip.fps) as f32);
+        let world = back.pose(&back.animations[0], (f as f64 / clip.fps) as f32);
         for (j, p) in clip.positions(&target, f).iter().enumerate() {
             assert!(
                 world[j].w_axis.truncate().as_dvec3().distance(*p) < 1e-4,

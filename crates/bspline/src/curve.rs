@@ -1,7 +1,7 @@
 //! B-spline curves of any degree in any dimension, open or closed.
 
 use crate::knots::BASIS_LEN;
-use crate::point::{add, axpy, dist, dot, lerp, norm, normalize, sub};
+use crate::point::{add, axpy, dist, dot, is_positive_finite, lerp, norm, normalize, sub};
 use crate::{Error, Knots, Result};
 
 /// A non-rational B-spline curve `C(u) = Σ N_{i,p}(u) P_i` with points in `D` dimensions.
@@ -550,7 +550,7 @@ impl<const D: usize> Curve<D> {
     /// A polyline whose chords stay within `tolerance` of the curve: each knot span is split recursively until the
     /// curve's midpoint and quarter points lie within `tolerance` of the chord.
     pub fn tessellate(&self, tolerance: f64) -> Result<Polyline<D>> {
-        if !crate::fit::is_positive_finite(tolerance) {
+        if !is_positive_finite(tolerance) {
             return Err(Error::InvalidArgument(format!(
                 "tolerance must be positive and finite, got {tolerance}"
             )));
@@ -750,24 +750,13 @@ mod tests {
     }
 
     #[test]
-    fn arc_length_of_a_line_and_a_circle() {
+    fn arc_length_of_a_line() {
         let line = Curve::new(
             Knots::clamped_uniform(4, 3).unwrap(),
             vec![[0., 0.], [1., 0.], [2., 0.], [3., 0.]],
         )
         .unwrap();
         assert!((line.arc_length() - 3.0).abs() < 1e-12);
-        // A dense periodic interpolation of the unit circle has length close to 2π.
-        let pts: Vec<[f64; 2]> = (0..200)
-            .map(|i| {
-                let a = std::f64::consts::TAU * i as f64 / 200.0;
-                [a.cos(), a.sin()]
-            })
-            .collect();
-        let c =
-            crate::fit::interpolate_closed(&pts, 3, crate::Parameterization::ChordLength).unwrap();
-        assert!((c.arc_length() - std::f64::consts::TAU).abs() < 1e-7);
-        assert!((c.curvature(0.3) - 1.0).abs() < 1e-4);
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! constraints) and the error-bounded fit.
 
 use crate::knots::check_degree;
-use crate::point::{dist, dot, sub};
+use crate::point::{dist, dot, is_positive_finite, sub};
 use crate::solve::Matrix;
 use crate::{Curve, Error, Knots, Result};
 
@@ -344,11 +344,6 @@ pub(crate) fn closed_lsq_knots(u: &[f64], n: usize, p: usize) -> Result<Knots> {
         .collect();
     breaks.push(breaks[0] + 1.0);
     Knots::periodic(&breaks, p)
-}
-
-/// Whether `x` is a positive finite number (false for NaN).
-pub(crate) fn is_positive_finite(x: f64) -> bool {
-    x.is_finite() && x > 0.0
 }
 
 fn check_lengths(points: usize, params: usize) -> Result<()> {
@@ -1388,5 +1383,19 @@ mod tests {
                 prop_assert!(d <= 2.0 * tol, "curve point {} is {:e} from the data", i, d);
             }
         }
+    }
+
+    /// Arc length and curvature of a closed fit: a dense periodic interpolation of the unit circle.
+    #[test]
+    fn a_closed_fit_of_a_circle_has_its_length_and_curvature() {
+        let pts: Vec<[f64; 2]> = (0..200)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / 200.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        let c = interpolate_closed(&pts, 3, Parameterization::ChordLength).unwrap();
+        assert!((c.arc_length() - std::f64::consts::TAU).abs() < 1e-7);
+        assert!((c.curvature(0.3) - 1.0).abs() < 1e-4);
     }
 }

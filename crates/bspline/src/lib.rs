@@ -53,7 +53,7 @@ pub use fit::{
     ToleranceFit,
 };
 pub use knots::Knots;
-pub use stitch::{boundary_loops, max_dihedral, stitch, Stitch, StitchOptions, Stitched};
+pub use stitch::{boundary_loops, max_dihedral, stitch, OpenPart, StitchOptions, Stitched};
 pub use surface::{Surface, SurfaceFit, TriMesh};
 
 /// The highest supported degree.

@@ -63,3 +63,8 @@ pub(crate) fn normalize<const D: usize>(a: &[f64; D]) -> [f64; D] {
         [0.0; D]
     }
 }
+
+/// Whether `x` is a positive finite number (false for NaN).
+pub(crate) fn is_positive_finite(x: f64) -> bool {
+    x.is_finite() && x > 0.0
+}

@@ -75,7 +75,7 @@ pub fn boundary_loops(triangles: &[[u32; 3]], num_vertices: usize) -> Result<Vec
 
 /// One side of a stitch: a mesh and one of its open boundary loops.
 #[derive(Clone, Copy, Debug)]
-pub struct Stitch<'a> {
+pub struct OpenPart<'a> {
     /// Vertex positions.
     pub positions: &'a [[f32; 3]],
     /// Triangles (consistently oriented).
@@ -134,7 +134,7 @@ pub struct Stitched {
 /// surface and enters side `b` along its surface. The blend is tessellated into rings; the first and last ring
 /// are the original boundary vertices, so the merged mesh has no gap and, when both inputs had only this one
 /// boundary, is watertight.
-pub fn stitch(a: &Stitch, b: &Stitch, opts: &StitchOptions) -> Result<Stitched> {
+pub fn stitch(a: &OpenPart, b: &OpenPart, opts: &StitchOptions) -> Result<Stitched> {
     if !(opts.tangent_scale.is_finite() && opts.tangent_scale >= 0.0) {
         return Err(Error::InvalidArgument(format!(
             "tangent_scale {} must be finite and ≥ 0",
@@ -222,7 +222,7 @@ struct Side<'a> {
 }
 
 impl<'a> Side<'a> {
-    fn new(s: &Stitch<'a>, name: &str) -> Result<Self> {
+    fn new(s: &OpenPart<'a>, name: &str) -> Result<Self> {
         let nv = s.positions.len();
         if s.boundary.len() < 4 {
             return Err(Error::TooFewPoints {
@@ -507,12 +507,12 @@ mod tests {
         let la = boundary_loops(&ta, pa.len()).unwrap().remove(0);
         let lb = boundary_loops(&tb, pb.len()).unwrap().remove(0);
         let out = stitch(
-            &Stitch {
+            &OpenPart {
                 positions: &pa,
                 triangles: &ta,
                 boundary: &la,
             },
-            &Stitch {
+            &OpenPart {
                 positions: &pb,
                 triangles: &tb,
                 boundary: &lb,
@@ -556,8 +556,8 @@ mod tests {
             let la = boundary_loops(&ta, pa.len()).unwrap().remove(0);
             let lb = boundary_loops(&tb, pb.len()).unwrap().remove(0);
             let out = stitch(
-                &Stitch { positions: &pa, triangles: &ta, boundary: &la },
-                &Stitch { positions: &pb, triangles: &tb, boundary: &lb },
+                &OpenPart { positions: &pa, triangles: &ta, boundary: &la },
+                &OpenPart { positions: &pb, triangles: &tb, boundary: &lb },
                 &StitchOptions { rings, ..Default::default() },
             )
             .unwrap();
@@ -572,7 +572,7 @@ mod tests {
     fn bad_stitch_input_is_reported() {
         let (pa, ta) = open_tube(8, 3, 1.0, 0.0, 1.0, true, 0.0);
         let short = [0u32, 1, 2];
-        let s = Stitch {
+        let s = OpenPart {
             positions: &pa,
             triangles: &ta,
             boundary: &short,
@@ -582,7 +582,7 @@ mod tests {
             Err(Error::TooFewPoints { .. })
         ));
         let not_boundary = [8u32, 9, 10, 11];
-        let s = Stitch {
+        let s = OpenPart {
             positions: &pa,
             triangles: &ta,
             boundary: &not_boundary,
@@ -594,7 +594,7 @@ mod tests {
         let mut bad = pa.clone();
         bad[0][0] = f32::NAN;
         let lp = boundary_loops(&ta, pa.len()).unwrap().remove(0);
-        let s = Stitch {
+        let s = OpenPart {
             positions: &bad,
             triangles: &ta,
             boundary: &lp,

@@ -89,7 +89,7 @@ pub struct Channel {
 
 /// A named animation.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Clip {
+pub struct Animation {
     /// The animation's name.
     pub name: String,
     /// Its channels; at most one per property.
@@ -156,7 +156,7 @@ impl Channel {
     }
 }
 
-impl Clip {
+impl Animation {
     /// The clip's length in seconds (its last key time).
     pub fn duration(&self) -> f32 {
         self.channels
@@ -168,7 +168,7 @@ impl Clip {
 
 /// A complete model: mesh, optional skeleton and skin, morph targets, a base-colour texture and animations.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Model {
+pub struct Document {
     /// The model's name.
     pub name: String,
     /// The mesh (UVs needed for the texture).
@@ -182,10 +182,10 @@ pub struct Model {
     /// Base-colour texture.
     pub texture: Option<RgbaImage>,
     /// Animations.
-    pub clips: Vec<Clip>,
+    pub animations: Vec<Animation>,
 }
 
-impl Model {
+impl Document {
     /// Each joint's rest transform in world space.
     pub fn rest_world(&self) -> Vec<Mat4> {
         let mut world: Vec<Mat4> = Vec::with_capacity(self.skeleton.len());
@@ -200,7 +200,7 @@ impl Model {
     }
 
     /// World transforms of every joint at time `t` of `clip` (rest transforms where the clip has no channel).
-    pub fn pose(&self, clip: &Clip, t: f32) -> Vec<Mat4> {
+    pub fn pose(&self, clip: &Animation, t: f32) -> Vec<Mat4> {
         let mut local: Vec<(Vec3, Quat, Vec3)> = self
             .skeleton
             .iter()
@@ -287,7 +287,7 @@ impl Model {
         if self.texture.is_some() && self.mesh.uvs.is_none() {
             return bad("texture", "a texture needs UVs on the mesh".into());
         }
-        for clip in &self.clips {
+        for clip in &self.animations {
             let mut seen = std::collections::HashSet::new();
             for c in &clip.channels {
                 let what = format!("animation {} channel {:?}", clip.name, c.property);
@@ -358,14 +358,14 @@ fn f32_sum(w: &[f32; 4]) -> f32 {
 
 /// What a glTF client should find in `model` (the expectations `tests/clients/check.mjs` reads): bone and morph
 /// counts, the animations and their durations, the texture size, and the world positions of `bones` at `times`
-/// in the first animation as [`Model::pose`] computes them.
+/// in the first animation as [`Document::pose`] computes them.
 pub fn client_expectations(
-    model: &Model,
+    model: &Document,
     bones: &[&str],
     times: &[f32],
 ) -> Result<serde_json::Value> {
     let mut samples = Vec::new();
-    if let Some(clip) = model.clips.first() {
+    if let Some(clip) = model.animations.first() {
         for &t in times {
             let pose = model.pose(clip, t);
             for &b in bones {
@@ -385,7 +385,7 @@ pub fn client_expectations(
     Ok(serde_json::json!({
         "bones": model.skeleton.len(),
         "morph_targets": model.morphs.iter().map(|m| m.name.clone()).collect::<Vec<_>>(),
-        "animations": model.clips.iter().map(|c| serde_json::json!({ "name": c.name, "duration": c.duration() })).collect::<Vec<_>>(),
+        "animations": model.animations.iter().map(|c| serde_json::json!({ "name": c.name, "duration": c.duration() })).collect::<Vec<_>>(),
         "texture": model.texture.as_ref().map(|t| [t.width(), t.height()]),
         "samples": samples,
     }))
@@ -442,7 +442,7 @@ enum Container<'a> {
 }
 
 /// The model as `.glb` bytes.
-pub fn glb_bytes(model: &Model) -> Result<Vec<u8>> {
+pub fn glb_bytes(model: &Document) -> Result<Vec<u8>> {
     let (root, bin, _) = build(model, Container::Glb)?;
     let json = json::serialize::to_vec(&root).map_err(|e| format_error("glTF", e.to_string()))?;
     let glb = gltf::binary::Glb {
@@ -458,12 +458,12 @@ pub fn glb_bytes(model: &Model) -> Result<Vec<u8>> {
 }
 
 /// Writes the model as one `.glb` file, atomically.
-pub fn write_glb(path: impl AsRef<Path>, model: &Model) -> Result<()> {
+pub fn write_glb(path: impl AsRef<Path>, model: &Document) -> Result<()> {
     crate::write_atomic(path, &glb_bytes(model)?)
 }
 
 /// Writes the model as `NAME.gltf` with `NAME.bin` and (with a texture) `NAME.png` beside it, each atomically.
-pub fn write_gltf(path: impl AsRef<Path>, model: &Model) -> Result<()> {
+pub fn write_gltf(path: impl AsRef<Path>, model: &Document) -> Result<()> {
     let path = path.as_ref();
     let stem = path
         .file_stem()
@@ -595,7 +595,7 @@ fn name(s: &str) -> Option<String> {
 }
 
 /// The glTF document, its binary buffer and (for separate files) the PNG.
-fn build(model: &Model, container: Container) -> Result<(json::Root, Vec<u8>, Option<Vec<u8>>)> {
+fn build(model: &Document, container: Container) -> Result<(json::Root, Vec<u8>, Option<Vec<u8>>)> {
     use json::accessor::{ComponentType, Type};
     use json::buffer::Target::{ArrayBuffer, ElementArrayBuffer};
     use json::mesh::Semantic;
@@ -812,7 +812,7 @@ fn build(model: &Model, container: Container) -> Result<(json::Root, Vec<u8>, Op
     });
     root.scene = Some(scene);
 
-    for clip in &model.clips {
+    for clip in &model.animations {
         let mut samplers = Vec::new();
         let mut channels = Vec::new();
         let mut inputs: Vec<(&[f32], json::Index<json::Accessor>)> = Vec::new();
@@ -893,7 +893,7 @@ fn build(model: &Model, container: Container) -> Result<(json::Root, Vec<u8>, Op
 /// Reads a `.glb` (as written by [`write_glb`], or any single-mesh skinned glTF with embedded data): the first
 /// mesh's first primitive, the first skin's joints, morph targets and names, the base-colour texture and all
 /// animations.
-pub fn read_glb(bytes: &[u8]) -> Result<Model> {
+pub fn read_glb(bytes: &[u8]) -> Result<Document> {
     let doc = parse(bytes)?;
     let blob = doc
         .blob
@@ -908,7 +908,7 @@ pub fn read_glb(bytes: &[u8]) -> Result<Model> {
 }
 
 /// Reads a `.gltf` whose one buffer and images are files beside it (as [`write_gltf`] writes them).
-pub fn read_gltf(path: impl AsRef<Path>) -> Result<Model> {
+pub fn read_gltf(path: impl AsRef<Path>) -> Result<Document> {
     use crate::error::IoContext;
     let path = path.as_ref();
     let dir = path.parent().unwrap_or(Path::new("."));
@@ -1052,7 +1052,7 @@ fn read_document(
     doc: &gltf::Gltf,
     blob: &[u8],
     image_file: &dyn Fn(&str) -> Result<Vec<u8>>,
-) -> Result<Model> {
+) -> Result<Document> {
     if doc.buffers().count() > 1 {
         return Err(format_error(
             "glTF",
@@ -1185,7 +1185,7 @@ fn read_document(
         None => None,
     };
 
-    let mut clips = Vec::new();
+    let mut animations = Vec::new();
     for anim in doc.animations() {
         let mut channels = Vec::new();
         for ch in anim.channels() {
@@ -1241,19 +1241,19 @@ fn read_document(
                 values,
             });
         }
-        clips.push(Clip {
+        animations.push(Animation {
             name: anim.name().unwrap_or_default().to_string(),
             channels,
         });
     }
-    let model = Model {
+    let model = Document {
         name: gmesh.name().unwrap_or_default().to_string(),
         mesh,
         skeleton,
         skin,
         morphs,
         texture,
-        clips,
+        animations,
     };
     model.validate()?;
     Ok(model)
@@ -1370,7 +1370,7 @@ pub(crate) mod tests {
     use super::*;
 
     /// A three-bone bending bar with one morph target, a 4×4 texture and one clip using every interpolation.
-    pub(crate) fn bar() -> Model {
+    pub(crate) fn bar() -> Document {
         let mut positions = Vec::new();
         let mut uvs = Vec::new();
         for k in 0..=6 {
@@ -1432,7 +1432,7 @@ pub(crate) mod tests {
                 .collect(),
         };
         let q = |a: f32| Quat::from_rotation_z(a).to_array();
-        let clip = Clip {
+        let clip = Animation {
             name: "bend".into(),
             channels: vec![
                 Channel {
@@ -1464,7 +1464,7 @@ pub(crate) mod tests {
         let texture = RgbaImage::from_fn(4, 4, |x, y| {
             image::Rgba([x as u8 * 60, y as u8 * 60, 128, 255])
         });
-        Model {
+        Document {
             name: "bar".into(),
             mesh: Mesh {
                 positions,
@@ -1476,7 +1476,7 @@ pub(crate) mod tests {
             skin: Some(skin),
             morphs: vec![bulge],
             texture: Some(texture),
-            clips: vec![clip],
+            animations: vec![clip],
         }
     }
 
@@ -1489,13 +1489,13 @@ pub(crate) mod tests {
         assert_eq!(bytes.len() % 4, 0);
         let back = read_glb(&bytes).unwrap();
         assert_eq!(back, model);
-        assert!((back.clips[0].duration() - 2.0).abs() < 1e-6);
+        assert!((back.animations[0].duration() - 2.0).abs() < 1e-6);
     }
 
     #[test]
     fn sampling_follows_the_interpolation_modes() {
         let m = bar();
-        let clip = &m.clips[0];
+        let clip = &m.animations[0];
         // LINEAR rotation halfway to 0.6 rad: 0.3 rad about z.
         let q = clip.channels[0].sample(0.5);
         assert!(Quat::from_slice(&q).abs_diff_eq(Quat::from_rotation_z(0.3), 1e-6));
@@ -1562,10 +1562,10 @@ pub(crate) mod tests {
     #[test]
     fn inconsistent_models_are_refused() {
         let mut m = bar();
-        m.clips[0].channels[0].times = vec![0.0, 2.0, 1.0];
+        m.animations[0].channels[0].times = vec![0.0, 2.0, 1.0];
         assert!(matches!(glb_bytes(&m), Err(Error::Value { .. })));
         let mut m = bar();
-        m.clips[0].channels[0].values[3] = 2.0;
+        m.animations[0].channels[0].values[3] = 2.0;
         assert!(glb_bytes(&m)
             .unwrap_err()
             .to_string()

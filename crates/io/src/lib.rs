@@ -30,4 +30,4 @@ pub mod openpose;
 pub use ::image::{Rgba, Rgba32FImage, RgbaImage};
 pub use atomic::{write_atomic, write_atomic_with};
 pub use error::{Error, Result};
-pub use mesh::{vertex_normals, Mesh};
+pub use mesh::{closest_on_triangle, closest_on_triangle_f64, vertex_normals, Mesh};

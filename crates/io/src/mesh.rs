@@ -138,6 +138,63 @@ pub fn vertex_normals<P: Copy + Into<glam::Vec3>>(
     acc.into_iter().map(|n| n.normalize_or_zero()).collect()
 }
 
+/// One body for both precisions of the closest point on a triangle.
+macro_rules! closest_on_triangle {
+    ($(#[$doc:meta])* $name:ident, $v:ty, $s:ty) => {
+        $(#[$doc])*
+        pub fn $name(p: $v, a: $v, b: $v, c: $v) -> ($v, [$s; 3]) {
+            let (ab, ac, ap) = (b - a, c - a, p - a);
+            let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+            if d1 <= 0.0 && d2 <= 0.0 {
+                return (a, [1.0, 0.0, 0.0]);
+            }
+            let bp = p - b;
+            let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+            if d3 >= 0.0 && d4 <= d3 {
+                return (b, [0.0, 1.0, 0.0]);
+            }
+            let vc = d1 * d4 - d3 * d2;
+            if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+                let v = d1 / (d1 - d3);
+                return (a + ab * v, [1.0 - v, v, 0.0]);
+            }
+            let cp = p - c;
+            let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+            if d6 >= 0.0 && d5 <= d6 {
+                return (c, [0.0, 0.0, 1.0]);
+            }
+            let vb = d5 * d2 - d1 * d6;
+            if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+                let w = d2 / (d2 - d6);
+                return (a + ac * w, [1.0 - w, 0.0, w]);
+            }
+            let va = d3 * d6 - d5 * d4;
+            if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+                let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+                return (b + (c - b) * w, [0.0, 1.0 - w, w]);
+            }
+            let denom = 1.0 / (va + vb + vc);
+            let (v, w) = (vb * denom, vc * denom);
+            (a + ab * v + ac * w, [1.0 - v - w, v, w])
+        }
+    };
+}
+
+closest_on_triangle!(
+    /// The point of triangle `abc` closest to `p` and its barycentric coordinates (Ericson, *Real-Time
+    /// Collision Detection*, 5.1.5). Degenerate triangles give a point of the triangle, never NaN from a
+    /// zero-area face unless the input is NaN.
+    closest_on_triangle,
+    glam::Vec3,
+    f32
+);
+closest_on_triangle!(
+    /// [`closest_on_triangle`] in `f64`.
+    closest_on_triangle_f64,
+    glam::DVec3,
+    f64
+);
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -161,5 +218,25 @@ mod tests {
         assert_eq!(mesh.triangles, vec![[0, 1, 2], [3, 4, 2]]);
         assert!(Mesh::split_uv_seams(&positions, &triangles, &uvs, &uv_triangles[..1]).is_err());
         assert!(Mesh::split_uv_seams(&positions, &[[0, 1, 9]], &uvs, &[[0, 1, 2]]).is_err());
+    }
+
+    #[test]
+    fn closest_points_cover_vertices_edges_and_the_inside() {
+        use glam::Vec3;
+        let (a, b, c) = (Vec3::ZERO, Vec3::X, Vec3::Y);
+        let cases = [
+            (Vec3::new(-1.0, -1.0, 0.0), a, [1.0, 0.0, 0.0]),
+            (Vec3::new(2.0, -0.5, 0.0), b, [0.0, 1.0, 0.0]),
+            (Vec3::new(0.5, -1.0, 0.0), Vec3::new(0.5, 0.0, 0.0), [0.5, 0.5, 0.0]),
+            (Vec3::new(1.0, 1.0, 0.0), Vec3::new(0.5, 0.5, 0.0), [0.0, 0.5, 0.5]),
+            (Vec3::new(0.25, 0.25, 3.0), Vec3::new(0.25, 0.25, 0.0), [0.5, 0.25, 0.25]),
+        ];
+        for (p, want, bary) in cases {
+            let (q, w) = closest_on_triangle(p, a, b, c);
+            assert!(q.distance(want) < 1e-6, "{p}: {q} vs {want}");
+            assert!(w.iter().zip(bary).all(|(x, y)| (x - y).abs() < 1e-6), "{p}: {w:?}");
+            let (q64, _) = closest_on_triangle_f64(p.as_dvec3(), a.as_dvec3(), b.as_dvec3(), c.as_dvec3());
+            assert!(q64.distance(want.as_dvec3()) < 1e-9);
+        }
     }
 }

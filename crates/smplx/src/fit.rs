@@ -170,7 +170,7 @@ pub struct Stage {
 
 /// The result of a fit.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Fit {
+pub struct BodyFit {
     /// The fitted parameters (for a 2-D fit, `transl` is the body's translation in the camera frame).
     pub params: Params,
     /// Mean distance to the targets with positive weight (metres for 3-D, pixels for 2-D).
@@ -922,7 +922,7 @@ impl Model {
     /// assert!(fit.mean_error < 1e-3);
     /// # Ok::<(), manikin_smplx::Error>(())
     /// ```
-    pub fn fit_3d(&self, targets: &[Target3], options: &FitOptions) -> Result<Fit> {
+    pub fn fit_3d(&self, targets: &[Target3], options: &FitOptions) -> Result<BodyFit> {
         check_targets(
             self,
             targets
@@ -957,7 +957,7 @@ impl Model {
         targets: &[Target2],
         camera: &Camera,
         options: &FitOptions,
-    ) -> Result<Fit> {
+    ) -> Result<BodyFit> {
         check_targets(
             self,
             targets
@@ -1071,7 +1071,7 @@ impl Model {
         x: &mut [f64],
         data: &Data,
         options: &FitOptions,
-    ) -> Result<Fit> {
+    ) -> Result<BodyFit> {
         let body = Free {
             global: true,
             body: true,
@@ -1108,7 +1108,7 @@ impl Model {
             cost,
         });
         let (mean_error, max_error) = errors(self, lay, x, data);
-        Ok(Fit {
+        Ok(BodyFit {
             params: params_of(self, lay, x),
             mean_error,
             max_error,

@@ -643,6 +643,26 @@ impl Model {
         })
     }
 
+    /// Skinning weights as a dense, row-major `V × J` array (zero where a vertex does not follow a joint): the
+    /// form mesh edits interpolate and exporters reduce to their top four.
+    pub fn dense_skinning_weights(&self) -> Vec<f32> {
+        let nj = self.num_joints();
+        let mut dense = vec![0.0f32; self.num_vertices() * nj];
+        for (v, row) in dense.chunks_exact_mut(nj).enumerate() {
+            for (j, w) in self.weights.row(v) {
+                row[j] = w;
+            }
+        }
+        dense
+    }
+
+    /// The first `count` expression directions (fewer if the model has fewer), one offset per vertex each.
+    pub fn expression_directions(&self, count: usize) -> Vec<Vec<glam::Vec3>> {
+        (self.num_betas()..self.num_betas() + count.min(self.num_expression()))
+            .filter_map(|k| self.blend_direction(k))
+            .collect()
+    }
+
     /// Approximate resident size of the model's arrays in bytes.
     pub fn memory_bytes(&self) -> usize {
         let f = std::mem::size_of::<f32>();

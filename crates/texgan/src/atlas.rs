@@ -72,9 +72,7 @@ pub fn bake(
             .any(|&i| i as usize >= positions.len())
         || ft.iter().flatten().any(|&i| i as usize >= vt.len())
     {
-        return Err(Error::Input(
-            "triangles, UV triangles and their arrays do not fit together".into(),
-        ));
+        return Err(Error::MeshShape("atlas triangles, UV triangles and UVs"));
     }
     // Visibility: each view's depth buffer of the mesh itself.
     let depth: Vec<Vec<f32>> = views

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 use manikin_io::RgbaImage;
+use manikin_rng::SplitMix64;
 
 use crate::render::{render, Frame, View};
 use crate::{Error, Result};
@@ -45,26 +46,17 @@ pub struct Outfit {
     pub shoes: Vec3,
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn colour(&mut self) -> Vec3 {
-        Vec3::new(self.next(), self.next(), self.next()) * 0.85 + 0.05
-    }
+/// A random colour of moderate saturation.
+fn colour(r: &mut SplitMix64) -> Vec3 {
+    Vec3::new(r.next_f32(), r.next_f32(), r.next_f32()) * 0.85 + 0.05
 }
 
 impl Outfit {
     /// The outfit of garment number `garment` (deterministic), worn by skin tone `skin_seed`.
     pub fn new(garment: u32, skin_seed: u32) -> Self {
-        let mut r = Rng(0x6A12_0000 ^ u64::from(garment) << 8);
-        let pattern = |r: &mut Rng| {
-            let (k, period, c) = (r.next(), 0.03 + 0.08 * r.next(), r.colour());
+        let mut r = SplitMix64::new(0x6A12_0000 ^ u64::from(garment) << 8);
+        let pattern = |r: &mut SplitMix64| {
+            let (k, period, c) = (r.next_f32(), 0.03 + 0.08 * r.next_f32(), colour(r));
             match (k * 4.0) as u32 {
                 0 => Pattern::Plain,
                 1 => Pattern::Stripes(period, c),
@@ -72,17 +64,17 @@ impl Outfit {
                 _ => Pattern::Dots(period, c),
             }
         };
-        let shirt = (r.colour(), pattern(&mut r), r.next());
-        let trousers = (r.colour() * 0.7, pattern(&mut r), 0.3 + 0.7 * r.next());
-        let dress = r.next() < 0.2;
-        let print = (r.next() < 0.6).then(|| (r.colour(), 0.03 + 0.05 * r.next()));
+        let shirt = (colour(&mut r), pattern(&mut r), r.next_f32());
+        let trousers = (colour(&mut r) * 0.7, pattern(&mut r), 0.3 + 0.7 * r.next_f32());
+        let dress = r.next_f32() < 0.2;
+        let print = (r.next_f32() < 0.6).then(|| (colour(&mut r), 0.03 + 0.05 * r.next_f32()));
         let hair = (
-            Vec3::new(0.1, 0.07, 0.04).lerp(Vec3::new(0.75, 0.6, 0.3), r.next()),
-            0.05 + 0.25 * r.next(),
+            Vec3::new(0.1, 0.07, 0.04).lerp(Vec3::new(0.75, 0.6, 0.3), r.next_f32()),
+            0.05 + 0.25 * r.next_f32(),
         );
-        let shoes = r.colour() * 0.5;
-        let mut s = Rng(0x5C1E_0000 ^ u64::from(skin_seed));
-        let skin = Vec3::new(0.96, 0.80, 0.69).lerp(Vec3::new(0.36, 0.23, 0.15), s.next());
+        let shoes = colour(&mut r) * 0.5;
+        let mut s = SplitMix64::new(0x5C1E_0000 ^ u64::from(skin_seed));
+        let skin = Vec3::new(0.96, 0.80, 0.69).lerp(Vec3::new(0.36, 0.23, 0.15), s.next_f32());
         Self {
             garment,
             skin,
@@ -207,9 +199,7 @@ pub fn render_pair(
             .flatten()
             .any(|&i| i as usize >= positions.len())
     {
-        return Err(Error::Input(
-            "positions, rest positions and triangles do not fit together".into(),
-        ));
+        return Err(Error::MeshShape("posed positions, rest positions and triangles"));
     }
     let frame = Frame::fit(positions, size, 0.03);
     let colour = |t: u32, b: [f32; 3]| {
@@ -226,6 +216,13 @@ pub fn render_pair(
         back_mask: b.mask,
         frame,
     })
+}
+
+/// `img` mirrored left–right: the front view as a view from behind (in the same frame) sees it. The front's
+/// mask mirrored is where the back view shows the body; the front mirrored is the simplest guess of the back.
+pub fn mirrored(img: &RgbaImage) -> RgbaImage {
+    let w = img.width();
+    RgbaImage::from_fn(w, img.height(), |x, y| *img.get_pixel(w - 1 - x, y))
 }
 
 /// `img` kept inside `mask` (255 inside), the background transparent black: a prediction only paints the body.
@@ -326,16 +323,16 @@ pub fn read_split(dir: &Path, split: Split) -> Result<Vec<Sample>> {
     let (backs, masks) = (list("back")?, list("mask")?);
     for (kind, others) in [("back", &backs), ("mask", &masks)] {
         if let Some(n) = fronts.iter().find(|n| !others.contains(n)) {
-            return Err(Error::Input(format!(
-                "{}: {n}.png has no partner in {kind}/",
-                base.join("front").display()
-            )));
+            return Err(Error::DataSet {
+                path: base.join("front"),
+                message: format!("{n}.png has no partner in {kind}/"),
+            });
         }
         if let Some(n) = others.iter().find(|n| !fronts.contains(n)) {
-            return Err(Error::Input(format!(
-                "{}: {n}.png has no front",
-                base.join(kind).display()
-            )));
+            return Err(Error::DataSet {
+                path: base.join(kind),
+                message: format!("{n}.png has no front"),
+            });
         }
     }
     let path = |kind: &str, n: &str| -> PathBuf { base.join(kind).join(format!("{n}.png")) };
@@ -346,19 +343,17 @@ pub fn read_split(dir: &Path, split: Split) -> Result<Vec<Sample>> {
             let back = manikin_io::image::read_rgba8(path("back", n))?;
             let mask = manikin_io::image::read_rgba8(path("mask", n))?;
             if back.dimensions() != front.dimensions() || mask.dimensions() != front.dimensions() {
-                return Err(Error::Input(format!(
-                    "{n}: sizes differ (front {:?}, back {:?}, mask {:?})",
-                    front.dimensions(),
-                    back.dimensions(),
-                    mask.dimensions()
-                )));
+                return Err(Error::ImageSize {
+                    what: format!("pair {n}: back and mask"),
+                    expected: format!("{:?} (the front's)", front.dimensions()),
+                    got: format!("{:?} and {:?}", back.dimensions(), mask.dimensions()),
+                });
             }
             if let Some(p) = mask.pixels().find(|p| p.0[0] != 0 && p.0[0] != 255) {
-                return Err(Error::Input(format!(
-                    "{}: the mask is not binary (value {})",
-                    path("mask", n).display(),
-                    p.0[0]
-                )));
+                return Err(Error::DataSet {
+                    path: path("mask", n),
+                    message: format!("the mask is not binary (value {})", p.0[0]),
+                });
             }
             Ok(Sample {
                 name: n.clone(),
@@ -427,7 +422,7 @@ mod tests {
         assert_eq!(read_split(&dir, Split::Train).unwrap().len(), 2);
         std::fs::remove_file(dir.join("train/back/b.png")).unwrap();
         assert!(
-            matches!(read_split(&dir, Split::Train), Err(Error::Input(m)) if m.contains("no partner"))
+            matches!(read_split(&dir, Split::Train), Err(Error::DataSet { message, .. }) if message.contains("no partner"))
         );
         let mut grey = pair.mask.clone();
         grey.put_pixel(0, 0, manikin_io::Rgba([128, 128, 128, 255]));

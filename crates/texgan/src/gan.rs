@@ -180,6 +180,11 @@ pub struct Generator {
 }
 
 impl Generator {
+    /// The side in pixels of the images it takes and predicts (`2^depth`).
+    pub fn side(&self) -> u32 {
+        1 << self.downs.len()
+    }
+
     /// A generator for images of side `2^depth`; input 4 channels (RGB + mask, mirrored), output RGB in [−1, 1].
     pub fn new(depth: usize, width: usize, device: &Device) -> Self {
         Self::of_kind(Kind::UNet, depth, width, device)
@@ -328,7 +333,7 @@ impl GeneratorConfig {
         manikin_io::write_atomic(path.with_extension("json"), json.as_bytes())?;
         g.clone()
             .save_file(path.with_extension("bpk"))
-            .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))
+            .map_err(|e| crate::Error::weights(path, e))
     }
 
     /// Reads a generator written by [`GeneratorConfig::save`] (`path` without extension) onto `device`.
@@ -341,18 +346,19 @@ impl GeneratorConfig {
             })
         })?;
         let config: Self = serde_json::from_str(&text)
-            .map_err(|e| crate::Error::Input(format!("{}: {e}", json_path.display())))?;
+            .map_err(|e| crate::Error::weights(&json_path, e))?;
         if !(3..=10).contains(&config.depth) || !(1..=512).contains(&config.width) {
-            return Err(crate::Error::Input(format!(
-                "{}: depth {} / width {} out of range (3..=10, 1..=512)",
-                json_path.display(),
-                config.depth,
-                config.width
-            )));
+            return Err(crate::Error::weights(
+                &json_path,
+                format!(
+                    "depth {} / width {} out of range (3..=10, 1..=512)",
+                    config.depth, config.width
+                ),
+            ));
         }
         let g = Generator::new(config.depth, config.width, device)
             .try_load_file(path.with_extension("bpk"))
-            .map_err(|e| crate::Error::Input(format!("{}: {e}", path.display())))?;
+            .map_err(|e| crate::Error::weights(path, e))?;
         Ok((config, g))
     }
 }
@@ -409,10 +415,10 @@ pub fn shipped(device: &Device) -> crate::Result<Generator> {
     let record = burn::store::ModuleRecord::from_bytes(burn::tensor::Bytes::from_bytes_vec(
         WEIGHTS.to_vec(),
     ))
-    .map_err(|e| crate::Error::Input(format!("shipped weights: {e}")))?;
+    .map_err(|e| crate::Error::weights("weights/back_128.bpk (shipped)", e))?;
     Generator::new(SHIPPED.depth, SHIPPED.width, device)
         .try_load_record(record)
-        .map_err(|e| crate::Error::Input(format!("shipped weights: {e}")))
+        .map_err(|e| crate::Error::weights("weights/back_128.bpk (shipped)", e))
 }
 
 /// The back predicted by `g` for one `front` and its `mask` (white inside), both `2^depth` square; the result
@@ -422,13 +428,13 @@ pub fn predict_back(
     front: &RgbaImage,
     mask: &RgbaImage,
 ) -> crate::Result<RgbaImage> {
-    let side = 1u32 << g.downs.len();
+    let side = g.side();
     if front.dimensions() != (side, side) || mask.dimensions() != (side, side) {
-        return Err(crate::Error::Input(format!(
-            "the generator takes {side}×{side} images, got front {:?} and mask {:?}",
-            front.dimensions(),
-            mask.dimensions()
-        )));
+        return Err(crate::Error::ImageSize {
+            what: "front and mask for the generator".into(),
+            expected: format!("{side}×{side}"),
+            got: format!("{:?} and {:?}", front.dimensions(), mask.dimensions()),
+        });
     }
     let g = g.clone().valid();
     let device = g.devices().into_iter().next().unwrap_or_else(Device::flex);
@@ -436,8 +442,7 @@ pub fn predict_back(
         to_tensor(&[front], false, &device),
         to_tensor(&[mask], true, &device),
     ));
-    let mirrored = RgbaImage::from_fn(side, side, |x, y| *mask.get_pixel(side - 1 - x, y));
-    Ok(crate::dataset::masked(&out, &mirrored))
+    Ok(crate::dataset::masked(&out, &crate::dataset::mirrored(mask)))
 }
 
 /// Conditional PatchGAN (70×70 receptive field at 3 + 2 layers) on (front, back) pairs, returning its
@@ -593,16 +598,14 @@ impl Trainer {
 
     /// Writes both optimisers' state into `dir` (`opt_g.bpk`, `opt_d.bpk`).
     pub fn save_optimizers(&self, dir: &std::path::Path) -> crate::Result<()> {
-        let err =
-            |e: burn::store::RecordError| crate::Error::Input(format!("{}: {e}", dir.display()));
+        let err = |e: burn::store::RecordError| crate::Error::weights(dir, e);
         self.opt_g.save(dir.join("opt_g")).map_err(err)?;
         self.opt_d.save(dir.join("opt_d")).map_err(err)
     }
 
     /// Reads both optimisers' state from `dir`.
     pub fn load_optimizers(&mut self, dir: &std::path::Path) -> crate::Result<()> {
-        let err =
-            |e: burn::store::RecordError| crate::Error::Input(format!("{}: {e}", dir.display()));
+        let err = |e: burn::store::RecordError| crate::Error::weights(dir, e);
         self.opt_g = adam().load(dir.join("opt_g")).map_err(err)?;
         self.opt_d = adam().load(dir.join("opt_d")).map_err(err)?;
         Ok(())

@@ -6,6 +6,7 @@ use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
 use burn::module::Module;
+use manikin_rng::Lcg64;
 
 use crate::dataset::Sample;
 use crate::gan::{
@@ -46,7 +47,7 @@ fn io(path: &Path, e: std::io::Error) -> Error {
 }
 
 fn record(path: &Path, e: impl std::fmt::Display) -> Error {
-    Error::Input(format!("{}: {e}", path.display()))
+    Error::weights(path, e)
 }
 
 /// The pairs of step `step`: a permutation of the data set per epoch, seeded by (seed, epoch).
@@ -56,13 +57,7 @@ fn batch_indices(n: usize, batch: usize, seed: u64, step: usize) -> Vec<usize> {
             let i = step * batch + k;
             let (epoch, pos) = (i / n, i % n);
             let mut order: Vec<usize> = (0..n).collect();
-            let mut s = seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-            for j in (1..n).rev() {
-                s = s
-                    .wrapping_mul(6_364_136_223_846_793_005)
-                    .wrapping_add(1_442_695_040_888_963_407);
-                order.swap(j, (s >> 33) as usize % (j + 1));
-            }
+            Lcg64::new(seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)).shuffle(&mut order);
             order[pos]
         })
         .collect()
@@ -132,7 +127,7 @@ pub fn train(
     mut on_step: impl FnMut(usize, StepLosses, &Trainer) -> ControlFlow<()>,
 ) -> Result<Trainer> {
     if data.is_empty() || options.batch == 0 {
-        return Err(Error::Input(
+        return Err(Error::Options(
             "training needs pairs and a batch size above 0".into(),
         ));
     }
@@ -192,7 +187,7 @@ pub fn train_baseline(
 ) -> Result<Generator> {
     use burn::optim::GradientsParams;
     if data.is_empty() || options.batch == 0 {
-        return Err(Error::Input(
+        return Err(Error::Options(
             "training needs pairs and a batch size above 0".into(),
         ));
     }
@@ -356,7 +351,7 @@ mod tests {
         let err = train(&d, &options(base.clone(), 6), |_, _, _| {
             ControlFlow::Continue(())
         });
-        assert!(matches!(err, Err(Error::Input(_))), "{:?}", err.err());
+        assert!(matches!(err, Err(Error::Weights { .. })), "{:?}", err.err());
         std::fs::remove_dir_all(&base).ok();
     }
 }

@@ -36,7 +36,7 @@ impl Vgg19 {
     /// ones test the loader).
     pub fn load_scaled(path: &std::path::Path, divisor: usize, device: &Device) -> Result<Self> {
         if divisor == 0 || 64 % divisor != 0 {
-            return Err(Error::Input(format!(
+            return Err(Error::Options(format!(
                 "VGG width divisor {divisor} must divide 64"
             )));
         }
@@ -58,14 +58,16 @@ impl Vgg19 {
             .allow_partial(true);
         let applied = vgg
             .load_from(&mut store)
-            .map_err(|e| Error::Input(format!("{}: {e}", path.display())))?;
+            .map_err(|e| Error::weights(path, e))?;
         if !applied.errors.is_empty() || !applied.missing.is_empty() {
-            return Err(Error::Input(format!(
-                "{}: not VGG19 weights of this width ({} missing tensors, errors: {:?})",
-                path.display(),
-                applied.missing.len(),
-                applied.errors
-            )));
+            return Err(Error::weights(
+                path,
+                format!(
+                    "not VGG19 weights of this width ({} missing tensors, errors: {:?})",
+                    applied.missing.len(),
+                    applied.errors
+                ),
+            ));
         }
         Ok(vgg.no_grad())
     }

@@ -27,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ] {
         let bytes = glb_bytes(&model)?;
         write_atomic(dir.join(format!("{name}.glb")), &bytes)?;
-        let times = [0.0, 0.37, 0.5, 1.25, model.clips[0].duration() * 0.9];
+        let times = [0.0, 0.37, 0.5, 1.25, model.animations[0].duration() * 0.9];
         let expected = manikin_io::gltf::client_expectations(&model, &bones, &times)?;
         write_atomic(
             dir.join(format!("{name}.json")),

@@ -2,7 +2,7 @@
 
 use glam::{Quat, Vec3};
 use manikin_io::gltf::{
-    top4_weights, Channel, Clip, Interpolation, Joint, Model, MorphTarget, Property,
+    top4_weights, Channel, Animation, Interpolation, Joint, Document, MorphTarget, Property,
 };
 use manikin_io::{Mesh, RgbaImage};
 
@@ -75,7 +75,7 @@ fn tube(rings: usize, height: f32, joints: usize) -> (Mesh, Vec<f32>) {
     (mesh, dense)
 }
 
-pub fn bar() -> Model {
+pub fn bar() -> Document {
     let skeleton = vec![
         Joint {
             name: "root".into(),
@@ -109,7 +109,7 @@ pub fn bar() -> Model {
             .collect(),
     };
     let q = |a: f32| Quat::from_rotation_z(a).to_array();
-    let clip = Clip {
+    let clip = Animation {
         name: "bend".into(),
         channels: vec![
             Channel {
@@ -147,14 +147,14 @@ pub fn bar() -> Model {
         ],
     };
     let texture = RgbaImage::from_fn(4, 4, |x, y| image_rgba(x as u8 * 60, y as u8 * 60, 128));
-    Model {
+    Document {
         name: "bar".into(),
         mesh,
         skin: Some(top4_weights(&dense, 3).expect("valid weights")),
         skeleton,
         morphs: vec![bulge],
         texture: Some(texture),
-        clips: vec![clip],
+        animations: vec![clip],
     }
 }
 
@@ -163,7 +163,7 @@ fn image_rgba(r: u8, g: u8, b: u8) -> manikin_io::Rgba<u8> {
 }
 
 /// 55 joints, 10,475 vertices, 20 morph targets, 1,000 frames at 30 fps: the size of an SMPL-X export.
-pub fn stress() -> Model {
+pub fn stress() -> Document {
     let joints = 55;
     let skeleton = chain(joints, 0.03);
     let (mesh, dense) = tube(2619, 1.62, joints);
@@ -215,14 +215,14 @@ pub fn stress() -> Model {
             .flat_map(|t| (0..20).map(move |m| 0.5 + 0.5 * (t + m as f32).sin()))
             .collect(),
     });
-    Model {
+    Document {
         name: "stress".into(),
         mesh,
         skin: Some(top4_weights(&dense, joints).expect("valid weights")),
         skeleton,
         morphs,
         texture: None,
-        clips: vec![Clip {
+        animations: vec![Animation {
             name: "wave".into(),
             channels,
         }],

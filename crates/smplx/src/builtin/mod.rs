@@ -23,6 +23,7 @@ use std::sync::OnceLock;
 
 use glam::DVec3;
 use manikin_io::npz::{Array, Data, Npz};
+use manikin_rng::SplitMix64;
 
 use crate::joints::{NUM_JOINTS, PARENTS, SMPLX_VERTEX_JOINT_IDS};
 use crate::{LoadOptions, Model, Result};
@@ -637,30 +638,6 @@ fn smoothstep(e0: f64, e1: f64, x: f64) -> f64 {
     t * t * (3.0 - 2.0 * t)
 }
 
-/// A small deterministic generator (SplitMix64): the body must be identical on every machine.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Standard normal (Box–Muller).
-    fn normal(&mut self) -> f64 {
-        let (a, b) = (self.uniform().max(1e-300), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
-    }
-}
-
 /// The generated body before it is written in the SMPL-X layout (floor at `y = 0` until `finish`).
 struct Body {
     pos: Vec<DVec3>,
@@ -828,49 +805,12 @@ fn joint_regressor(body: &Body) -> Vec<f64> {
     jr
 }
 
-/// The closest point on triangle `abc` to `p`, as barycentric coordinates (Ericson, Real-Time Collision Detection).
-fn closest_barycentric(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> [f64; 3] {
-    let (ab, ac, ap) = (b - a, c - a, p - a);
-    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return [1.0, 0.0, 0.0];
-    }
-    let bp = p - b;
-    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return [0.0, 1.0, 0.0];
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        let v = d1 / (d1 - d3);
-        return [1.0 - v, v, 0.0];
-    }
-    let cp = p - c;
-    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return [0.0, 0.0, 1.0];
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        let w = d2 / (d2 - d6);
-        return [1.0 - w, 0.0, w];
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return [0.0, 1.0 - w, w];
-    }
-    let denom = 1.0 / (va + vb + vc);
-    let (v, w) = (vb * denom, vc * denom);
-    [1.0 - v - w, v, w]
-}
-
 /// The surface point nearest `p` among `candidates` triangles: (triangle, barycentrics).
 fn nearest_on_surface(body: &Body, candidates: &[u32], p: DVec3) -> (u32, [f64; 3]) {
     let mut best = (f64::INFINITY, 0u32, [1.0, 0.0, 0.0]);
     for &t in candidates {
         let [a, b, c] = body.faces[t as usize].map(|i| body.pos[i as usize]);
-        let bc = closest_barycentric(p, a, b, c);
+        let (_, bc) = manikin_io::closest_on_triangle_f64(p, a, b, c);
         let q = a * bc[0] + b * bc[1] + c * bc[2];
         let d = q.distance_squared(p);
         if d < best.0 {
@@ -994,7 +934,7 @@ pub fn uv_of_point(p: [f32; 3], back: bool) -> [f32; 2] {
 }
 
 /// Shape directions (`V × 3 × 300`): the ten named ones, then smooth random variations.
-fn shape_dirs(body: &Body, rng: &mut Rng) -> Vec<Vec<DVec3>> {
+fn shape_dirs(body: &Body, rng: &mut SplitMix64) -> Vec<Vec<DVec3>> {
     let nv = body.pos.len();
     let jp = &body.joints;
     let side_chain =
@@ -1097,9 +1037,9 @@ fn shape_dirs(body: &Body, rng: &mut Rng) -> Vec<Vec<DVec3>> {
         let amp = 0.012 / (1.0 + i as f64 / 15.0);
         let blobs: Vec<(DVec3, f64, DVec3)> = (0..3)
             .map(|_| {
-                let c = jp[(rng.uniform() * 22.0) as usize]
+                let c = jp[(rng.next_f64() * 22.0) as usize]
                     + DVec3::new(rng.normal(), rng.normal(), rng.normal()) * 0.05;
-                let s = 0.06 + 0.15 * rng.uniform();
+                let s = 0.06 + 0.15 * rng.next_f64();
                 (
                     c,
                     s,
@@ -1124,7 +1064,7 @@ fn shape_dirs(body: &Body, rng: &mut Rng) -> Vec<Vec<DVec3>> {
 }
 
 /// Expression directions (`V × 3 × 100`): thirteen facial actions, then small smooth face variations.
-fn expression_dirs(body: &Body, rng: &mut Rng) -> Vec<Vec<DVec3>> {
+fn expression_dirs(body: &Body, rng: &mut SplitMix64) -> Vec<Vec<DVec3>> {
     let mut dirs: Vec<Vec<DVec3>> = Vec::with_capacity(NUM_EXPR);
     let mut field = |f: &dyn Fn(DVec3) -> DVec3| {
         dirs.push(
@@ -1156,11 +1096,11 @@ fn expression_dirs(body: &Body, rng: &mut Rng) -> Vec<Vec<DVec3>> {
         let amp = 0.003 / (1.0 + i as f64 / 20.0);
         let blobs: Vec<(f64, f64, f64, DVec3)> = (0..2)
             .map(|_| {
-                let (x, y) = ((rng.uniform() - 0.5) * 0.12, 1.58 + rng.uniform() * 0.12);
+                let (x, y) = ((rng.next_f64() - 0.5) * 0.12, 1.58 + rng.next_f64() * 0.12);
                 (
                     x,
                     y,
-                    0.01 + 0.02 * rng.uniform(),
+                    0.01 + 0.02 * rng.next_f64(),
                     DVec3::new(rng.normal(), rng.normal(), rng.normal()) * amp,
                 )
             })
@@ -1201,7 +1141,7 @@ fn pose_dirs(body: &Body) -> Vec<f32> {
 }
 
 /// Hand PCA bases (rows orthonormal) and the relaxed mean hand, left then right (mirrored: (x, −y, −z)).
-fn hand_pca(rng: &mut Rng) -> ([Vec<f64>; 2], [Vec<f64>; 2]) {
+fn hand_pca(rng: &mut SplitMix64) -> ([Vec<f64>; 2], [Vec<f64>; 2]) {
     // Per finger joint (15, SMPL-X order index, middle, pinky, ring, thumb × 3): curl axis for the left hand.
     let curl = |f: usize| {
         if f == 4 {
@@ -1370,7 +1310,7 @@ fn vertex_joint_vertices(body: &Body) -> Vec<u32> {
 }
 
 fn finish(mut body: Body) -> Npz {
-    let mut rng = Rng(0x6D61_6E69_6B69_6E00);
+    let mut rng = SplitMix64::new(0x6D61_6E69_6B69_6E00);
     sculpt_face(&mut body);
     finish_weights(&mut body);
     let nv = body.pos.len();
@@ -1507,8 +1447,8 @@ fn finish(mut body: Body) -> Npz {
 /// ~ N(0, 0.5²), joint rotations inside anatomical ranges (knees and elbows bend only forward, small spine and
 /// neck rotations), hands from the PCA space (or ±0.3 rad per axis), a slightly opened jaw.
 pub fn sample_params(model: &Model, seed: u64) -> crate::Params {
-    let mut rng = Rng(seed ^ 0x005E_ED0F_B0D1);
-    let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.uniform()) as f32;
+    let mut rng = SplitMix64::new(seed ^ 0x005E_ED0F_B0D1);
+    let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.next_f64()) as f32;
     let nb = 3 * model.kind().num_body_joints();
     let mut body_pose: Vec<f32> = crate::joints::BODY_POSE_RANGES
         .iter()
@@ -1529,12 +1469,11 @@ pub fn sample_params(model: &Model, seed: u64) -> crate::Params {
         (vec![], vec![])
     };
     let mut normal = |sigma: f64| {
-        let (a, b) = (rng.uniform().max(1e-300), rng.uniform());
-        ((-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos() * sigma) as f32
+        (rng.normal() * sigma) as f32
     };
     let betas = (0..model.num_betas()).map(|_| normal(1.0)).collect();
     let expression = (0..model.num_expression()).map(|_| normal(0.5)).collect();
-    let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.uniform()) as f32;
+    let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.next_f64()) as f32;
     crate::Params {
         betas,
         expression,

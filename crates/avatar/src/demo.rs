@@ -1,0 +1,130 @@
+//! The **synthetic** demo and data set on the built-in body: random plausible bodies (shape, pose,
+//! expression) facing the camera, in procedural outfits, rendered front and back. Pair `i` wears garment
+//! `i / 2`, and the split is chosen by garment, so test garments are never seen in training. The pipeline's demo
+//! (no front image given) is one of these bodies in a test-split garment.
+//!
+//! ```
+//! use manikin_avatar::demo::synthetic_pair;
+//! use manikin_smplx::{builtin, LoadOptions};
+//! let model = builtin::model(&LoadOptions::default())?;
+//! let p = synthetic_pair(&model, 42, 64)?;
+//! assert_eq!(p.pair.front.dimensions(), (64, 64));
+//! println!("{} belongs to the {:?} split", p.name, p.split);
+//! # Ok::<(), manikin_avatar::Error>(())
+//! ```
+
+use manikin_smplx::{builtin, Model, Output, Params};
+use manikin_texgan::dataset::{render_pair, Outfit, Pair, Sample, Split};
+
+use crate::Result;
+
+/// Pair `i`'s body is [`builtin::sample_params`] with seed `BODY_SEED_BASE + i`.
+const BODY_SEED_BASE: u64 = 1_000;
+
+/// The data-set pair whose body the demo wears.
+pub const DEMO_PAIR: u32 = 7;
+
+/// The demo's garment: one of the test split, never seen in training.
+pub const DEMO_GARMENT: u32 = 9;
+
+/// Side of the demo front view in pixels.
+pub const DEMO_SIDE: u32 = 256;
+
+/// One generated pair with its place in the data set.
+pub struct SyntheticPair {
+    /// Index of the pair (its seed).
+    pub index: u32,
+    /// File stem (`00042`).
+    pub name: String,
+    /// Which split its garment belongs to.
+    pub split: Split,
+    /// The two views, masks and frame.
+    pub pair: Pair,
+}
+
+impl SyntheticPair {
+    /// The pair as a training sample (front, back, front mask).
+    pub fn sample(&self) -> Sample {
+        Sample {
+            name: self.name.clone(),
+            front: self.pair.front.clone(),
+            back: self.pair.back.clone(),
+            mask: self.pair.mask.clone(),
+        }
+    }
+}
+
+/// The body of pair `index`: a random plausible body of `model` facing the camera (the data set is about
+/// texture, not orientation).
+pub fn body_params(model: &Model, index: u32) -> Params {
+    Params {
+        global_orient: [0.0; 3],
+        ..builtin::sample_params(model, BODY_SEED_BASE + u64::from(index))
+    }
+}
+
+/// Pair `index` of the synthetic data set, `size` × `size`, on `model` (the built-in body or any SMPL-X model
+/// with the built-in body's vertex layout: the outfit is painted in its rest frame).
+///
+/// # Errors
+/// When the forward pass or the renderer refuses the model (a vertex layout without the built-in UV frame).
+pub fn synthetic_pair(model: &Model, index: u32, size: u32) -> Result<SyntheticPair> {
+    let body = model.forward(&body_params(model, index))?;
+    let garment = index / 2;
+    let pair = render_pair(
+        &body.vertices,
+        &model.template(),
+        model.faces(),
+        &Outfit::new(garment, index),
+        size,
+    )?;
+    Ok(SyntheticPair {
+        index,
+        name: format!("{index:05}"),
+        split: Split::of_garment(garment),
+        pair,
+    })
+}
+
+/// The samples of `split` among the first `count` synthetic pairs.
+///
+/// # Errors
+/// As [`synthetic_pair`].
+pub fn synthetic_split(model: &Model, count: u32, size: u32, split: Split) -> Result<Vec<Sample>> {
+    // The split depends on the garment only, so pairs of other splits are never rendered.
+    (0..count)
+        .filter(|i| Split::of_garment(i / 2) == split)
+        .map(|i| synthetic_pair(model, i, size).map(|p| p.sample()))
+        .collect()
+}
+
+/// The demo's front view of the posed body `posed` (of `model`): the body of pair [`DEMO_PAIR`] in garment
+/// [`DEMO_GARMENT`], its skin tone drawn from the body's seed, [`DEMO_SIDE`] pixels square.
+///
+/// # Errors
+/// As [`synthetic_pair`].
+pub fn demo_front(model: &Model, posed: &Output) -> Result<Pair> {
+    let skin_seed = (BODY_SEED_BASE + u64::from(DEMO_PAIR)) as u32;
+    Ok(render_pair(
+        &posed.vertices,
+        &model.template(),
+        model.faces(),
+        &Outfit::new(DEMO_GARMENT, skin_seed),
+        DEMO_SIDE,
+    )?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use manikin_smplx::LoadOptions;
+
+    #[test]
+    fn the_demo_garment_is_never_trained_on() {
+        assert_eq!(Split::of_garment(DEMO_GARMENT), Split::Test);
+        let model = builtin::model(&LoadOptions::default()).unwrap();
+        let a = synthetic_pair(&model, 3, 32).unwrap();
+        assert_eq!(a.name, "00003");
+        assert_eq!(a.split, Split::of_garment(1));
+    }
+}

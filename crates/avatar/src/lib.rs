@@ -1,0 +1,37 @@
+//! Body assembly for manikin: everything that needs the body model, the stitch, the back-texture network and
+//! the motion together, from the attributed body mesh to the photo-to-animated-glTF pipeline.
+//!
+//! | module | what | key items |
+//! |---|---|---|
+//! | [`mesh`] | the attributed body mesh: positions, triangles and a row of linear attributes per vertex (template position, dense skin weights, expression offsets) that ride through every edit; Loop subdivision, selection, closest-point transfer, skinning | [`BodyMesh`], [`Layout`] |
+//! | [`hands`] | hand replacement: cut at the wrists, refine or take the user's hands, join each with the B-spline bridge | [`replace_hands`], [`HandOptions`], [`HandSource`] |
+//! | [`uv`] | the UV rule: the built-in front/back atlas for any mesh with template positions | [`uv_layout`] |
+//! | [`camera`] | where the fitted body sits in the photo (weak perspective from keypoints) | [`frame_from_keypoints`] |
+//! | [`demo`] | the **synthetic** demo body and front, and the front/back data set on the built-in body | [`demo::synthetic_pair`] |
+//! | [`pipeline`] | the stages in order: body, front, hands, back, texture, motion, export | [`AvatarBuilder`], [`Avatar`], [`Stage`] |
+//!
+//! ```no_run
+//! use manikin_avatar::AvatarBuilder;
+//! // Built-in body, synthetic demo front, shipped GAN weights, built-in walk.
+//! let avatar = AvatarBuilder::default().build(|stage| println!("{}: {}", stage.name, stage.detail))?;
+//! avatar.write_glb("out/avatar.glb")?;
+//! assert!(avatar.summary.watertight);
+//! # Ok::<(), manikin_avatar::Error>(())
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod camera;
+pub mod demo;
+mod error;
+pub mod hands;
+pub mod mesh;
+pub mod pipeline;
+pub mod uv;
+
+pub use camera::frame_from_keypoints;
+pub use error::{Error, Result};
+pub use hands::{replace_hands, HandOptions, HandSource, SeamReport, Side, StitchedBody};
+pub use mesh::{BodyMesh, Layout};
+pub use pipeline::{Avatar, AvatarBuilder, Motion, Stage, StageReport, Summary};
+pub use uv::uv_layout;

@@ -1,0 +1,771 @@
+//! The whole method in one builder: a front image → a stitched, textured, rigged, animated body.
+//!
+//! [`AvatarBuilder::build`] runs these stages in order, each a function of this module:
+//!
+//! 1. [`Stage::Body`]: SMPL-X parameters fitted to OpenPose keypoints when given, else the given parameters,
+//!    else the synthetic demo body of the built-in model.
+//! 2. [`Stage::Front`]: the user's image and mask (or alpha channel), or the synthetic demo front.
+//! 3. [`Stage::Hands`]: cut at the wrists, refined (or the user's), joined with the B-spline stitch.
+//! 4. [`Stage::Back`]: predicted from the front by the back-texture GAN (the shipped weights by default).
+//! 5. [`Stage::Texture`]: front and back projected onto the mesh's UV layout, one atlas.
+//! 6. [`Stage::Motion`]: a BVH file or a built-in clip retargeted onto the body, smoothed with B-splines,
+//!    resampled; or keyframes.
+//! 7. [`Stage::Export`]: a skinned, textured, animated glTF document with expression morph targets.
+//!
+//! ```no_run
+//! use manikin_avatar::pipeline::AvatarBuilder;
+//! let avatar = AvatarBuilder::default().build(|stage| println!("{}: {:.2} s", stage.name, stage.seconds))?;
+//! avatar.write_glb("out/avatar.glb")?;
+//! # Ok::<(), manikin_avatar::Error>(())
+//! ```
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use glam::{DQuat, DVec3, Mat4, Vec3};
+use manikin_animate::library::{self, Action, Variation};
+use manikin_animate::{
+    expression_morph_name, gltf_skinned, smooth, Clip, CurveFit, ExportOptions, MotionCurves,
+    Retarget, Skeleton, SkinnedMesh,
+};
+use manikin_io::bvh::Bvh;
+use manikin_io::gltf::Document;
+use manikin_io::openpose::Person;
+use manikin_io::RgbaImage;
+use manikin_smplx::fit::{openpose_targets, Camera, FitOptions};
+use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
+use manikin_texgan::atlas::{bake, Atlas, Projected};
+use manikin_texgan::dataset::{mirrored, masked};
+use manikin_texgan::gan::{predict_back, shipped, Backend, Generator};
+use manikin_texgan::render::{render, Frame, View};
+
+use crate::camera::frame_from_keypoints;
+use crate::hands::{replace_hands, HandOptions, StitchedBody};
+use crate::{demo, uv_layout, BodyMesh, Error, Result};
+
+/// Where the motion comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Motion {
+    /// A clip of the built-in **synthetic** motion library.
+    Builtin(Action),
+    /// A BVH file (any convention the retargeter detects).
+    Bvh(PathBuf),
+    /// A BVH already read.
+    BvhData(Box<Bvh>),
+    /// Keyframes on the SMPL-X skeleton: `(time in seconds, local rotation of each of the 55 joints, pelvis
+    /// position)`, at least two; the motion is the C² B-spline through them.
+    Keyframes(Vec<(f64, Vec<DQuat>, DVec3)>),
+    /// No motion: the rest pose only.
+    Still,
+}
+
+/// Inputs and settings of the pipeline; every field has a default (the demo).
+#[derive(Clone)]
+pub struct AvatarBuilder {
+    /// The body model (default: the built-in synthetic SMPL-X body).
+    pub model: Option<Model>,
+    /// The front image (default: the synthetic demo front); square, the body framed as [`Frame::fit`] does
+    /// (3 % margin) unless keypoints are given.
+    pub front: Option<RgbaImage>,
+    /// Its mask (white = body); default: the front's alpha channel.
+    pub mask: Option<RgbaImage>,
+    /// OpenPose keypoints of the person in the front image: the body is fitted to them.
+    pub keypoints: Option<Person>,
+    /// Body parameters when no keypoints are given.
+    pub params: Option<Params>,
+    /// The back-texture generator (default: the shipped weights on `backend`); it predicts at its own size.
+    pub generator: Option<Generator>,
+    /// Where the shipped generator runs (default: burn's Flex CPU backend).
+    pub backend: Backend,
+    /// How the hands are replaced (`None`: keep the body's hands).
+    pub hands: Option<HandOptions>,
+    /// The motion.
+    pub motion: Motion,
+    /// Side of the texture atlas in pixels.
+    pub texture_size: u32,
+    /// Expression morph targets in the export.
+    pub expressions: usize,
+    /// Frames per second of the exported animation.
+    pub fps: f64,
+    /// Smoothing of the retargeted motion (expected capture noise, degrees; 0: none).
+    pub smooth_deg: f64,
+}
+
+impl Default for AvatarBuilder {
+    fn default() -> Self {
+        Self {
+            model: None,
+            front: None,
+            mask: None,
+            keypoints: None,
+            params: None,
+            generator: None,
+            backend: Backend::default(),
+            hands: Some(HandOptions::default()),
+            motion: Motion::Builtin(Action::Walk),
+            texture_size: 512,
+            expressions: 10,
+            fps: 30.0,
+            smooth_deg: 1.0,
+        }
+    }
+}
+
+/// A stage of the pipeline, in the order they run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stage {
+    /// Body parameters: fitted, given or the demo's.
+    Body,
+    /// The front view and where the body sits in it.
+    Front,
+    /// Hand replacement and stitching.
+    Hands,
+    /// The predicted back view.
+    Back,
+    /// The texture atlas.
+    Texture,
+    /// The motion on the body's skeleton.
+    Motion,
+    /// The glTF document.
+    Export,
+}
+
+impl Stage {
+    /// Every stage in the order they run.
+    pub const ALL: [Stage; 7] = [
+        Stage::Body,
+        Stage::Front,
+        Stage::Hands,
+        Stage::Back,
+        Stage::Texture,
+        Stage::Motion,
+        Stage::Export,
+    ];
+
+    /// The stage's name in reports (`body`, `front`, …).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Stage::Body => "body",
+            Stage::Front => "front",
+            Stage::Hands => "hands",
+            Stage::Back => "back",
+            Stage::Texture => "texture",
+            Stage::Motion => "motion",
+            Stage::Export => "export",
+        }
+    }
+}
+
+impl fmt::Display for Stage {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+/// What one stage did.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct StageReport {
+    /// The stage.
+    pub name: Stage,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// One line on what it did.
+    pub detail: String,
+}
+
+/// What the pipeline made, in numbers.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Summary {
+    /// Every stage in order.
+    pub stages: Vec<StageReport>,
+    /// Total seconds.
+    pub total_seconds: f64,
+    /// Mesh vertices (before UV seam splitting).
+    pub vertices: usize,
+    /// Mesh triangles.
+    pub triangles: usize,
+    /// Skeleton joints.
+    pub joints: usize,
+    /// The mesh has no open boundary.
+    pub watertight: bool,
+    /// Texture width and height.
+    pub texture: [u32; 2],
+    /// Texels of the atlas's layout seen in the front or back view (the rest is filled in).
+    pub texture_seen: f64,
+    /// Animation frames.
+    pub frames: usize,
+    /// Frames per second.
+    pub fps: f64,
+    /// Animation length in seconds.
+    pub duration: f64,
+    /// Morph targets.
+    pub morph_targets: usize,
+    /// Whether the front image (and motion) were the built-in **synthetic** demo.
+    pub synthetic_input: bool,
+}
+
+/// The result: the mesh, its texture, motion and the exported glTF document.
+pub struct Avatar {
+    /// The body parameters used.
+    pub params: Params,
+    /// The stitched mesh with attributes in the shaped rest pose.
+    pub body: StitchedBody,
+    /// Per-corner texture coordinates of `body.mesh`: `vt` …
+    pub vt: Vec<[f32; 2]>,
+    /// … and one UV triangle per triangle.
+    pub ft: Vec<[u32; 3]>,
+    /// The front view used.
+    pub front: RgbaImage,
+    /// The predicted back view.
+    pub back: RgbaImage,
+    /// The texture atlas.
+    pub texture: RgbaImage,
+    /// The SMPL-X skeleton of the body.
+    pub skeleton: Skeleton,
+    /// The motion on it.
+    pub clip: Clip,
+    /// The exported document.
+    pub gltf: Document,
+    /// Numbers.
+    pub summary: Summary,
+}
+
+/// The body stage's result.
+struct Body {
+    model: Model,
+    params: Params,
+    posed: Output,
+}
+
+/// The front stage's result.
+struct FrontView {
+    image: RgbaImage,
+    mask: RgbaImage,
+    frame: Frame,
+}
+
+/// Times stages and reports each to the caller.
+struct Stages<F> {
+    on_stage: F,
+    done: Vec<StageReport>,
+}
+
+impl<F: FnMut(&StageReport)> Stages<F> {
+    /// Runs `f` as `stage`: its value is kept, its line of detail reported with the time it took.
+    fn run<T>(&mut self, stage: Stage, f: impl FnOnce() -> Result<(T, String)>) -> Result<T> {
+        let t = Instant::now();
+        let (value, detail) = f()?;
+        let report = StageReport {
+            name: stage,
+            seconds: t.elapsed().as_secs_f64(),
+            detail,
+        };
+        (self.on_stage)(&report);
+        self.done.push(report);
+        Ok(value)
+    }
+}
+
+impl AvatarBuilder {
+    /// Runs the pipeline, calling `on_stage` after each stage.
+    ///
+    /// # Errors
+    /// The first stage that fails says why: bad images or keypoints ([`Error::FrontImage`],
+    /// [`Error::MaskSize`], [`Error::NoMask`], [`Error::TooFewKeypoints`], …), or the member crate's error.
+    pub fn build(self, on_stage: impl FnMut(&StageReport)) -> Result<Avatar> {
+        let start = Instant::now();
+        let mut stages = Stages {
+            on_stage,
+            done: Vec::new(),
+        };
+        let synthetic_input = self.front.is_none();
+        let body = stages.run(Stage::Body, || {
+            body(
+                self.model.clone(),
+                self.front.as_ref(),
+                self.keypoints.as_ref(),
+                self.params.as_ref(),
+            )
+        })?;
+        let front = stages.run(Stage::Front, || {
+            front_view(
+                &body,
+                self.front.clone(),
+                self.mask.clone(),
+                self.keypoints.as_ref(),
+            )
+        })?;
+        let hands = stages.run(Stage::Hands, || {
+            hands(&body, self.expressions, self.hands.as_ref())
+        })?;
+        let back = stages.run(Stage::Back, || {
+            back_view(&front, self.generator.clone(), self.backend)
+        })?;
+        let (vt, ft) = uv_layout(&hands.mesh);
+        let atlas = stages.run(Stage::Texture, || {
+            texture(&body, &hands.mesh, (&vt, &ft), &front, &back, self.texture_size)
+        })?;
+        let (skeleton, clip) = stages.run(Stage::Motion, || {
+            motion(&body, &self.motion, self.fps, self.smooth_deg)
+        })?;
+        let animated = !matches!(self.motion, Motion::Still);
+        let gltf = stages.run(Stage::Export, || {
+            export(
+                &skeleton,
+                &hands.mesh,
+                (&vt, &ft),
+                &atlas.image,
+                animated.then_some(&clip),
+            )
+        })?;
+
+        let m = &hands.mesh;
+        let summary = Summary {
+            total_seconds: start.elapsed().as_secs_f64(),
+            vertices: m.positions.len(),
+            triangles: m.triangles.len(),
+            joints: body.model.num_joints(),
+            watertight: hands.watertight,
+            texture: [atlas.image.width(), atlas.image.height()],
+            texture_seen: atlas.seen,
+            frames: clip.frames(),
+            fps: clip.fps,
+            duration: clip.duration(),
+            morph_targets: m.layout.expressions,
+            synthetic_input,
+            stages: stages.done,
+        };
+        Ok(Avatar {
+            params: body.params,
+            vt,
+            ft,
+            front: front.image,
+            back,
+            texture: atlas.image,
+            skeleton,
+            clip,
+            gltf,
+            summary,
+            body: hands,
+        })
+    }
+}
+
+/// Body keypoints a fit needs at the least.
+const MIN_FIT_KEYPOINTS: usize = 6;
+
+/// 1. The body: fitted to `keypoints` (on the `front` image), else `params`, else the demo's (no front image)
+///    or the rest pose.
+fn body(
+    model: Option<Model>,
+    front: Option<&RgbaImage>,
+    keypoints: Option<&Person>,
+    params: Option<&Params>,
+) -> Result<(Body, String)> {
+    let model = match model {
+        Some(m) => m,
+        None => builtin::model(&LoadOptions::default())?,
+    };
+    let (params, how) = match (keypoints, params) {
+        (Some(person), _) => {
+            let front = front.ok_or(Error::KeypointsWithoutFront)?;
+            let targets = openpose_targets(person, true, true);
+            let found = targets.iter().filter(|t| t.weight > 0.0).count();
+            if found < MIN_FIT_KEYPOINTS {
+                return Err(Error::TooFewKeypoints {
+                    found,
+                    needed: MIN_FIT_KEYPOINTS,
+                });
+            }
+            let (w, h) = front.dimensions();
+            let camera = Camera::for_image(w, h, 1.2 * w.max(h) as f32);
+            let fit = model.fit_2d(&targets, &camera, &FitOptions::for_2d())?;
+            let how = format!(
+                "fitted to {} keypoints: {:.2} px mean reprojection error",
+                targets.len(),
+                fit.mean_error
+            );
+            (fit.params, how)
+        }
+        (None, Some(p)) => (p.clone(), "given parameters".to_string()),
+        (None, None) if front.is_none() => (
+            demo::body_params(&model, demo::DEMO_PAIR),
+            "demo body (synthetic)".to_string(),
+        ),
+        (None, None) => (
+            Params::default(),
+            "rest pose (no keypoints or parameters given)".into(),
+        ),
+    };
+    let posed = model.forward(&params)?;
+    let how = format!(
+        "{how}; {} vertices, {} joints",
+        posed.vertices.len(),
+        model.num_joints()
+    );
+    Ok((
+        Body {
+            model,
+            params,
+            posed,
+        },
+        how,
+    ))
+}
+
+/// 2. The front view: the user's image with its mask (or alpha) and the body's frame in it, or the demo front.
+fn front_view(
+    body: &Body,
+    front: Option<RgbaImage>,
+    mask: Option<RgbaImage>,
+    keypoints: Option<&Person>,
+) -> Result<(FrontView, String)> {
+    let Some(image) = front else {
+        let pair = demo::demo_front(&body.model, &body.posed)?;
+        let how = format!("synthetic demo front, {}²", demo::DEMO_SIDE);
+        return Ok((
+            FrontView {
+                image: pair.front,
+                mask: pair.mask,
+                frame: pair.frame,
+            },
+            how,
+        ));
+    };
+    let (w, h) = image.dimensions();
+    if w != h || w < 32 {
+        return Err(Error::FrontImage {
+            width: w,
+            height: h,
+        });
+    }
+    let mask = match mask {
+        Some(m) if m.dimensions() != (w, h) => {
+            return Err(Error::MaskSize {
+                mask: m.dimensions(),
+                front: (w, h),
+            })
+        }
+        Some(m) => binary(&m, |p| p.0[0] > 127),
+        None => {
+            if image.pixels().all(|p| p.0[3] == 255) {
+                return Err(Error::NoMask);
+            }
+            binary(&image, |p| p.0[3] > 127)
+        }
+    };
+    let frame = match keypoints {
+        Some(person) => frame_from_keypoints(&body.posed, person, w)?,
+        None => Frame::fit(&body.posed.vertices, w, 0.03),
+    };
+    Ok((FrontView { image, mask, frame }, format!("user image {w}²")))
+}
+
+/// 3. The shaped rest mesh with attributes, its hands replaced as `options` say (or kept).
+fn hands(
+    body: &Body,
+    expressions: usize,
+    options: Option<&HandOptions>,
+) -> Result<(StitchedBody, String)> {
+    let rest = BodyMesh::of_model(&body.model, &body.params.betas, expressions)?;
+    let stitched = match options {
+        Some(opts) => replace_hands(&rest, &body.model, opts)?,
+        None => StitchedBody::unchanged(rest.clone())?,
+    };
+    let how = match stitched.seams.first() {
+        Some(s) => format!(
+            "hands replaced and stitched: {} → {} vertices, watertight {}, seam bends ≤ {:.1}° (forearm {:.1}°)",
+            rest.positions.len(),
+            stitched.mesh.positions.len(),
+            stitched.watertight,
+            stitched
+                .seams
+                .iter()
+                .map(|s| s.bridge_dihedral)
+                .fold(0.0, f64::max)
+                .to_degrees(),
+            s.forearm_dihedral.to_degrees()
+        ),
+        None => "hands kept".into(),
+    };
+    Ok((stitched, how))
+}
+
+/// 4. The back view: the generator's prediction at its own size, scaled to the front's and cut to the
+///    back's silhouette.
+fn back_view(
+    front: &FrontView,
+    generator: Option<Generator>,
+    backend: Backend,
+) -> Result<(RgbaImage, String)> {
+    let generator = match generator {
+        Some(g) => g,
+        None => shipped(&backend.device())?,
+    };
+    let side = front.image.width();
+    let gan_side = generator.side();
+    let small = |img: &RgbaImage| {
+        image::imageops::resize(
+            img,
+            gan_side,
+            gan_side,
+            image::imageops::FilterType::Triangle,
+        )
+    };
+    let small_mask = binary(&small(&front.mask), |p| p.0[0] > 127);
+    let back_small = predict_back(&generator, &small(&front.image), &small_mask)?;
+    let back = image::imageops::resize(
+        &back_small,
+        side,
+        side,
+        image::imageops::FilterType::CatmullRom,
+    );
+    let back = masked(&back, &mirrored(&front.mask));
+    Ok((
+        back,
+        format!("GAN back view at {gan_side}², upsampled to {side}²"),
+    ))
+}
+
+/// 5. The atlas: front and back projected onto the mesh posed as in the photo.
+fn texture(
+    body: &Body,
+    mesh: &BodyMesh,
+    (vt, ft): (&[[f32; 2]], &[[u32; 3]]),
+    front: &FrontView,
+    back: &RgbaImage,
+    size: u32,
+) -> Result<(Atlas, String)> {
+    let photo_pose = mesh.skin(&skinning_matrices(&body.posed), &body.params.expression);
+    // Alpha 0 outside the mask: pixels the atlas must not use.
+    let front_rgba = masked(&front.image, &front.mask);
+    let atlas = bake(
+        &photo_pose,
+        &mesh.triangles,
+        vt,
+        ft,
+        &[
+            Projected {
+                view: View::Front,
+                image: &front_rgba,
+                frame: front.frame,
+            },
+            Projected {
+                view: View::Back,
+                image: back,
+                frame: front.frame,
+            },
+        ],
+        size,
+        size,
+    )?;
+    let how = format!("{size}² atlas, {:.1} % of the layout seen", 100.0 * atlas.seen);
+    Ok((atlas, how))
+}
+
+/// 6. The body's skeleton and the motion on it at `fps`.
+fn motion(
+    body: &Body,
+    motion: &Motion,
+    fps: f64,
+    smooth_deg: f64,
+) -> Result<((Skeleton, Clip), String)> {
+    let skeleton = Skeleton::smplx(&body.model, &body.params.betas)?;
+    let bvh = match motion {
+        Motion::Still => {
+            let n = skeleton.len();
+            let clip = Clip::new(fps, n, vec![DQuat::IDENTITY; n], vec![skeleton.offsets[0]])?;
+            return Ok(((skeleton, clip), "still".to_string()));
+        }
+        Motion::Keyframes(keys) => {
+            if let Some((_, r, _)) = keys.iter().find(|k| k.1.len() != skeleton.len()) {
+                return Err(Error::KeyframeJoints {
+                    got: r.len(),
+                    expected: skeleton.len(),
+                });
+            }
+            let clip = MotionCurves::keyframes(keys)?.resample(fps, None)?;
+            let how = format!(
+                "{} keyframes → {} frames at {fps} fps",
+                keys.len(),
+                clip.frames()
+            );
+            return Ok(((skeleton, clip), how));
+        }
+        Motion::Builtin(action) => {
+            let variation = Variation {
+                subject: 1,
+                trial: 1,
+                noise_m: 0.0,
+            };
+            let bvh = library::record(*action, variation)?.to_bvh();
+            (bvh, format!("built-in synthetic {}", action.label()))
+        }
+        Motion::Bvh(path) => (Bvh::read(path)?, path.display().to_string()),
+        Motion::BvhData(b) => ((**b).clone(), "given BVH".to_string()),
+    };
+    let (bvh, what) = bvh;
+    let (source, source_clip) = Clip::from_bvh(&bvh)?;
+    let mut retarget = Retarget::new(&source, &skeleton, None)?;
+    retarget.set_undriven_pose(&Retarget::relaxed_hands(&body.model));
+    let moved = retarget.apply(&source, &source_clip)?;
+    let q = retarget.quality(&source, &source_clip, &moved);
+    let smoothed = if smooth_deg > 0.0 {
+        smooth(&moved, smooth_deg)?
+    } else {
+        moved
+    };
+    let clip = MotionCurves::fit(&smoothed, CurveFit::Interpolate)?
+        .resample(fps, Some(smoothed.duration()))?;
+    let how = format!(
+        "{what} ({} convention): {} frames at {fps} fps, bones within {:.1}° of the source",
+        retarget.map.convention,
+        clip.frames(),
+        q.max_bone_deg
+    );
+    Ok(((skeleton, clip), how))
+}
+
+/// 7. The skinned, textured glTF document with expression morphs, animated by `clip`.
+fn export(
+    skeleton: &Skeleton,
+    mesh: &BodyMesh,
+    uv: (&[[f32; 2]], &[[u32; 3]]),
+    texture: &RgbaImage,
+    clip: Option<&Clip>,
+) -> Result<(Document, String)> {
+    let weights = mesh.dense_weights();
+    let morphs: Vec<(String, Vec<[f32; 3]>)> = mesh
+        .expression_offsets()
+        .into_iter()
+        .enumerate()
+        .map(|(e, offsets)| (expression_morph_name(e), offsets))
+        .collect();
+    let gltf = gltf_skinned(
+        skeleton,
+        &SkinnedMesh {
+            positions: &mesh.positions,
+            triangles: &mesh.triangles,
+            uv: Some(uv),
+            weights: &weights,
+            morphs: &morphs,
+        },
+        clip,
+        &ExportOptions {
+            name: "manikin avatar".into(),
+            texture: Some(texture.clone()),
+            animation_name: "motion".into(),
+        },
+    )?;
+    let how = format!(
+        "glTF: {} vertices after UV seams, {} morph targets",
+        gltf.mesh.positions.len(),
+        gltf.morphs.len()
+    );
+    Ok((gltf, how))
+}
+
+/// `img` as a black/white mask by `inside`.
+fn binary(img: &RgbaImage, inside: impl Fn(&manikin_io::Rgba<u8>) -> bool) -> RgbaImage {
+    RgbaImage::from_fn(img.width(), img.height(), |x, y| {
+        if inside(img.get_pixel(x, y)) {
+            manikin_io::Rgba([255; 4])
+        } else {
+            manikin_io::Rgba([0, 0, 0, 255])
+        }
+    })
+}
+
+/// The skinning matrices of a forward pass (its world transforms after the inverse rest positions), without
+/// pose correctives.
+fn skinning_matrices(out: &Output) -> Vec<Mat4> {
+    out.transforms
+        .iter()
+        .zip(&out.rest_joints)
+        .map(|(t, j)| *t * Mat4::from_translation(-*j))
+        .collect()
+}
+
+impl Avatar {
+    /// The mesh at time `t` (seconds, clamped to the clip) of the animation.
+    pub fn posed(&self, t: f64) -> Vec<Vec3> {
+        let f = ((t * self.clip.fps).round().max(0.0) as usize)
+            .min(self.clip.frames().saturating_sub(1));
+        let world = self.clip.world(&self.skeleton, f);
+        let rest = self.skeleton.rest_positions();
+        let m: Vec<Mat4> = world
+            .iter()
+            .zip(&rest)
+            .map(|(&(q, p), &r)| {
+                (glam::DMat4::from_rotation_translation(q, p) * glam::DMat4::from_translation(-r))
+                    .as_mat4()
+            })
+            .collect();
+        self.body.mesh.skin(&m, &[])
+    }
+
+    /// A textured, lit picture of the avatar at time `t`, turned by `yaw` (radians, about the vertical),
+    /// `size` pixels square, framed to the mesh.
+    pub fn render(&self, t: f64, yaw: f32, size: u32) -> RgbaImage {
+        let posed = self.posed(t);
+        let centre = posed.iter().copied().sum::<Vec3>() / posed.len().max(1) as f32;
+        let turn = glam::Quat::from_rotation_y(yaw);
+        let positions: Vec<Vec3> = posed
+            .iter()
+            .map(|&p| turn * (p - centre) + centre)
+            .collect();
+        let frame = Frame::fit(&positions, size, 0.05);
+        let (tw, th) = (self.texture.width() as f32, self.texture.height() as f32);
+        let texture = &self.texture;
+        let ft = &self.ft;
+        let vt = &self.vt;
+        render(
+            &positions,
+            &self.body.mesh.triangles,
+            &frame,
+            View::Front,
+            true,
+            &|tri, bary| {
+                let uv = ft[tri as usize]
+                    .iter()
+                    .zip(bary)
+                    .fold(glam::Vec2::ZERO, |acc, (&i, b)| {
+                        acc + glam::Vec2::from(vt[i as usize]) * b
+                    });
+                let (x, y) = (
+                    (uv.x * tw).clamp(0.0, tw - 1.0) as u32,
+                    (uv.y * th).clamp(0.0, th - 1.0) as u32,
+                );
+                let p = texture.get_pixel(x, y).0;
+                Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0
+            },
+        )
+        .image
+    }
+
+    /// The document as GLB bytes.
+    ///
+    /// # Errors
+    /// When the document fails validation (it cannot, as the pipeline made it) or encoding fails.
+    pub fn glb(&self) -> Result<Vec<u8>> {
+        Ok(manikin_io::gltf::glb_bytes(&self.gltf)?)
+    }
+
+    /// Writes the GLB to `path` atomically (its folder is created).
+    ///
+    /// # Errors
+    /// When the folder cannot be created or the file cannot be written.
+    pub fn write_glb(&self, path: impl AsRef<Path>) -> Result<()> {
+        let path = path.as_ref();
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| manikin_io::Error::Io {
+                path: dir.to_path_buf(),
+                source: e,
+            })?;
+        }
+        manikin_io::write_atomic(path, &self.glb()?)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,244 @@
+//! `manikin avatar`: the whole pipeline, with pictures and a summary.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use image::codecs::gif::{GifEncoder, Repeat};
+use image::{Delay, Frame};
+use manikin::animate::library::Action;
+use manikin::io::openpose::Keypoints;
+use manikin::io::RgbaImage;
+use manikin::pipeline::{Avatar, AvatarBuilder, Motion, Stage};
+use manikin::smplx::{LoadOptions, Model};
+use manikin::texgan::gan::Backend;
+
+use crate::output::{bar, create_dir, reading, write_json, write_png};
+
+/// A front image → a stitched, textured, rigged, animated GLB.
+///
+/// Without `--front` it runs on the built-in synthetic body, a synthetic demo front (a procedural outfit the GAN
+/// never saw in training), the shipped GAN weights and the built-in synthetic walk. Writes `OUT/avatar.glb`,
+/// `OUT/preview.png`, `OUT/turntable.gif`, `OUT/summary.json`, the views used (`front.png`, `back.png`,
+/// `texture.png`) and `OUT/overview.png` (front, predicted back, atlas, three turntable frames).
+#[derive(clap::Args)]
+pub struct Args {
+    /// The front photo (square; PNG or JPEG); without it, the synthetic demo.
+    #[arg(long)]
+    front: Option<PathBuf>,
+    /// Its person mask (white = person); default: the photo's alpha channel.
+    #[arg(long, requires = "front")]
+    mask: Option<PathBuf>,
+    /// OpenPose JSON of the person in the photo: the body is fitted to it.
+    #[arg(long, requires = "front")]
+    keypoints: Option<PathBuf>,
+    /// An SMPL-X model file (`SMPLX_NEUTRAL.npz`); default: the built-in synthetic body.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// A BVH file, a built-in action (`walk`, `sitDown`, `waveHands`, …) or `none`.
+    #[arg(long, default_value = "walk")]
+    motion: String,
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Keep the body's own hands (no replacement and stitching).
+    #[arg(long)]
+    keep_hands: bool,
+    /// Side of the texture atlas in pixels.
+    #[arg(long, default_value_t = 512)]
+    texture_size: u32,
+    /// Frames per second of the exported animation.
+    #[arg(long, default_value_t = 30.0)]
+    fps: f64,
+    /// Where the back-texture GAN runs: flex (default), or ndarray, wgpu, cuda when built with that feature.
+    #[arg(long, default_value = "flex")]
+    backend: String,
+    /// Also write what a glTF client should find in the GLB (for `tests/clients/check.mjs`).
+    #[arg(long)]
+    expect: Option<PathBuf>,
+    /// Print the summary as JSON on standard output (instead of the report lines).
+    #[arg(long)]
+    json: bool,
+    /// Skip the preview, turntable and overview pictures.
+    #[arg(long)]
+    no_pictures: bool,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let read_image = |p: &PathBuf| reading(p, manikin::io::image::read_rgba8(p));
+    let keypoints = match &args.keypoints {
+        Some(p) => {
+            let k = reading(p, Keypoints::read(p))?;
+            let Some(person) = k.people.into_iter().next() else {
+                bail!("{}: the file has keypoints for no person", p.display())
+            };
+            Some(person)
+        }
+        None => None,
+    };
+    let motion = match Action::from_label(&args.motion) {
+        Some(action) => Motion::Builtin(action),
+        None if args.motion == "none" => Motion::Still,
+        None => Motion::Bvh(args.motion.clone().into()),
+    };
+    let builder = AvatarBuilder {
+        model: match &args.model {
+            Some(p) => Some(reading(p, Model::read(p, &LoadOptions::default()))?),
+            None => None,
+        },
+        front: args.front.as_ref().map(read_image).transpose()?,
+        mask: args.mask.as_ref().map(read_image).transpose()?,
+        keypoints,
+        backend: Backend::from_name(&args.backend).with_context(|| {
+            format!(
+                "--backend {}: not in this build (flex always; ndarray, wgpu, cuda with their cargo features)",
+                args.backend
+            )
+        })?,
+        hands: if args.keep_hands {
+            None
+        } else {
+            AvatarBuilder::default().hands
+        },
+        motion,
+        texture_size: args.texture_size,
+        fps: args.fps,
+        ..Default::default()
+    };
+    create_dir(&args.out)?;
+    let t0 = Instant::now();
+    let pictures = if args.no_pictures { 0 } else { 2 };
+    let progress = bar((Stage::ALL.len() + pictures) as u64);
+    progress.set_message("body");
+    let json = args.json;
+    let avatar = builder
+        .build(|s| {
+            progress.inc(1);
+            if !json {
+                progress.suspend(|| println!("{:>8}  {:6.2} s  {}", s.name, s.seconds, s.detail));
+            }
+            if let Some(next) = Stage::ALL.iter().skip_while(|&&x| x != s.name).nth(1) {
+                progress.set_message(next.name());
+            }
+        })
+        .inspect_err(|_| progress.abandon())?;
+    avatar.write_glb(args.out.join("avatar.glb"))?;
+    write_png(&args.out.join("front.png"), &avatar.front)?;
+    write_png(&args.out.join("back.png"), &avatar.back)?;
+    write_png(&args.out.join("texture.png"), &avatar.texture)?;
+    let mut summary = serde_json::to_value(&avatar.summary)?;
+    if !args.no_pictures {
+        let (preview_s, turntable_s) = pictures_of(&avatar, &args.out, &progress)?;
+        summary["preview_seconds"] = preview_s.into();
+        summary["turntable_seconds"] = turntable_s.into();
+    }
+    progress.finish_and_clear();
+    summary["wall_seconds"] = t0.elapsed().as_secs_f64().into();
+    write_json(&args.out.join("summary.json"), &summary)?;
+    if let Some(path) = &args.expect {
+        let d = avatar.clip.duration() as f32;
+        let e = manikin::io::gltf::client_expectations(
+            &avatar.gltf,
+            &["pelvis", "left_wrist", "right_ankle", "head"],
+            &[0.0, 0.3 * d, 0.77 * d],
+        )?;
+        write_json(path, &e)?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+        return Ok(());
+    }
+    let s = &avatar.summary;
+    println!(
+        "{} vertices, {} triangles, {} joints, watertight {}, texture {}×{}, {} frames at {} fps ({:.2} s), {} morph targets{}",
+        s.vertices,
+        s.triangles,
+        s.joints,
+        s.watertight,
+        s.texture[0],
+        s.texture[1],
+        s.frames,
+        s.fps,
+        s.duration,
+        s.morph_targets,
+        if s.synthetic_input { " — synthetic demo input" } else { "" }
+    );
+    println!(
+        "pipeline {:.2} s, total {:.2} s; wrote {}/avatar.glb, summary.json, front/back/texture.png{}",
+        s.total_seconds,
+        t0.elapsed().as_secs_f64(),
+        args.out.display(),
+        if args.no_pictures {
+            ""
+        } else {
+            ", preview.png, turntable.gif, overview.png"
+        }
+    );
+    Ok(())
+}
+
+/// Writes the preview, the turntable GIF and the overview strip; returns the seconds the first two took.
+fn pictures_of(
+    avatar: &Avatar,
+    out: &std::path::Path,
+    progress: &indicatif::ProgressBar,
+) -> Result<(f64, f64)> {
+    progress.set_message("preview");
+    let t = Instant::now();
+    let d = avatar.clip.duration();
+    write_png(&out.join("preview.png"), &avatar.render(0.4 * d, 0.5, 512))?;
+    progress.inc(1);
+    let preview_s = t.elapsed().as_secs_f64();
+    progress.set_message("turntable");
+    let t = Instant::now();
+    let frames: Vec<image::RgbaImage> = (0..24)
+        .map(|k| {
+            let yaw = std::f32::consts::TAU * k as f32 / 24.0;
+            flatten(&avatar.render(d * k as f64 / 24.0, yaw, 256))
+        })
+        .collect();
+    // One picture of it all: front in, predicted back, the atlas, three turntable frames.
+    let mut overview = image::RgbaImage::from_pixel(256 * 6, 256, image::Rgba([255; 4]));
+    let small = |img: &RgbaImage| {
+        flatten(&image::imageops::resize(
+            img,
+            256,
+            256,
+            image::imageops::FilterType::Triangle,
+        ))
+    };
+    let strip = [
+        small(&avatar.front),
+        small(&avatar.back),
+        small(&avatar.texture),
+        frames[3].clone(),
+        frames[9].clone(),
+        frames[15].clone(),
+    ];
+    for (k, img) in strip.iter().enumerate() {
+        image::imageops::overlay(&mut overview, img, 256 * k as i64, 0);
+    }
+    write_png(&out.join("overview.png"), &overview)?;
+    let turntable = frames
+        .into_iter()
+        .map(|f| Frame::from_parts(f, 0, 0, Delay::from_numer_denom_ms(1000 / 12, 1)));
+    let mut gif = Vec::new();
+    {
+        let mut enc = GifEncoder::new_with_speed(&mut gif, 10);
+        enc.set_repeat(Repeat::Infinite)?;
+        enc.encode_frames(turntable)?;
+    }
+    manikin::io::write_atomic(out.join("turntable.gif"), &gif)?;
+    progress.inc(1);
+    Ok((preview_s, t.elapsed().as_secs_f64()))
+}
+
+/// Transparent pixels onto white (GIF has one-bit transparency).
+fn flatten(img: &RgbaImage) -> image::RgbaImage {
+    image::RgbaImage::from_fn(img.width(), img.height(), |x, y| {
+        let p = img.get_pixel(x, y).0;
+        let a = f32::from(p[3]) / 255.0;
+        let mix = |c: u8| (f32::from(c) * a + 255.0 * (1.0 - a)).round() as u8;
+        image::Rgba([mix(p[0]), mix(p[1]), mix(p[2]), 255])
+    })
+}

@@ -1,0 +1,184 @@
+//! `manikin retarget`: BVH motion capture onto the SMPL-X body, as an animated GLB.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use manikin::animate::library::{self, Action, Variation};
+use manikin::animate::{
+    gltf_model, smooth, Clip, CurveFit, ExportOptions, JointMap, MotionCurves, Retarget, Skeleton,
+};
+use manikin::io::bvh::Bvh;
+use manikin::io::gltf::{client_expectations, glb_bytes};
+use manikin::smplx::{builtin, LoadOptions, Model};
+
+/// Retargets a BVH file onto the SMPL-X body and writes a skinned, animated GLB.
+///
+/// The naming convention (CMU/MotionBuilder, Mixamo, CMU ASF, LAFAN-style, "Chest/Collar", Rigify, Kinect) is
+/// detected from the joint names, or given with `--map`; units and up axis are told from the skeleton. Fingers
+/// the source does not drive get the model's relaxed hand (`--flat-hands`: flat). Without `--bvh`, the walk of
+/// the built-in synthetic motion library is used (and written beside the output as `walk.bvh`).
+#[derive(clap::Args)]
+pub struct Args {
+    /// The BVH file; default: the built-in synthetic walk.
+    #[arg(long)]
+    bvh: Option<PathBuf>,
+    /// The GLB to write.
+    #[arg(long, default_value = "out/retarget.glb")]
+    out: PathBuf,
+    /// Resample to this many frames per second (default: the source's frames).
+    #[arg(long)]
+    fps: Option<f64>,
+    /// Capture noise to smooth away, degrees per axis (0 keeps every frame).
+    #[arg(long, default_value_t = 0.0)]
+    smooth: f64,
+    /// A joint map `{"source joint": "smplx joint", …}` instead of the detected convention.
+    #[arg(long)]
+    map: Option<PathBuf>,
+    /// An SMPL-X model file; default: the built-in synthetic body.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Leave undriven fingers flat instead of relaxed.
+    #[arg(long)]
+    flat_hands: bool,
+    /// Also write what a glTF client should find in the GLB (for `tests/clients/check.mjs`).
+    #[arg(long)]
+    expect: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let Args {
+        bvh,
+        out,
+        fps,
+        smooth: smooth_deg,
+        map,
+        model,
+        flat_hands,
+        expect,
+    } = args;
+    let source_bvh = match &bvh {
+        Some(p) => crate::output::reading(p, Bvh::read(p))?,
+        None => {
+            let rec = library::record(
+                Action::Walk,
+                Variation {
+                    subject: 1,
+                    trial: 1,
+                    noise_m: 0.0,
+                },
+            )
+            ?;
+            let b = rec.to_bvh();
+            let walk = out.with_file_name("walk.bvh");
+            crate::output::create_parent(&walk)?;
+            b.write(&walk)?;
+            println!(
+                "no --bvh: using the built-in synthetic walk (written to {})",
+                walk.display()
+            );
+            b
+        }
+    };
+    let (skeleton, clip) = Clip::from_bvh(&source_bvh)?;
+    let body = match &model {
+        Some(p) => crate::output::reading(p, Model::read(p, &LoadOptions::default())),
+        None => Ok(builtin::model(&LoadOptions::default())?),
+    }?;
+    let target = Skeleton::smplx(&body, &[])?;
+    let joint_map = match &map {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).with_context(|| p.display().to_string())?;
+            Some(crate::output::reading(p, JointMap::from_json(&text, &skeleton))?)
+        }
+        None => None,
+    };
+    let mut retarget =
+        Retarget::new(&skeleton, &target, joint_map)?;
+    if !flat_hands {
+        retarget.set_undriven_pose(&Retarget::relaxed_hands(&body));
+    }
+    let unmapped_source: Vec<&str> = (0..skeleton.len())
+        .filter(|s| !retarget.map.pairs.values().any(|v| v == s))
+        .map(|s| skeleton.names[s].as_str())
+        .collect();
+    println!(
+        "joint map: {} ({} SMPL-X joints driven; source units {:?}, leg scale {:.3})",
+        retarget.map.convention,
+        retarget.map.pairs.len(),
+        retarget.units,
+        retarget.scale
+    );
+    println!(
+        "source joints not used: {}",
+        if unmapped_source.is_empty() {
+            "none".into()
+        } else {
+            unmapped_source.join(", ")
+        }
+    );
+    let undriven = retarget.map.unmapped(&target);
+    println!(
+        "SMPL-X joints without a source joint ({}; links between mapped joints follow them, the others keep their rest pose, fingers {}): {}",
+        undriven.len(),
+        if flat_hands { "flat" } else { "relaxed" },
+        undriven.join(", ")
+    );
+    let moved = retarget
+        .apply(&skeleton, &clip)
+        ?;
+    let q = retarget.quality(&skeleton, &clip, &moved);
+    println!(
+        "retargeted {} frames at {:.1} fps ({:.2} s): bones within {:.2}° of the source (mean {:.2}°), lowest foot {:+.3} m",
+        moved.frames(),
+        moved.fps,
+        moved.duration(),
+        q.max_bone_deg,
+        q.mean_bone_deg,
+        q.lowest_foot_m
+    );
+    let smoothed = if smooth_deg > 0.0 {
+        smooth(&moved, smooth_deg)?
+    } else {
+        moved
+    };
+    let final_clip = match fps {
+        Some(f) => MotionCurves::fit(&smoothed, CurveFit::Interpolate)
+            .and_then(|c| c.resample(f, Some(smoothed.duration())))
+            ?,
+        None => smoothed,
+    };
+    let glb = gltf_model(
+        &body,
+        &[],
+        10,
+        Some(&final_clip),
+        &ExportOptions {
+            name: "manikin body".into(),
+            ..Default::default()
+        },
+    )
+    ?;
+    let bytes = glb_bytes(&glb)?;
+    crate::output::create_parent(&out)?;
+    manikin::io::write_atomic(&out, &bytes)?;
+    println!(
+        "wrote {} ({} frames at {} fps, {:.2} s, {:.1} MB)",
+        out.display(),
+        final_clip.frames(),
+        final_clip.fps,
+        final_clip.duration(),
+        bytes.len() as f64 / 1e6
+    );
+    if let Some(path) = expect {
+        let d = final_clip.duration() as f32;
+        let e = client_expectations(
+            &glb,
+            &["pelvis", "left_wrist", "right_ankle", "head"],
+            &[0.0, 0.3 * d, 0.77 * d, 0.95 * d],
+        )
+        ?;
+        crate::output::write_json(&path, &e)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
