@@ -3,11 +3,11 @@
 //! `cargo bench --bench bspline` (all), or e.g. `cargo bench --bench bspline -- curve_eval`.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use manikin::rng::SplitMix64;
 use manikin::bspline::{
     fit_tolerance, interpolate, least_squares, Curve, Knots, LeastSquares, Parameterization,
     Surface, SurfaceFit, ToleranceFit,
 };
+use manikin::rng::SplitMix64;
 
 fn random_walk_curve(n: usize) -> Curve<3> {
     let mut rng = SplitMix64::new(1);

@@ -4,13 +4,13 @@
 //! `RAYON_NUM_THREADS=1 cargo bench --bench texgan` (one core) or `cargo bench --bench texgan`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use manikin::avatar::demo::synthetic_pair;
 use manikin::pipeline::{AvatarBuilder, Motion};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::tensor::Device;
 use manikin::texgan::gan::{
     predict_back, shipped, to_tensor, with_seed, Generator, TrainConfig, Trainer,
 };
-use manikin::avatar::demo::synthetic_pair;
 
 fn benches(c: &mut Criterion) {
     let model = builtin::model(&LoadOptions::default()).unwrap();

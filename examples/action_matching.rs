@@ -20,7 +20,9 @@ use std::time::Instant;
 
 use manikin::animate::classify::{evaluate, Method, Report, Sequence};
 use manikin::animate::library::{self, Action, KINECT_FROM_SMPLX};
-use manikin::animate::{gltf_animation, gltf_model, smooth, Clip, ExportOptions, Retarget, Skeleton};
+use manikin::animate::{
+    gltf_animation, gltf_model, smooth, Clip, ExportOptions, Retarget, Skeleton,
+};
 use manikin::io::gltf::{glb_bytes, read_glb};
 use manikin::smplx::{builtin, LoadOptions};
 use plotters::prelude::*;
@@ -219,7 +221,7 @@ fn main() {
     let model = builtin::model(&LoadOptions::default()).unwrap_or_else(|e| fail(&e.to_string()));
     let target = Skeleton::smplx(&model, &[]).unwrap_or_else(|e| fail(&e.to_string()));
     let base = gltf_model(&model, &[], 10, None, &ExportOptions::default())
-    .unwrap_or_else(|e| fail(&e.to_string()));
+        .unwrap_or_else(|e| fail(&e.to_string()));
     let mut pipeline = Pipeline {
         target,
         base,

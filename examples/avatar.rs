@@ -15,7 +15,10 @@ fn main() -> manikin::Result<()> {
         builder.front = Some(manikin::io::image::read_rgba8(photo)?);
     }
     let avatar = builder.build(|stage| {
-        println!("{:>8} {:6.2} s  {}", stage.name, stage.seconds, stage.detail)
+        println!(
+            "{:>8} {:6.2} s  {}",
+            stage.name, stage.seconds, stage.detail
+        )
     })?;
     avatar.write_glb("out/avatar.glb")?;
     let halfway = 0.5 * avatar.clip.duration();
@@ -26,7 +29,11 @@ fn main() -> manikin::Result<()> {
         s.vertices,
         s.watertight,
         s.frames,
-        if s.synthetic_input { " (synthetic demo input)" } else { "" }
+        if s.synthetic_input {
+            " (synthetic demo input)"
+        } else {
+            ""
+        }
     );
     Ok(())
 }

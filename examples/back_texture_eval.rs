@@ -21,19 +21,25 @@ fn main() -> manikin::Result<()> {
         .filter(|p| p.as_ref().map_or(true, |p| p.split == Split::Test))
         .take(8);
     println!("| pair | GAN PSNR (dB) | GAN SSIM | mirrored front PSNR (dB) |\n|---|---|---|---|");
-    let score = |f: fn(&Planes, &Planes) -> Option<f64>, a: &Planes, b| f(a, b).unwrap_or(f64::NAN);
+    let score = |f: fn(&Planes, &Planes) -> Option<f64>, a: &Planes, b: &Planes| {
+        f(a, b).unwrap_or(f64::NAN)
+    };
     for pair in test {
         let pair = pair?;
         let p = &pair.pair;
         let back = predict_back(&generator, &p.front, &p.mask)?;
         let mirror = masked(&mirrored(&p.front), &mirrored(&p.mask));
-        let truth = Planes::rgb(&p.back);
+        let (truth, gan, mirror) = (
+            Planes::rgb(&p.back),
+            Planes::rgb(&back),
+            Planes::rgb(&mirror),
+        );
         println!(
             "| {} | {:.2} | {:.3} | {:.2} |",
             pair.name,
-            score(psnr, &truth, &Planes::rgb(&back)),
-            score(ssim, &truth, &Planes::rgb(&back)),
-            score(psnr, &truth, &Planes::rgb(&mirror))
+            score(psnr, &truth, &gan),
+            score(ssim, &truth, &gan),
+            score(psnr, &truth, &mirror)
         );
     }
     Ok(())

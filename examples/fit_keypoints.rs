@@ -22,7 +22,10 @@ fn main() -> Result<(), manikin::smplx::Error> {
         })
         .collect();
     let fit = model.fit_3d(&targets, &FitOptions::for_3d())?;
-    println!("3-D fit: {:.3} mm mean keypoint error", 1e3 * fit.mean_error);
+    println!(
+        "3-D fit: {:.3} mm mean keypoint error",
+        1e3 * fit.mean_error
+    );
 
     // 2-D: the keypoints seen by a camera 3.2 m away; depth and scale are what one view cannot tell, so the
     // 3-D error is measured after the best similarity transform (PA-MPJPE).

@@ -13,9 +13,9 @@
 use std::path::PathBuf;
 use std::process::exit;
 
+use manikin::avatar::demo::synthetic_pair;
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::dataset::write_pair;
-use manikin::avatar::demo::synthetic_pair;
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");

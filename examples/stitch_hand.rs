@@ -10,9 +10,9 @@
 use std::process::exit;
 
 use glam::Vec3;
+use manikin::avatar::{replace_hands, BodyMesh, HandOptions, HandSource};
 use manikin::io::obj;
 use manikin::smplx::{builtin, LoadOptions};
-use manikin::avatar::{replace_hands, BodyMesh, HandOptions, HandSource};
 use manikin::texgan::render::{render, Frame, View};
 
 fn fail(msg: &str) -> ! {

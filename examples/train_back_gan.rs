@@ -10,6 +10,7 @@ use std::ops::ControlFlow;
 
 use manikin::avatar::demo::synthetic_split;
 use manikin::smplx::{builtin, LoadOptions};
+use manikin::texgan::burn::module::Module;
 use manikin::texgan::dataset::Split;
 use manikin::texgan::gan::{predict_back, Backend, TrainConfig};
 use manikin::texgan::train::{train, TrainOptions};

@@ -1,8 +1,8 @@
 //! The pipeline on its defaults (synthetic demo input): a watertight stitched body, a textured skinned GLB
 //! with expression morphs and one animation whose bones, read back, follow the retargeted motion.
 
-use manikin::io::gltf::read_glb;
 use manikin::avatar::Error;
+use manikin::io::gltf::read_glb;
 use manikin::pipeline::{AvatarBuilder, Motion, Stage};
 
 #[test]

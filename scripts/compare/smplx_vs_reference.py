@@ -7,7 +7,7 @@ sparsity (4 skinning weights per vertex, 20 regressor entries per joint): synthe
 
 Both sides: wall time per call of 20 calls after 3 warm-up calls (the previous call's result freed before the
 clock starts), with 1 thread (torch.set_num_threads(1), RAYON_NUM_THREADS=1) and with 2. Ours is timed inside
-`examples/smplx_forward --repeat`. The two sides take turns, `--rounds` times each, so that bursts of other work
+`manikin smplx --repeat`. The two sides take turns, `--rounds` times each, so that bursts of other work
 on a shared machine fall on both; printed: the median of the rounds' medians and the best call of all (the
 figure least disturbed). Outputs are compared as a sanity check.
 
@@ -84,7 +84,7 @@ def reference(model_path, p, runs, threads):
 
 def ours(model_path, params_path, out_path, runs, threads):
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
-    cmd = ["cargo", "run", "--quiet", "--release", "--example", "smplx_forward", "--", "--model", str(model_path),
+    cmd = ["cargo", "run", "--quiet", "--release", "-p", "manikin-cli", "--", "smplx", "--model", str(model_path),
            "--params", str(params_path), "--out", str(out_path), "--no-pca", "--repeat", str(runs)]
     text = subprocess.run(cmd, cwd=ROOT, env=env, check=True, capture_output=True, text=True).stdout
     m = re.search(r"in ([0-9.]+) ms \(median of \d+, best ([0-9.]+) ms", text)
@@ -97,7 +97,7 @@ def main():
     ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
     rng = np.random.default_rng(0)
-    subprocess.run(["cargo", "build", "--quiet", "--release", "--example", "smplx_forward"], cwd=ROOT, check=True)
+    subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "manikin-cli"], cwd=ROOT, check=True)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         model = tmp / "SMPLX_NEUTRAL.npz"

@@ -36,8 +36,8 @@ def draw(ax, v, f, rot, title, xlim=None, ylim=None, color=(0.92, 0.78, 0.68)):
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
-        run = ["cargo", "run", "--quiet", "--release", "--example"]
-        subprocess.run(run + ["make_body_model", "--", "--out", str(tmp / "SMPLX_NEUTRAL.npz")], cwd=ROOT, check=True)
+        run = ["cargo", "run", "--quiet", "--release", "-p", "manikin-cli", "--"]
+        subprocess.run(run + ["make-body", "--out", str(tmp / "SMPLX_NEUTRAL.npz")], cwd=ROOT, check=True)
         model = np.load(tmp / "SMPLX_NEUTRAL.npz")
         rng = np.random.default_rng(3)
         b = 4
@@ -55,7 +55,7 @@ def main():
             "global_orient": np.stack([np.zeros(b), rng.uniform(-0.5, 0.5, b), np.zeros(b)], 1).astype(np.float32),
         }
         np.savez(tmp / "p.npz", **params)
-        subprocess.run(run + ["smplx_forward", "--", "--model", str(tmp / "SMPLX_NEUTRAL.npz"), "--params",
+        subprocess.run(run + ["smplx", "--model", str(tmp / "SMPLX_NEUTRAL.npz"), "--params",
                               str(tmp / "p.npz"), "--out", str(tmp / "o.npz")], cwd=ROOT, check=True)
         posed = np.load(tmp / "o.npz")["vertices"]
     v, f = model["v_template"], model["f"].astype(np.int64)

@@ -1,9 +1,9 @@
 """Checks the built-in body against the reference package `smplx` and writes a small committed fixture.
 
-1. Writes the built-in body with `cargo run --release --example make_body_model` (an SMPL-X .npz).
+1. Writes the built-in body with `manikin make-body` (an SMPL-X .npz).
 2. Loads it with `smplx.create(..., model_type="smplx")` -- stock vertex ids, nothing patched -- and poses four
    random bodies (float64; 10 betas, 10 expressions, 45 axis-angle values per hand, face contour on).
-3. Poses the same bodies with `cargo run --release --example smplx_forward` and prints the largest differences.
+3. Poses the same bodies with `manikin smplx` and prints the largest differences.
 4. Writes crates/smplx/tests/fixtures/builtin_reference.npz: the inputs, the package's joints (144) and every
    16th vertex, so CI checks the built-in body without Python.
 
@@ -41,10 +41,10 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         model = tmp / "SMPLX_NEUTRAL.npz"
-        run = ["cargo", "run", "--quiet", "--release", "--example"]
-        subprocess.run(run + ["make_body_model", "--", "--out", str(model)], cwd=ROOT, check=True)
+        run = ["cargo", "run", "--quiet", "--release", "-p", "manikin-cli", "--"]
+        subprocess.run(run + ["make-body", "--out", str(model)], cwd=ROOT, check=True)
         np.savez(tmp / "params.npz", **params)
-        subprocess.run(run + ["smplx_forward", "--", "--model", str(model), "--params", str(tmp / "params.npz"),
+        subprocess.run(run + ["smplx", "--model", str(model), "--params", str(tmp / "params.npz"),
                               "--out", str(tmp / "ours.npz"), "--no-pca", "--face-contour"], cwd=ROOT, check=True)
         ours = np.load(tmp / "ours.npz")
         body = smplx.create(str(model), model_type="smplx", batch_size=b, use_pca=False, use_face_contour=True,

@@ -569,7 +569,8 @@ impl MotionCurves {
 
 /// Smooths a noisy clip (noise σ in degrees per rotation axis) and returns it at the same frames.
 pub fn smooth(clip: &Clip, noise_deg: f64) -> Result<Clip> {
-    MotionCurves::fit(clip, CurveFit::Smooth { noise_deg })?.resample(clip.fps, Some(clip.duration()))
+    MotionCurves::fit(clip, CurveFit::Smooth { noise_deg })?
+        .resample(clip.fps, Some(clip.duration()))
 }
 
 /// A blend of two clips on the same skeleton: `b` is stretched to `a`'s length, rotations slerped with weight

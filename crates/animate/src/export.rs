@@ -3,8 +3,7 @@
 
 use glam::Vec3;
 use manikin_io::gltf::{
-    top4_weights, Channel, Animation, Interpolation, Joint, Document, MorphTarget,
-    Property,
+    top4_weights, Animation, Channel, Document, Interpolation, Joint, MorphTarget, Property,
 };
 use manikin_io::{Mesh, RgbaImage};
 use manikin_smplx::Model;

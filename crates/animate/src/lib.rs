@@ -42,7 +42,8 @@ pub mod utkinect;
 
 pub use clip::{Clip, Skeleton};
 pub use curves::{
-    angle_between, blend, largest_step_deg, smooth, Compressed, CurveFit, MotionCurves, RotationCurve,
+    angle_between, blend, largest_step_deg, smooth, Compressed, CurveFit, MotionCurves,
+    RotationCurve,
 };
 pub use error::{Error, Result};
 pub use export::{

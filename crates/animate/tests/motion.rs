@@ -5,7 +5,7 @@ use glam::{DQuat, DVec3};
 use manikin_animate::classify::{dtw, evaluate, features, Method, Sequence};
 use manikin_animate::library::{self, Action, Variation};
 use manikin_animate::{
-    angle_between, blend, gltf_model, largest_step_deg, smooth, Clip, ExportOptions, CurveFit,
+    angle_between, blend, gltf_model, largest_step_deg, smooth, Clip, CurveFit, ExportOptions,
     MotionCurves, Skeleton,
 };
 
@@ -191,11 +191,14 @@ fn exported_animation_reads_back_as_retargeted() {
     let rec = recording(Action::Push, 0.0);
     let r = manikin_animate::Retarget::new(&rec.skeleton, &target, None).unwrap();
     let clip = r.apply(&rec.skeleton, &rec.clip).unwrap();
-    let m = gltf_model(&model, &[], 10, Some(&clip), &ExportOptions::default())
-    .unwrap();
+    let m = gltf_model(&model, &[], 10, Some(&clip), &ExportOptions::default()).unwrap();
     let back = manikin_io::gltf::read_glb(&manikin_io::gltf::glb_bytes(&m).unwrap()).unwrap();
     assert_eq!(
-        (back.skeleton.len(), back.morphs.len(), back.animations.len()),
+        (
+            back.skeleton.len(),
+            back.morphs.len(),
+            back.animations.len()
+        ),
         (55, 10, 1)
     );
     for f in [0, 17, clip.frames() - 1] {

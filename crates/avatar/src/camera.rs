@@ -97,7 +97,11 @@ mod tests {
         ));
         // Upside down: the best scale is negative.
         let flipped = Person {
-            body: person.body.iter().map(|p| [p[0], 300.0 - p[1], p[2]]).collect(),
+            body: person
+                .body
+                .iter()
+                .map(|p| [p[0], 300.0 - p[1], p[2]])
+                .collect(),
             ..Default::default()
         };
         assert!(matches!(

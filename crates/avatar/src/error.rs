@@ -53,7 +53,9 @@ pub enum Error {
         hand_cut: f32,
     },
     /// A replacement hand is empty or not open at exactly one boundary.
-    #[error("the {side} hand must have exactly one open boundary (at the wrist), it has {boundaries}")]
+    #[error(
+        "the {side} hand must have exactly one open boundary (at the wrist), it has {boundaries}"
+    )]
     HandBoundary {
         /// `left` or `right`.
         side: &'static str,
@@ -86,7 +88,9 @@ pub enum Error {
     #[error("keypoints need the front image they were detected on")]
     KeypointsWithoutFront,
     /// Too few keypoints to fit or place the body.
-    #[error("the keypoints hold no person: {found} detected body points, at least {needed} needed")]
+    #[error(
+        "the keypoints hold no person: {found} detected body points, at least {needed} needed"
+    )]
     TooFewKeypoints {
         /// Body keypoints with positive confidence.
         found: usize,

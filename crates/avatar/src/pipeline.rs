@@ -36,7 +36,7 @@ use manikin_io::RgbaImage;
 use manikin_smplx::fit::{openpose_targets, Camera, FitOptions};
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake, Atlas, Projected};
-use manikin_texgan::dataset::{mirrored, masked};
+use manikin_texgan::dataset::{masked, mirrored};
 use manikin_texgan::gan::{predict_back, shipped, Backend, Generator};
 use manikin_texgan::render::{render, Frame, View};
 
@@ -305,7 +305,14 @@ impl AvatarBuilder {
         })?;
         let (vt, ft) = uv_layout(&hands.mesh);
         let atlas = stages.run(Stage::Texture, || {
-            texture(&body, &hands.mesh, (&vt, &ft), &front, &back, self.texture_size)
+            texture(
+                &body,
+                &hands.mesh,
+                (&vt, &ft),
+                &front,
+                &back,
+                self.texture_size,
+            )
         })?;
         let (skeleton, clip) = stages.run(Stage::Motion, || {
             motion(&body, &self.motion, self.fps, self.smooth_deg)
@@ -561,7 +568,10 @@ fn texture(
         size,
         size,
     )?;
-    let how = format!("{size}² atlas, {:.1} % of the layout seen", 100.0 * atlas.seen);
+    let how = format!(
+        "{size}² atlas, {:.1} % of the layout seen",
+        100.0 * atlas.seen
+    );
     Ok((atlas, how))
 }
 

@@ -54,7 +54,10 @@ pub fn run(args: Args) -> Result<()> {
         picture,
     } = args;
     let (train, test) = match &dataset {
-        Some(dir) => (read_split(dir, Split::Train)?, read_split(dir, Split::Test)?),
+        Some(dir) => (
+            read_split(dir, Split::Train)?,
+            read_split(dir, Split::Test)?,
+        ),
         None => generate(count, 128)?,
     };
     if train.is_empty() || test.is_empty() {
@@ -234,4 +237,3 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
         (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len() as f64).sqrt(),
     )
 }
-

@@ -121,7 +121,10 @@ fn experiment(bodies: usize) -> Result<Vec<Row>> {
     let truths: Vec<Params> = (0..bodies as u64)
         .map(|s| builtin::sample_params(&model, s))
         .collect();
-    let outs = truths.iter().map(|p| model.forward(p)).collect::<Result<Vec<_>, _>>()?;
+    let outs = truths
+        .iter()
+        .map(|p| model.forward(p))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut rows = Vec::new();
 
     let (mut errors, mut times) = (Vec::new(), Vec::new());
@@ -137,9 +140,7 @@ fn experiment(bodies: usize) -> Result<Vec<Row>> {
             })
             .collect();
         let t0 = Instant::now();
-        let fit = model
-            .fit_3d(&targets, &FitOptions::for_3d())
-            ?;
+        let fit = model.fit_3d(&targets, &FitOptions::for_3d())?;
         times.push(t0.elapsed().as_secs_f64() * 1e3);
         let got = model.forward(&fit.params)?;
         errors.push(
@@ -180,16 +181,12 @@ fn experiment(bodies: usize) -> Result<Vec<Row>> {
                 })
                 .collect();
             let t0 = Instant::now();
-            let fit = model
-                .fit_2d(&targets, &camera, &FitOptions::for_2d())
-                ?;
+            let fit = model.fit_2d(&targets, &camera, &FitOptions::for_2d())?;
             times.push(t0.elapsed().as_secs_f64() * 1e3);
-            let got = model
-                .forward(&Params {
-                    transl: [0.0; 3],
-                    ..fit.params.clone()
-                })
-?;
+            let got = model.forward(&Params {
+                transl: [0.0; 3],
+                ..fit.params.clone()
+            })?;
             let shift = glam::Vec3::from(fit.params.transl);
             reproj.push(
                 got.joints
@@ -284,9 +281,7 @@ fn fit_openpose(
         focal.unwrap_or(1.2 * width.max(height) as f32),
     );
     let t0 = Instant::now();
-    let fit = model
-        .fit_2d(&targets, &camera, &FitOptions::for_2d())
-        ?;
+    let fit = model.fit_2d(&targets, &camera, &FitOptions::for_2d())?;
     println!(
         "{} targets, fitted in {:.0} ms: mean reprojection error {:.2} px (max {:.2})",
         targets.len(),
@@ -322,4 +317,3 @@ fn fit_openpose(
     println!("wrote {} and {}", npz_path.display(), obj_path.display());
     Ok(())
 }
-

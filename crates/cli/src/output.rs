@@ -36,8 +36,10 @@ pub fn write_png(path: &Path, img: &manikin::io::RgbaImage) -> Result<()> {
 pub fn bar(len: u64) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len);
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}, eta {eta}]")
-            .expect("template"),
+        indicatif::ProgressStyle::with_template(
+            "{bar:30} {pos}/{len} {msg} [{elapsed}, eta {eta}]",
+        )
+        .expect("template"),
     );
     bar
 }

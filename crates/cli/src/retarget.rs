@@ -66,8 +66,7 @@ pub fn run(args: Args) -> Result<()> {
                     trial: 1,
                     noise_m: 0.0,
                 },
-            )
-            ?;
+            )?;
             let b = rec.to_bvh();
             let walk = out.with_file_name("walk.bvh");
             crate::output::create_parent(&walk)?;
@@ -88,12 +87,14 @@ pub fn run(args: Args) -> Result<()> {
     let joint_map = match &map {
         Some(p) => {
             let text = std::fs::read_to_string(p).with_context(|| p.display().to_string())?;
-            Some(crate::output::reading(p, JointMap::from_json(&text, &skeleton))?)
+            Some(crate::output::reading(
+                p,
+                JointMap::from_json(&text, &skeleton),
+            )?)
         }
         None => None,
     };
-    let mut retarget =
-        Retarget::new(&skeleton, &target, joint_map)?;
+    let mut retarget = Retarget::new(&skeleton, &target, joint_map)?;
     if !flat_hands {
         retarget.set_undriven_pose(&Retarget::relaxed_hands(&body));
     }
@@ -123,9 +124,7 @@ pub fn run(args: Args) -> Result<()> {
         if flat_hands { "flat" } else { "relaxed" },
         undriven.join(", ")
     );
-    let moved = retarget
-        .apply(&skeleton, &clip)
-        ?;
+    let moved = retarget.apply(&skeleton, &clip)?;
     let q = retarget.quality(&skeleton, &clip, &moved);
     println!(
         "retargeted {} frames at {:.1} fps ({:.2} s): bones within {:.2}° of the source (mean {:.2}°), lowest foot {:+.3} m",
@@ -143,8 +142,7 @@ pub fn run(args: Args) -> Result<()> {
     };
     let final_clip = match fps {
         Some(f) => MotionCurves::fit(&smoothed, CurveFit::Interpolate)
-            .and_then(|c| c.resample(f, Some(smoothed.duration())))
-            ?,
+            .and_then(|c| c.resample(f, Some(smoothed.duration())))?,
         None => smoothed,
     };
     let glb = gltf_model(
@@ -156,8 +154,7 @@ pub fn run(args: Args) -> Result<()> {
             name: "manikin body".into(),
             ..Default::default()
         },
-    )
-    ?;
+    )?;
     let bytes = glb_bytes(&glb)?;
     crate::output::create_parent(&out)?;
     manikin::io::write_atomic(&out, &bytes)?;
@@ -175,8 +172,7 @@ pub fn run(args: Args) -> Result<()> {
             &glb,
             &["pelvis", "left_wrist", "right_ankle", "head"],
             &[0.0, 0.3 * d, 0.77 * d, 0.95 * d],
-        )
-        ?;
+        )?;
         crate::output::write_json(&path, &e)?;
         println!("wrote {}", path.display());
     }

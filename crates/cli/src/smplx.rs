@@ -176,4 +176,3 @@ pub fn run(args: Args) -> Result<()> {
     );
     Ok(())
 }
-

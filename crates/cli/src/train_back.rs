@@ -8,7 +8,7 @@ use manikin::avatar::demo::synthetic_split;
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::module::Module;
 use manikin::texgan::burn::tensor::Device;
-use manikin::texgan::dataset::{mirrored, masked, read_split, Sample, Split};
+use manikin::texgan::dataset::{masked, mirrored, read_split, Sample, Split};
 use manikin::texgan::gan::{
     average, to_image, to_tensor, Adversarial, Backend, Generator, GeneratorConfig, TrainConfig,
 };
@@ -92,8 +92,8 @@ pub fn run(args: Args) -> Result<()> {
             "backend {backend} is not in this build (flex; ndarray, wgpu, cuda with the cargo features of those names)"
         )
     })?;
-    let adversarial =
-        Adversarial::from_name(&gan_loss).with_context(|| format!("--gan-loss {gan_loss}: bce or lsgan"))?;
+    let adversarial = Adversarial::from_name(&gan_loss)
+        .with_context(|| format!("--gan-loss {gan_loss}: bce or lsgan"))?;
     let (train_set, val) = match &dataset {
         Some(dir) => (read_split(dir, Split::Train)?, read_split(dir, Split::Val)?),
         None => synthetic(count, size)?,

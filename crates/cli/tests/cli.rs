@@ -48,7 +48,10 @@ fn every_subcommand_has_help() {
         assert!(text.contains(sub), "{sub} missing from:\n{text}");
         let help = manikin(&[sub, "--help"]);
         assert!(help.status.success(), "{sub} --help");
-        assert!(String::from_utf8_lossy(&help.stdout).contains("--"), "{sub}");
+        assert!(
+            String::from_utf8_lossy(&help.stdout).contains("--"),
+            "{sub}"
+        );
     }
     // Unknown options are clap's business: exit code 2 and a usage line.
     let bad = manikin(&["avatar", "--no-such-option"]);
@@ -60,27 +63,51 @@ fn hostile_files_get_one_clear_line() {
     let dir = scratch("hostile");
     let missing = dir.join("missing.png");
     refused(
-        &manikin(&["avatar", "--front", missing.to_str().unwrap(), "--out", dir.to_str().unwrap()]),
+        &manikin(&[
+            "avatar",
+            "--front",
+            missing.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]),
         "missing.png",
     );
     let garbage = dir.join("garbage.png");
     std::fs::write(&garbage, b"this is not a PNG").unwrap();
     refused(
-        &manikin(&["avatar", "--front", garbage.to_str().unwrap(), "--out", dir.to_str().unwrap()]),
+        &manikin(&[
+            "avatar",
+            "--front",
+            garbage.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]),
         "garbage.png",
     );
     let bvh = dir.join("broken.bvh");
     std::fs::write(&bvh, "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0\n").unwrap();
     let glb = dir.join("out.glb");
     refused(
-        &manikin(&["retarget", "--bvh", bvh.to_str().unwrap(), "--out", glb.to_str().unwrap()]),
+        &manikin(&[
+            "retarget",
+            "--bvh",
+            bvh.to_str().unwrap(),
+            "--out",
+            glb.to_str().unwrap(),
+        ]),
         "broken.bvh",
     );
     assert!(!glb.exists(), "nothing written on failure");
     let npz = dir.join("params.npz");
     std::fs::write(&npz, b"PK\x03\x04 truncated").unwrap();
     refused(
-        &manikin(&["smplx", "--params", npz.to_str().unwrap(), "--out", dir.join("o.npz").to_str().unwrap()]),
+        &manikin(&[
+            "smplx",
+            "--params",
+            npz.to_str().unwrap(),
+            "--out",
+            dir.join("o.npz").to_str().unwrap(),
+        ]),
         "params.npz",
     );
     std::fs::remove_dir_all(&dir).ok();
@@ -88,5 +115,8 @@ fn hostile_files_get_one_clear_line() {
 
 #[test]
 fn an_unknown_backend_is_named() {
-    refused(&manikin(&["avatar", "--backend", "tpu", "--no-pictures"]), "tpu");
+    refused(
+        &manikin(&["avatar", "--backend", "tpu", "--no-pictures"]),
+        "tpu",
+    );
 }

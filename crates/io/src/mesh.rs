@@ -227,15 +227,31 @@ mod tests {
         let cases = [
             (Vec3::new(-1.0, -1.0, 0.0), a, [1.0, 0.0, 0.0]),
             (Vec3::new(2.0, -0.5, 0.0), b, [0.0, 1.0, 0.0]),
-            (Vec3::new(0.5, -1.0, 0.0), Vec3::new(0.5, 0.0, 0.0), [0.5, 0.5, 0.0]),
-            (Vec3::new(1.0, 1.0, 0.0), Vec3::new(0.5, 0.5, 0.0), [0.0, 0.5, 0.5]),
-            (Vec3::new(0.25, 0.25, 3.0), Vec3::new(0.25, 0.25, 0.0), [0.5, 0.25, 0.25]),
+            (
+                Vec3::new(0.5, -1.0, 0.0),
+                Vec3::new(0.5, 0.0, 0.0),
+                [0.5, 0.5, 0.0],
+            ),
+            (
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::new(0.5, 0.5, 0.0),
+                [0.0, 0.5, 0.5],
+            ),
+            (
+                Vec3::new(0.25, 0.25, 3.0),
+                Vec3::new(0.25, 0.25, 0.0),
+                [0.5, 0.25, 0.25],
+            ),
         ];
         for (p, want, bary) in cases {
             let (q, w) = closest_on_triangle(p, a, b, c);
             assert!(q.distance(want) < 1e-6, "{p}: {q} vs {want}");
-            assert!(w.iter().zip(bary).all(|(x, y)| (x - y).abs() < 1e-6), "{p}: {w:?}");
-            let (q64, _) = closest_on_triangle_f64(p.as_dvec3(), a.as_dvec3(), b.as_dvec3(), c.as_dvec3());
+            assert!(
+                w.iter().zip(bary).all(|(x, y)| (x - y).abs() < 1e-6),
+                "{p}: {w:?}"
+            );
+            let (q64, _) =
+                closest_on_triangle_f64(p.as_dvec3(), a.as_dvec3(), b.as_dvec3(), c.as_dvec3());
             assert!(q64.distance(want.as_dvec3()) < 1e-9);
         }
     }

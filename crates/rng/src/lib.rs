@@ -129,7 +129,10 @@ mod tests {
         }
         let mean = sum / n as f64;
         let var = sq / n as f64 - mean * mean;
-        assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.05, "{mean} {var}");
+        assert!(
+            mean.abs() < 0.03 && (var - 1.0).abs() < 0.05,
+            "{mean} {var}"
+        );
     }
 
     #[test]
@@ -139,7 +142,10 @@ mod tests {
         for _ in 0..5_000 {
             counts[r.below(5)] += 1;
         }
-        assert!(counts.iter().all(|&c| (850..1150).contains(&c)), "{counts:?}");
+        assert!(
+            counts.iter().all(|&c| (850..1150).contains(&c)),
+            "{counts:?}"
+        );
         let mut v: Vec<usize> = (0..100).collect();
         r.shuffle(&mut v);
         assert_ne!(v, (0..100).collect::<Vec<_>>());

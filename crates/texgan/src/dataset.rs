@@ -65,7 +65,11 @@ impl Outfit {
             }
         };
         let shirt = (colour(&mut r), pattern(&mut r), r.next_f32());
-        let trousers = (colour(&mut r) * 0.7, pattern(&mut r), 0.3 + 0.7 * r.next_f32());
+        let trousers = (
+            colour(&mut r) * 0.7,
+            pattern(&mut r),
+            0.3 + 0.7 * r.next_f32(),
+        );
         let dress = r.next_f32() < 0.2;
         let print = (r.next_f32() < 0.6).then(|| (colour(&mut r), 0.03 + 0.05 * r.next_f32()));
         let hair = (
@@ -199,7 +203,9 @@ pub fn render_pair(
             .flatten()
             .any(|&i| i as usize >= positions.len())
     {
-        return Err(Error::MeshShape("posed positions, rest positions and triangles"));
+        return Err(Error::MeshShape(
+            "posed positions, rest positions and triangles",
+        ));
     }
     let frame = Frame::fit(positions, size, 0.03);
     let colour = |t: u32, b: [f32; 3]| {

@@ -345,8 +345,8 @@ impl GeneratorConfig {
                 source: e,
             })
         })?;
-        let config: Self = serde_json::from_str(&text)
-            .map_err(|e| crate::Error::weights(&json_path, e))?;
+        let config: Self =
+            serde_json::from_str(&text).map_err(|e| crate::Error::weights(&json_path, e))?;
         if !(3..=10).contains(&config.depth) || !(1..=512).contains(&config.width) {
             return Err(crate::Error::weights(
                 &json_path,
@@ -442,7 +442,10 @@ pub fn predict_back(
         to_tensor(&[front], false, &device),
         to_tensor(&[mask], true, &device),
     ));
-    Ok(crate::dataset::masked(&out, &crate::dataset::mirrored(mask)))
+    Ok(crate::dataset::masked(
+        &out,
+        &crate::dataset::mirrored(mask),
+    ))
 }
 
 /// Conditional PatchGAN (70×70 receptive field at 3 + 2 layers) on (front, back) pairs, returning its

@@ -57,7 +57,8 @@ fn batch_indices(n: usize, batch: usize, seed: u64, step: usize) -> Vec<usize> {
             let i = step * batch + k;
             let (epoch, pos) = (i / n, i % n);
             let mut order: Vec<usize> = (0..n).collect();
-            Lcg64::new(seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)).shuffle(&mut order);
+            Lcg64::new(seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
+                .shuffle(&mut order);
             order[pos]
         })
         .collect()

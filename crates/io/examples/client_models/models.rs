@@ -2,7 +2,7 @@
 
 use glam::{Quat, Vec3};
 use manikin_io::gltf::{
-    top4_weights, Channel, Animation, Interpolation, Joint, Document, MorphTarget, Property,
+    top4_weights, Animation, Channel, Document, Interpolation, Joint, MorphTarget, Property,
 };
 use manikin_io::{Mesh, RgbaImage};
 

@@ -1468,9 +1468,7 @@ pub fn sample_params(model: &Model, seed: u64) -> crate::Params {
     } else {
         (vec![], vec![])
     };
-    let mut normal = |sigma: f64| {
-        (rng.normal() * sigma) as f32
-    };
+    let mut normal = |sigma: f64| (rng.normal() * sigma) as f32;
     let betas = (0..model.num_betas()).map(|_| normal(1.0)).collect();
     let expression = (0..model.num_expression()).map(|_| normal(0.5)).collect();
     let mut u = |lo: f64, hi: f64| (lo + (hi - lo) * rng.next_f64()) as f32;
