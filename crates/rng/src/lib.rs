@@ -77,7 +77,7 @@ impl SplitMix64 {
     }
 }
 
-/// Knuth's MMIX linear congruential generator, for [`Lcg64::permutation`] only.
+/// Knuth's MMIX linear congruential generator, for [`Lcg64::shuffle`] only.
 ///
 /// Its low bits are weak; only the high 31 bits are used. Kept because the shipped back-texture weights were
 /// trained on the data order it gives: new code draws from [`SplitMix64`].
