@@ -11,13 +11,8 @@ use manikin::smplx::{builtin, joints::PARENTS, LoadOptions, Model, Params};
 /// A random model with the official file's sizes and sparsity (synthetic; timing only).
 fn real_size_model() -> Model {
     let (v, f, j) = (10_475usize, 20_908usize, 55usize);
-    let mut state = 0x1234_5678_9abc_def0u64;
-    let mut rnd = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = manikin::rng::SplitMix64::new(0x1234_5678_9abc_def0);
+    let mut rnd = move || rng.next_f64();
     let mut npz = Npz::default();
     let floats = |n: usize, s: f64, r: &mut dyn FnMut() -> f64| {
         (0..n).map(|_| ((r() - 0.5) * s) as f32).collect::<Vec<_>>()

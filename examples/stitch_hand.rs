@@ -13,7 +13,7 @@ use glam::Vec3;
 use manikin::avatar::{replace_hands, BodyMesh, HandOptions, HandSource};
 use manikin::io::obj;
 use manikin::smplx::{builtin, LoadOptions};
-use manikin::texgan::render::{render, Frame, View};
+use manikin::texgan::render::{render, Frame, Shading, View};
 
 fn fail(msg: &str) -> ! {
     eprintln!("error: {msg}");
@@ -106,7 +106,7 @@ fn main() {
             .filter(|q| q.distance(wrist) < 0.16)
             .collect();
         let frame = Frame::fit(&near, 400, 0.05);
-        render(&p, tris, &frame, View::Front, true, &|t, _| {
+        render(&p, tris, &frame, View::Front, Shading::Lit, &|t, _| {
             if tris[t as usize].iter().any(|&v| seam(v)) {
                 Vec3::new(0.9, 0.35, 0.3)
             } else {

@@ -6,7 +6,7 @@ use manikin::smplx::{builtin, LoadOptions, Params};
 use manikin::texgan::atlas::{bake, Projected};
 use manikin::texgan::dataset::{render_pair, Outfit};
 use manikin::texgan::metrics::{psnr, Planes};
-use manikin::texgan::render::{render, View};
+use manikin::texgan::render::{render, Shading, View};
 
 #[test]
 fn the_baked_atlas_reproduces_both_views() {
@@ -74,7 +74,7 @@ fn the_baked_atlas_reproduces_both_views() {
             model.faces(),
             &pair.frame,
             view,
-            false,
+            Shading::Flat,
             &texture,
         );
         let db = psnr(&Planes::rgb(original), &Planes::rgb(&again.image)).unwrap();

@@ -31,13 +31,8 @@ fn max_angle(a: &Clip, b: &Clip) -> f64 {
 }
 
 fn noisy(clip: &Clip, deg: f64, seed: u64) -> Clip {
-    let mut s = seed;
-    let mut n = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    let mut rng = manikin_rng::SplitMix64::new(seed);
+    let mut n = || rng.next_f64() - 0.5;
     let rotations = clip
         .rotations
         .iter()

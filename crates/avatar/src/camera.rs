@@ -1,7 +1,7 @@
 //! Where the body sits in the photo: the weak-perspective frame that maps the fitted body onto its keypoints.
 
 use manikin_io::openpose::Person;
-use manikin_smplx::fit::openpose_targets;
+use manikin_smplx::fit::{openpose_targets, KeypointParts};
 use manikin_smplx::Output;
 use manikin_texgan::render::Frame;
 
@@ -14,7 +14,7 @@ use crate::{Error, Result};
 /// [`Error::TooFewKeypoints`] with fewer than three body keypoints; [`Error::NotAFrontView`] when the best scale
 /// is not positive (the keypoints are mirrored, upside down or collapsed to a point).
 pub fn frame_from_keypoints(posed: &Output, person: &Person, size: u32) -> Result<Frame> {
-    let targets = openpose_targets(person, false, false);
+    let targets = openpose_targets(person, KeypointParts::BODY);
     // x_img = s·(X − x0), y_img = s·(y0 − Y): linear in (s, a = −s·x0, b = s·y0).
     let (mut sxx, mut sx, mut n, mut sxu, mut su) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let (mut syy, mut sy, mut syv, mut sv) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);

@@ -10,12 +10,14 @@
 //! | [`demo`] | the **synthetic** demo body and front, and the front/back data set on the built-in body | [`demo::synthetic_pair`] |
 //! | [`pipeline`] | the stages in order: body, front, hands, back, texture, motion, export | [`AvatarBuilder`], [`Avatar`], [`Stage`] |
 //!
-//! ```no_run
-//! use manikin_avatar::AvatarBuilder;
-//! // Built-in body, synthetic demo front, shipped GAN weights, built-in walk.
-//! let avatar = AvatarBuilder::default().build(|stage| println!("{}: {}", stage.name, stage.detail))?;
-//! avatar.write_glb("out/avatar.glb")?;
-//! assert!(avatar.summary.watertight);
+//! ```
+//! use manikin_avatar::{AvatarBuilder, Motion};
+//! // Built-in body, synthetic demo front, shipped GAN weights; the rest pose instead of a walk.
+//! let builder = AvatarBuilder { motion: Motion::Still, ..Default::default() };
+//! let avatar = builder.build(|stage| println!("{}: {}", stage.name, stage.detail))?;
+//! assert!(avatar.summary.watertight && avatar.summary.synthetic_input);
+//! let glb = avatar.glb()?; // or `avatar.write_glb("out/avatar.glb")`
+//! assert_eq!(&glb[..4], b"glTF");
 //! # Ok::<(), manikin_avatar::Error>(())
 //! ```
 

@@ -33,12 +33,12 @@ use manikin_io::bvh::Bvh;
 use manikin_io::gltf::Document;
 use manikin_io::openpose::Person;
 use manikin_io::RgbaImage;
-use manikin_smplx::fit::{openpose_targets, Camera, FitOptions};
+use manikin_smplx::fit::{openpose_targets, Camera, FitOptions, KeypointParts};
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake, Atlas, Projected};
 use manikin_texgan::dataset::{masked, mirrored};
 use manikin_texgan::gan::{predict_back, shipped, Backend, Generator};
-use manikin_texgan::render::{render, Frame, View};
+use manikin_texgan::render::{render, Frame, Shading, View};
 
 use crate::camera::frame_from_keypoints;
 use crate::hands::{replace_hands, HandOptions, StitchedBody};
@@ -378,7 +378,7 @@ fn body(
     let (params, how) = match (keypoints, params) {
         (Some(person), _) => {
             let front = front.ok_or(Error::KeypointsWithoutFront)?;
-            let targets = openpose_targets(person, true, true);
+            let targets = openpose_targets(person, KeypointParts::ALL);
             let found = targets.iter().filter(|t| t.weight > 0.0).count();
             if found < MIN_FIT_KEYPOINTS {
                 return Err(Error::TooFewKeypoints {
@@ -736,7 +736,7 @@ impl Avatar {
             &self.body.mesh.triangles,
             &frame,
             View::Front,
-            true,
+            Shading::Lit,
             &|tri, bary| {
                 let uv = ft[tri as usize]
                     .iter()

@@ -7,7 +7,9 @@ use anyhow::{anyhow, bail, Result};
 use manikin::io::npz::{Array, Npz};
 use manikin::io::openpose::Keypoints;
 use manikin::rng::SplitMix64;
-use manikin::smplx::fit::{aligned_error, openpose_targets, Camera, FitOptions, Target2, Target3};
+use manikin::smplx::fit::{
+    aligned_error, openpose_targets, Camera, FitOptions, KeypointParts, Target2, Target3,
+};
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
 use plotters::prelude::*;
 
@@ -274,7 +276,7 @@ fn fit_openpose(
         Some(p) => Model::read(p, &LoadOptions::default())?,
         None => builtin::model(&LoadOptions::default())?,
     };
-    let targets = openpose_targets(person, true, true);
+    let targets = openpose_targets(person, KeypointParts::ALL);
     let camera = Camera::for_image(
         width,
         height,

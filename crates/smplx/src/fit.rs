@@ -1117,14 +1117,36 @@ impl Model {
     }
 }
 
-/// OpenPose BODY_25 + hands + face keypoints of one person as 2-D targets (confidence as weight). Left out:
-/// undetected points (confidence 0) and the body points SMPLify-X ignores (OpenPose's neck and hips sit elsewhere
-/// than SMPL-X's joints). Face points 17..68 map to the 51 static landmarks.
+/// Which parts of an OpenPose detection become targets (the body always does).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct KeypointParts {
+    /// The 2 × 21 hand points.
+    pub hands: bool,
+    /// The 51 static face points.
+    pub face: bool,
+}
+
+impl KeypointParts {
+    /// Body, hands and face.
+    pub const ALL: Self = Self {
+        hands: true,
+        face: true,
+    };
+    /// The body only.
+    pub const BODY: Self = Self {
+        hands: false,
+        face: false,
+    };
+}
+
+/// OpenPose BODY_25 + hands + face keypoints of one person as 2-D targets (confidence as weight), the parts
+/// `parts` names. Left out: undetected points (confidence 0) and the body points SMPLify-X ignores (OpenPose's
+/// neck and hips sit elsewhere than SMPL-X's joints). Face points 17..68 map to the 51 static landmarks.
 pub fn openpose_targets(
     person: &manikin_io::openpose::Person,
-    hands: bool,
-    face: bool,
+    parts: KeypointParts,
 ) -> Vec<Target2> {
+    let KeypointParts { hands, face } = parts;
     let mut out = Vec::new();
     let mut push = |kp: u8, p: &[f32; 3], w: f32| {
         if p[2] > 0.0 && w > 0.0 {

@@ -3,7 +3,9 @@
 use std::sync::OnceLock;
 
 use manikin_io::openpose::Person;
-use manikin_smplx::fit::{aligned_error, openpose_targets, Camera, FitOptions, Target2, Target3};
+use manikin_smplx::fit::{
+    aligned_error, openpose_targets, Camera, FitOptions, KeypointParts, Target2, Target3,
+};
 use manikin_smplx::{builtin, Error, LoadOptions, Model, Params};
 
 fn model() -> &'static Model {
@@ -131,7 +133,7 @@ fn openpose_points_map_to_smplx_keypoints() {
             .collect(),
         ..Default::default()
     };
-    let t = openpose_targets(&person, true, true);
+    let t = openpose_targets(&person, KeypointParts::ALL);
     // BODY_25 point 0 (nose) is SMPL-X keypoint 55; neck and hips (1, 9, 12) are left out.
     assert_eq!((t[0].keypoint, t[0].weight), (55, 0.9));
     assert_eq!(t.iter().filter(|x| x.pixel.y == 0.0).count(), 22);

@@ -6,7 +6,7 @@
 use glam::{Vec2, Vec3};
 use manikin_io::{Rgba, RgbaImage};
 
-use crate::render::{raster, render, Frame, View};
+use crate::render::{raster, render, Frame, Shading, View};
 use crate::{Error, Result};
 
 /// An image seen from one side, with the orthographic frame it was taken in.
@@ -78,9 +78,14 @@ pub fn bake(
     let depth: Vec<Vec<f32>> = views
         .iter()
         .map(|v| {
-            render(positions, triangles, &v.frame, v.view, false, &|_, _| {
-                Vec3::ONE
-            })
+            render(
+                positions,
+                triangles,
+                &v.frame,
+                v.view,
+                Shading::Flat,
+                &|_, _| Vec3::ONE,
+            )
             .depth
         })
         .collect();

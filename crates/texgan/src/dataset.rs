@@ -9,7 +9,7 @@ use glam::Vec3;
 use manikin_io::RgbaImage;
 use manikin_rng::SplitMix64;
 
-use crate::render::{render, Frame, View};
+use crate::render::{render, Frame, Shading, View};
 use crate::{Error, Result};
 
 /// A surface pattern of a garment.
@@ -213,8 +213,22 @@ pub fn render_pair(
         let at = (0..3).map(|k| rest[tri[k] as usize] * b[k]).sum::<Vec3>();
         outfit.paint(at)
     };
-    let f = render(positions, triangles, &frame, View::Front, true, &colour);
-    let b = render(positions, triangles, &frame, View::Back, true, &colour);
+    let f = render(
+        positions,
+        triangles,
+        &frame,
+        View::Front,
+        Shading::Lit,
+        &colour,
+    );
+    let b = render(
+        positions,
+        triangles,
+        &frame,
+        View::Back,
+        Shading::Lit,
+        &colour,
+    );
     Ok(Pair {
         front: f.image,
         back: b.image,

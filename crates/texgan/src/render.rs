@@ -112,15 +112,23 @@ pub(crate) fn raster(
     }
 }
 
+/// How a rendered surface point's colour is shaded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shading {
+    /// Lambert-shaded by a light from the camera side.
+    Lit,
+    /// The colour as given (an already shaded texture, a depth or label pass).
+    Flat,
+}
+
 /// Renders `positions`/`triangles` seen from `view` in `frame`; `colour(triangle, barycentrics)` gives each
-/// visible surface point's albedo (RGB 0–1), Lambert-shaded when `lit` (unlit: the colour as given, e.g. for
-/// an already shaded texture).
+/// visible surface point's albedo (RGB 0–1), shaded as `shading` says.
 pub fn render(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     frame: &Frame,
     view: View,
-    lit: bool,
+    shading: Shading,
     colour: &dyn Fn(u32, [f32; 3]) -> Vec3,
 ) -> Rendered {
     let n = frame.size as usize;
@@ -154,7 +162,7 @@ pub fn render(
         }
         let p = triangles[t as usize].map(|v| positions[v as usize]);
         let normal = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
-        let shade = if lit {
+        let shade = if shading == Shading::Lit {
             0.35 + 0.65 * normal.dot(light).abs()
         } else {
             1.0
@@ -199,10 +207,24 @@ mod tests {
             size: 16,
         };
         let colour = |t: u32, _: [f32; 3]| if t < 2 { Vec3::X } else { Vec3::Y };
-        let front = render(&positions, &triangles, &frame, View::Front, true, &colour);
+        let front = render(
+            &positions,
+            &triangles,
+            &frame,
+            View::Front,
+            Shading::Lit,
+            &colour,
+        );
         let px = front.image.get_pixel(8, 8).0;
         assert!(px[1] > 0 && px[0] == 0, "{px:?}");
-        let back = render(&positions, &triangles, &frame, View::Back, true, &colour);
+        let back = render(
+            &positions,
+            &triangles,
+            &frame,
+            View::Back,
+            Shading::Lit,
+            &colour,
+        );
         assert!(back.image.get_pixel(8, 8).0[0] > 0);
         let covered = front.mask.pixels().filter(|p| p.0[0] == 255).count();
         assert_eq!(covered, 64, "an 8 × 8 pixel square");
