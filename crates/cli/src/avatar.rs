@@ -15,7 +15,7 @@ use manikin::texgan::gan::Backend;
 
 use crate::output::{bar, create_dir, reading, write_json, write_png};
 
-/// A front image → a stitched, textured, rigged, animated GLB.
+/// Photo (or the synthetic demo) → stitched, textured, animated GLB, with pictures and a summary.
 ///
 /// Without `--front` it runs on the built-in synthetic body, a synthetic demo front (a procedural outfit the GAN
 /// never saw in training), the shipped GAN weights and the built-in synthetic walk. Writes `OUT/avatar.glb`,

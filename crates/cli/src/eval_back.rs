@@ -14,14 +14,17 @@ use manikin::texgan::gan::{
 use manikin::texgan::metrics::{mse, psnr, ssim, vifp, Planes};
 use manikin::texgan::train::{train_baseline, TrainOptions};
 
-/// Back-texture evaluation: each method predicts the back view from the front view and its mask; the table
+/// Evaluate back-texture methods (PSNR, SSIM, MSE, VIFp) on a test split.
+///
+/// Each method predicts the back view from the front view and its mask; the table
 /// gives PSNR, SSIM, MSE (0–255) and VIFp (sewar's per-channel convention), mean ± standard deviation over the
 /// test split (garments unseen in training).
 ///
 /// Methods: the front copied as the back, the front mirrored, the mean training back (masked to the
 /// silhouette), and the conditional GAN (the shipped weights, or `--generator DIR/generator` from `train-back`).
 /// `--train-baselines STEPS` also trains an autoencoder and a VAE of the same encoder and decoder (no skips) in
-/// the same run. Without `--dataset`, a **synthetic** data set of `--count` bodies at 128² is generated in memory.
+/// the same run. Without `--dataset`, a synthetic data set of `--count` bodies at the
+/// generator's size (128² for the shipped one) is generated in memory.
 #[derive(clap::Args)]
 pub struct Args {
     /// A data-set folder (`{train,val,test}/{front,back,mask}/*.png`).
@@ -53,15 +56,29 @@ pub fn run(args: Args) -> Result<()> {
         baseline_steps,
         picture,
     } = args;
+    let device = Device::flex();
+    let g = match &generator {
+        Some(path) => GeneratorConfig::load(path, &device)?.1,
+        None => shipped(&device)?,
+    };
+    // Everything at the generator's own size: the synthetic pairs, the baselines, the picture.
+    let side = g.side();
     let (train, test) = match &dataset {
         Some(dir) => (
             read_split(dir, Split::Train)?,
             read_split(dir, Split::Test)?,
         ),
-        None => generate(count, 128)?,
+        None => generate(count, side)?,
     };
     if train.is_empty() || test.is_empty() {
         bail!("the data set needs train and test samples");
+    }
+    if let Some(s) = train.iter().chain(&test).find(|s| s.front.width() != side) {
+        bail!(
+            "pair {} is {}², the generator takes {side}²",
+            s.name,
+            s.front.width()
+        );
     }
     println!(
         "{} training and {} test pairs (synthetic unless --dataset is given).",
@@ -69,11 +86,6 @@ pub fn run(args: Args) -> Result<()> {
         test.len()
     );
     let mean = mean_back(&train);
-    let device = Device::flex();
-    let g = match &generator {
-        Some(path) => GeneratorConfig::load(path, &device)?.1,
-        None => shipped(&device)?,
-    };
     // The autoencoder baselines: the generator's encoder and decoder without skips, trained here on the
     // training split with the GAN's optimiser, batches and seed (L1, + KL for the VAE).
     let baselines: Vec<(&str, Generator)> = if baseline_steps > 0 {
@@ -89,7 +101,7 @@ pub fn run(args: Args) -> Result<()> {
                 seed: 1,
                 checkpoint_every: 0,
                 dir: PathBuf::new(),
-                depth: 7,
+                depth: side.ilog2() as usize,
                 width: 16,
                 config: TrainConfig::default(),
                 backend: Backend::Flex,
@@ -137,21 +149,29 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     let mut rows = Vec::new();
-    let mut grid = RgbaImage::new(128 * (methods.len() as u32 + 2), 128 * 4);
+    let mut grid = RgbaImage::new(side * (methods.len() as u32 + 2), side * 4);
+    // The metrics' limits: same shapes; SSIM's 11 × 11 window, VIFp's four scales need 41 × 41.
+    let undefined = |metric: &str| {
+        format!("{metric} is not defined for {side}² images (SSIM needs 11², VIFp 41²)")
+    };
+    let progress = crate::output::bar((methods.len() * test.len()) as u64);
     for (name, predict) in &methods {
+        progress.set_message(*name);
         let mut values: [Vec<f64>; 4] = Default::default();
         for (k, s) in test.iter().enumerate() {
+            progress.inc(1);
             let pred = predict(s)?;
             let (truth, guess) = (Planes::rgb(&s.back), Planes::rgb(&pred));
-            values[0].push(psnr(&truth, &guess).context("prediction and truth differ in size")?);
-            values[1].push(ssim(&truth, &guess).context("prediction and truth differ in size")?);
-            values[2].push(mse(&truth, &guess).context("prediction and truth differ in size")?);
-            values[3].push(vifp(&truth, &guess).context("prediction and truth differ in size")?);
-            if k < 4 && s.front.width() == 128 {
+            values[0].push(psnr(&truth, &guess).context(undefined("PSNR"))?);
+            values[1].push(ssim(&truth, &guess).context(undefined("SSIM"))?);
+            values[2].push(mse(&truth, &guess).context(undefined("MSE"))?);
+            values[3].push(vifp(&truth, &guess).context(undefined("VIFp"))?);
+            if k < 4 {
+                let (x, y) = (i64::from(side), k as i64 * i64::from(side));
                 let col = 2 + rows.len() as u32;
-                image::imageops::overlay(&mut grid, &pred, i64::from(col * 128), k as i64 * 128);
-                image::imageops::overlay(&mut grid, &s.front, 0, k as i64 * 128);
-                image::imageops::overlay(&mut grid, &s.back, 128, k as i64 * 128);
+                image::imageops::overlay(&mut grid, &pred, i64::from(col) * x, y);
+                image::imageops::overlay(&mut grid, &s.front, 0, y);
+                image::imageops::overlay(&mut grid, &s.back, x, y);
             }
         }
         rows.push(Row {
@@ -159,6 +179,7 @@ pub fn run(args: Args) -> Result<()> {
             values,
         });
     }
+    progress.finish_and_clear();
     println!("\n| method | PSNR (dB) | SSIM | MSE | VIFp |\n|---|---|---|---|---|");
     for r in &rows {
         let f = |i: usize, d: usize| {

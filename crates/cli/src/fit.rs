@@ -13,7 +13,7 @@ use manikin::smplx::fit::{
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
 use plotters::prelude::*;
 
-/// Fits the SMPL-X body to keypoints.
+/// Fit SMPL-X to OpenPose keypoints, or run the synthetic fitting experiment.
 ///
 /// With `--openpose FILE.json`: fits the first person of an OpenPose file (BODY_25 + hands + face) and writes
 /// the parameters (`OUT.npz`, the reference package's names) and the mesh (`OUT.obj`).
@@ -130,7 +130,10 @@ fn experiment(bodies: usize) -> Result<Vec<Row>> {
     let mut rows = Vec::new();
 
     let (mut errors, mut times) = (Vec::new(), Vec::new());
+    let progress = crate::output::bar((outs.len() * (1 + NOISE.len())) as u64);
+    progress.set_message("3-D fits");
     for out in &outs {
+        progress.inc(1);
         let targets: Vec<Target3> = out
             .joints
             .iter()
@@ -165,10 +168,12 @@ fn experiment(bodies: usize) -> Result<Vec<Row>> {
     });
 
     for sigma in NOISE {
+        progress.set_message(format!("2-D fits, σ = {sigma} px"));
         let mut noise = SplitMix64::new(0x9E37_79B9 ^ u64::from(sigma.to_bits()));
         let (mut pa, mut pa55, mut reproj, mut times) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for (i, out) in outs.iter().enumerate() {
+            progress.inc(1);
             let at = glam::Vec3::new(0.1 * ((i % 5) as f32 - 2.0), 0.3, -3.2);
             let clean: Vec<glam::Vec2> =
                 out.joints.iter().map(|&p| camera.project(p, at)).collect();
@@ -212,6 +217,7 @@ fn experiment(bodies: usize) -> Result<Vec<Row>> {
             median_ms: median(&mut times),
         });
     }
+    progress.finish_and_clear();
     Ok(rows)
 }
 

@@ -37,19 +37,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Photo (or the synthetic demo) → stitched, textured, animated GLB, with pictures and a summary.
     Avatar(avatar::Args),
-    /// BVH motion capture (any common convention) → the SMPL-X body animated, as GLB.
     Retarget(retarget::Args),
-    /// Pose SMPL-X bodies from a parameter file (`.npz`, the reference package's names).
     Smplx(smplx::Args),
-    /// Fit SMPL-X to OpenPose keypoints, or run the synthetic fitting experiment.
     Fit(fit::Args),
-    /// Train the back-texture GAN (resumes from its checkpoint when run again).
     TrainBack(train_back::Args),
-    /// Evaluate back-texture methods (PSNR, SSIM, MSE, VIFp) on a test split.
     EvalBack(eval_back::Args),
-    /// Write the built-in synthetic body as an SMPL-X `.npz` model file.
     MakeBody(make_body::Args),
 }
 

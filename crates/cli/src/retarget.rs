@@ -11,7 +11,7 @@ use manikin::io::bvh::Bvh;
 use manikin::io::gltf::{client_expectations, glb_bytes};
 use manikin::smplx::{builtin, LoadOptions, Model};
 
-/// Retargets a BVH file onto the SMPL-X body and writes a skinned, animated GLB.
+/// BVH motion capture (any common convention) → the SMPL-X body animated, as GLB.
 ///
 /// The naming convention (CMU/MotionBuilder, Mixamo, CMU ASF, LAFAN-style, "Chest/Collar", Rigify, Kinect) is
 /// detected from the joint names, or given with `--map`; units and up axis are told from the skeleton. Fingers
@@ -43,6 +43,9 @@ pub struct Args {
     /// Also write what a glTF client should find in the GLB (for `tests/clients/check.mjs`).
     #[arg(long)]
     expect: Option<PathBuf>,
+    /// Print the report as JSON on standard output (instead of the report lines).
+    #[arg(long)]
+    json: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -55,7 +58,16 @@ pub fn run(args: Args) -> Result<()> {
         model,
         flat_hands,
         expect,
+        json,
     } = args;
+    // Report lines go to standard output unless the report is printed as JSON at the end.
+    macro_rules! say {
+        ($($arg:tt)*) => {
+            if !json {
+                println!($($arg)*);
+            }
+        };
+    }
     let source_bvh = match &bvh {
         Some(p) => crate::output::reading(p, Bvh::read(p))?,
         None => {
@@ -71,7 +83,7 @@ pub fn run(args: Args) -> Result<()> {
             let walk = out.with_file_name("walk.bvh");
             crate::output::create_parent(&walk)?;
             b.write(&walk)?;
-            println!(
+            say!(
                 "no --bvh: using the built-in synthetic walk (written to {})",
                 walk.display()
             );
@@ -102,14 +114,14 @@ pub fn run(args: Args) -> Result<()> {
         .filter(|s| !retarget.map.pairs.values().any(|v| v == s))
         .map(|s| skeleton.names[s].as_str())
         .collect();
-    println!(
+    say!(
         "joint map: {} ({} SMPL-X joints driven; source units {:?}, leg scale {:.3})",
         retarget.map.convention,
         retarget.map.pairs.len(),
         retarget.units,
         retarget.scale
     );
-    println!(
+    say!(
         "source joints not used: {}",
         if unmapped_source.is_empty() {
             "none".into()
@@ -118,7 +130,7 @@ pub fn run(args: Args) -> Result<()> {
         }
     );
     let undriven = retarget.map.unmapped(&target);
-    println!(
+    say!(
         "SMPL-X joints without a source joint ({}; links between mapped joints follow them, the others keep their rest pose, fingers {}): {}",
         undriven.len(),
         if flat_hands { "flat" } else { "relaxed" },
@@ -126,7 +138,7 @@ pub fn run(args: Args) -> Result<()> {
     );
     let moved = retarget.apply(&skeleton, &clip)?;
     let q = retarget.quality(&skeleton, &clip, &moved);
-    println!(
+    say!(
         "retargeted {} frames at {:.1} fps ({:.2} s): bones within {:.2}° of the source (mean {:.2}°), lowest foot {:+.3} m",
         moved.frames(),
         moved.fps,
@@ -158,7 +170,7 @@ pub fn run(args: Args) -> Result<()> {
     let bytes = glb_bytes(&glb)?;
     crate::output::create_parent(&out)?;
     manikin::io::write_atomic(&out, &bytes)?;
-    println!(
+    say!(
         "wrote {} ({} frames at {} fps, {:.2} s, {:.1} MB)",
         out.display(),
         final_clip.frames(),
@@ -174,7 +186,26 @@ pub fn run(args: Args) -> Result<()> {
             &[0.0, 0.3 * d, 0.77 * d, 0.95 * d],
         )?;
         crate::output::write_json(&path, &e)?;
-        println!("wrote {}", path.display());
+        say!("wrote {}", path.display());
+    }
+    if json {
+        let report = serde_json::json!({
+            "convention": retarget.map.convention.to_string(),
+            "driven_joints": retarget.map.pairs.len(),
+            "undriven_joints": undriven,
+            "unused_source_joints": unmapped_source,
+            "source_units": format!("{:?}", retarget.units),
+            "leg_scale": retarget.scale,
+            "frames": final_clip.frames(),
+            "fps": final_clip.fps,
+            "duration_s": final_clip.duration(),
+            "max_bone_deg": q.max_bone_deg,
+            "mean_bone_deg": q.mean_bone_deg,
+            "lowest_foot_m": q.lowest_foot_m,
+            "glb": out,
+            "glb_bytes": bytes.len(),
+        });
+        println!("{}", serde_json::to_string_pretty(&report)?);
     }
     Ok(())
 }

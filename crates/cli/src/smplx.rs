@@ -6,7 +6,7 @@ use anyhow::{anyhow, bail, Result};
 use manikin::io::npz::{Array, Npz};
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
 
-/// Poses SMPL-X bodies from a parameter file.
+/// Pose SMPL-X bodies from a parameter file (`.npz`, the reference package's names).
 ///
 /// The parameter file holds the reference package's names, batch first (`betas`, `expression`, `global_orient`,
 /// `body_pose`, `jaw_pose`, `leye_pose`, `reye_pose`, `left_hand_pose`, `right_hand_pose`, `transl`); missing

@@ -18,7 +18,9 @@ use plotters::prelude::*;
 
 use crate::output::create_dir;
 
-/// Trains the back-texture GAN on the **synthetic** front/back data set (or `--dataset DIR` with
+/// Train the back-texture GAN (resumes from its checkpoint when run again).
+///
+/// Trains on the synthetic front/back data set (or `--dataset DIR` with
 /// `{train,val,test}/{front,back,mask}`), with a progress bar, periodic validation PSNR/SSIM, sample grids, a
 /// loss curve and checkpoints that resume after an interruption (run the same command again). The defaults are
 /// the shipped weights' recipe.
