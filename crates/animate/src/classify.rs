@@ -23,6 +23,10 @@ const LENGTH: usize = 32;
 
 impl Sequence {
     /// Checks the sequence: at least one frame, 20 finite joint positions in each.
+    ///
+    /// # Errors
+    /// [`Error::Value`](crate::Error::Value) when there are no frames or a position is not finite;
+    /// [`Error::Shape`](crate::Error::Shape) when a frame does not hold 20 joints.
     pub fn check(&self) -> Result<()> {
         if self.frames.is_empty() {
             return Err(value_error("sequence", "no frames"));
@@ -54,6 +58,9 @@ fn check_fps(fps: f64) -> Result<()> {
 /// Per-frame features: the 19 bone directions in a body-centred frame (pelvis origin, hips defining the
 /// heading, yaw removed), the pelvis height over the lowest foot relative to the leg length, and the pelvis's
 /// horizontal speed in body lengths per second (zero for the first frame).
+///
+/// # Errors
+/// As [`Sequence::check`]; [`Error::Value`](crate::Error::Value) when `fps` is not positive and finite.
 pub fn features(seq: &Sequence, fps: f64) -> Result<Vec<Vec<f64>>> {
     seq.check()?;
     check_fps(fps)?;
@@ -211,6 +218,11 @@ impl Report {
 /// subjects. `gallery_labels` (same order as `gallery`) may be shuffled for a chance-level control. Fails on a
 /// bad sequence or rate, a label count that is not the gallery's, or a query whose subject is the only one in
 /// the gallery (nothing to match against).
+///
+/// # Errors
+/// [`Error::Shape`](crate::Error::Shape) when `gallery_labels` and `gallery` differ in length;
+/// [`Error::Value`](crate::Error::Value) when a query's subject is the only one in the gallery; the errors of
+/// [`features`] for a bad sequence or rate.
 pub fn evaluate(
     queries: &[Sequence],
     gallery: &[Sequence],

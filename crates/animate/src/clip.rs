@@ -23,6 +23,11 @@ pub struct Skeleton {
 
 impl Skeleton {
     /// A skeleton from its parts, checked: equal lengths, parents before children, finite offsets.
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) when `names`, `parents` and `offsets` differ in length or are empty;
+    /// [`Error::Value`](crate::Error::Value) when a parent does not come before its child, a joint other than the
+    /// first has no parent, or an offset is not finite.
     pub fn new(
         names: Vec<String>,
         parents: Vec<Option<usize>>,
@@ -59,6 +64,10 @@ impl Skeleton {
     }
 
     /// The skeleton with oriented rest joints (one unit quaternion per joint, relative to its parent).
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) when `rest` is not one rotation per joint;
+    /// [`Error::Value`](crate::Error::Value) when one is not a finite unit quaternion.
     pub fn with_rest_rotations(mut self, rest: Vec<DQuat>) -> Result<Self> {
         if rest.len() != self.len() {
             return Err(shape_error(
@@ -90,6 +99,9 @@ impl Skeleton {
     }
 
     /// The hierarchy of a BVH file (end sites dropped).
+    ///
+    /// # Errors
+    /// As [`Skeleton::new`] (e.g. a file with several roots).
     pub fn from_bvh(bvh: &Bvh) -> Result<Self> {
         Self::new(
             bvh.joints.iter().map(|j| j.name.clone()).collect(),
@@ -99,6 +111,9 @@ impl Skeleton {
     }
 
     /// The SMPL-X skeleton of `model` with shape `betas` (rest joints regressed from the shaped mesh).
+    ///
+    /// # Errors
+    /// [`Error::Body`](crate::Error::Body) when the forward pass refuses `betas` (too many values, NaN).
     pub fn smplx(model: &manikin_smplx::Model, betas: &[f32]) -> Result<Self> {
         let rest = model
             .forward(&manikin_smplx::Params {
@@ -181,6 +196,11 @@ pub struct Clip {
 
 impl Clip {
     /// A clip from its parts, checked (sizes, finite values, unit quaternions, positive fps).
+    ///
+    /// # Errors
+    /// [`Error::Value`](crate::Error::Value) when `fps` is not positive and finite, a rotation is not a finite
+    /// unit quaternion or a root position is not finite; [`Error::Shape`](crate::Error::Shape) when `joints` is 0,
+    /// `root` is empty or `rotations` is not `joints × root.len()` long.
     pub fn new(fps: f64, joints: usize, rotations: Vec<DQuat>, root: Vec<DVec3>) -> Result<Self> {
         if !(fps.is_finite() && fps > 0.0) {
             return Err(value_error(
@@ -245,6 +265,9 @@ impl Clip {
     }
 
     /// The skeleton and motion of a BVH file (Euler channels composed in their listed order).
+    ///
+    /// # Errors
+    /// As [`Skeleton::new`]; [`Error::Value`](crate::Error::Value) when the file has no frames.
     pub fn from_bvh(bvh: &Bvh) -> Result<(Skeleton, Clip)> {
         let skeleton = Skeleton::from_bvh(bvh)?;
         let (nj, nf) = (bvh.joints.len(), bvh.num_frames());
@@ -273,6 +296,11 @@ impl Clip {
     /// Rotations solved from joint positions only (Kinect-style tracks): each joint's world rotation turns its
     /// rest child directions onto the observed ones — the shortest arc from the parent's frame for one child
     /// (twist is not observable), Kabsch for several (pelvis, chest). `skeleton` gives the rest directions.
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) when a frame has not one position per joint of `skeleton`, or
+    /// `positions` is empty; [`Error::Value`](crate::Error::Value) when a position is not finite or `fps` is not
+    /// positive and finite.
     pub fn from_positions(skeleton: &Skeleton, positions: &[Vec<DVec3>], fps: f64) -> Result<Clip> {
         let nj = skeleton.len();
         let rest = skeleton.rest_positions();

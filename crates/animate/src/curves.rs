@@ -297,17 +297,29 @@ fn smallest(lo: usize, hi: usize, mut ok: impl FnMut(usize) -> Result<bool>) -> 
 
 impl MotionCurves {
     /// Fits curves to a clip.
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) on a clip of fewer than 4 frames;
+    /// [`Error::Spline`](crate::Error::Spline) when a curve's B-spline fit fails.
     pub fn fit(clip: &Clip, how: CurveFit) -> Result<Self> {
         Self::fit_inner(clip, how, false).map(|(c, _, _)| c)
     }
 
     /// Fits periodic curves, so the clip loops without a seam (the root's net displacement per period is kept
     /// as [`MotionCurves::drift`]).
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) on a clip of fewer than 4 frames;
+    /// [`Error::Spline`](crate::Error::Spline) when a curve's B-spline fit fails.
     pub fn fit_loop(clip: &Clip, how: CurveFit) -> Result<Self> {
         Self::fit_inner(clip, how, true).map(|(c, _, _)| c)
     }
 
     /// Compresses a clip: the fewest control points per curve within `max_deg` degrees and `root_m` metres.
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) on a clip of fewer than 4 frames;
+    /// [`Error::Spline`](crate::Error::Spline) when a curve's B-spline fit fails.
     pub fn compress(clip: &Clip, max_deg: f64, root_m: f64) -> Result<Compressed> {
         let (curves, max_error, root_error) =
             Self::fit_inner(clip, CurveFit::Tolerance { max_deg, root_m }, false)?;
@@ -464,12 +476,19 @@ impl MotionCurves {
     }
 
     /// The motion sampled at `fps` over `[0, duration]` (`duration` seconds; defaults to the curves' own).
+    ///
+    /// # Errors
+    /// [`Error::Value`](crate::Error::Value) when `fps` is not positive and finite, the duration is negative or
+    /// not finite, or the result would have more than 10 million frames.
     pub fn resample(&self, fps: f64, duration: Option<f64>) -> Result<Clip> {
         self.warp(fps, duration.unwrap_or(self.duration), |t| t)
     }
 
     /// The motion sampled at `fps` for `duration` seconds through a time warp: output time `t` shows the
     /// motion at `warp(t)` (slow motion, ease-in/out, speed ramps).
+    ///
+    /// # Errors
+    /// As [`MotionCurves::resample`], and [`Error::Value`](crate::Error::Value) when `warp` returns NaN.
     pub fn warp(&self, fps: f64, duration: f64, warp: impl Fn(f64) -> f64) -> Result<Clip> {
         if !(fps > 0.0 && fps.is_finite() && duration >= 0.0 && duration.is_finite()) {
             return Err(value_error(
@@ -495,6 +514,12 @@ impl MotionCurves {
     }
 
     /// C² motion through keyframes `(time, local rotations, root)` (at least two; times increasing).
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) on fewer than 2 keys; [`Error::Value`](crate::Error::Value) when the
+    /// keys' rotation counts differ or are 0, the times are not finite and increasing, or the first key is not at
+    /// time 0; [`Error::Spline`](crate::Error::Spline) when a curve cannot be fitted through the keys (a NaN
+    /// rotation or root).
     pub fn keyframes(keys: &[(f64, Vec<DQuat>, DVec3)]) -> Result<Self> {
         if keys.len() < 2 {
             return Err(shape_error(
@@ -568,6 +593,10 @@ impl MotionCurves {
 }
 
 /// Smooths a noisy clip (noise σ in degrees per rotation axis) and returns it at the same frames.
+///
+/// # Errors
+/// [`Error::Shape`](crate::Error::Shape) on a clip of fewer than 4 frames; [`Error::Spline`](crate::Error::Spline)
+/// when a curve's B-spline fit fails.
 pub fn smooth(clip: &Clip, noise_deg: f64) -> Result<Clip> {
     MotionCurves::fit(clip, CurveFit::Smooth { noise_deg })?
         .resample(clip.fps, Some(clip.duration()))
@@ -575,6 +604,11 @@ pub fn smooth(clip: &Clip, noise_deg: f64) -> Result<Clip> {
 
 /// A blend of two clips on the same skeleton: `b` is stretched to `a`'s length, rotations slerped with weight
 /// `w` (0 = `a`, 1 = `b`), roots interpolated.
+///
+/// # Errors
+/// [`Error::Shape`](crate::Error::Shape) when `a` and `b` have different joint counts or `b` has fewer than 4
+/// frames; [`Error::Spline`](crate::Error::Spline) when fitting `b` fails; [`Error::Value`](crate::Error::Value)
+/// when `w` is not finite.
 pub fn blend(a: &Clip, b: &Clip, w: f64) -> Result<Clip> {
     if a.joints != b.joints {
         return Err(shape_error(

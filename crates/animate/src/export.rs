@@ -101,6 +101,12 @@ pub fn gltf_model(
 }
 
 /// The glTF model of a skinned `mesh` on `skeleton` (its rest pose), animated by `clip`.
+///
+/// # Errors
+/// [`Error::Shape`](crate::Error::Shape) when `mesh.weights` is not vertices × joints, a morph has not one offset
+/// per vertex, a triangle indexes past the positions, or `clip` is for another number of joints;
+/// [`Error::Io`](crate::Error::Io) when the UV triangles do not fit the triangles or the UVs, or a position or UV
+/// is not finite.
 pub fn gltf_skinned(
     skeleton: &Skeleton,
     mesh: &SkinnedMesh,
@@ -125,6 +131,13 @@ pub fn gltf_skinned(
                 mesh.morphs.iter().map(|m| m.1.len()).collect::<Vec<_>>()
             ),
         });
+    }
+    if let Some(c) = clip.filter(|c| c.joints != nj) {
+        return Err(crate::error::shape_error(
+            "clip",
+            format!("{nj} joints (the skeleton's)"),
+            format!("{} joints", c.joints),
+        ));
     }
     let (geometry, origin) = match mesh.uv {
         Some((vt, ft)) => Mesh::split_uv_seams(mesh.positions, mesh.triangles, vt, ft)?,

@@ -368,6 +368,10 @@ fn action_pose(action: Action, u: f64, a: f64, style: f64) -> (Pose, DVec3) {
 }
 
 /// One synthetic recording of `action` (deterministic in the variation).
+///
+/// # Errors
+/// Only if the generated clip failed [`Clip::new`]'s checks ([`Error::Value`](crate::Error::Value) /
+/// [`Error::Shape`](crate::Error::Shape)), which the built-in actions pass.
 pub fn record(action: Action, v: Variation) -> Result<Recording> {
     let skeleton = subject_skeleton(v.subject);
     let mut style_rng = SplitMix64::new(0x57_1E00 + u64::from(v.subject));
@@ -489,6 +493,9 @@ impl Recording {
 }
 
 /// The whole synthetic data set: `subjects × 10 actions × trials` recordings.
+///
+/// # Errors
+/// As [`record`].
 pub fn dataset(subjects: u32, trials: u32, noise_m: f64) -> Result<Vec<Recording>> {
     let mut out = Vec::new();
     for subject in 1..=subjects {
@@ -510,6 +517,10 @@ pub fn dataset(subjects: u32, trials: u32, noise_m: f64) -> Result<Vec<Recording
 
 /// A rest skeleton for positions-only Kinect tracks: the T-pose bone directions of [`kinect_skeleton`] with
 /// the median bone lengths observed in `positions` (20 joints per frame), root at the median pelvis height.
+///
+/// # Errors
+/// [`Error::Shape`](crate::Error::Shape) when `positions` is empty or a frame does not hold 20 joints;
+/// [`Error::Value`](crate::Error::Value) when the median bone lengths or pelvis height are not finite.
 pub fn kinect_rest_from_positions(positions: &[Vec<DVec3>]) -> Result<Skeleton> {
     let template = subject_skeleton(0);
     if positions.is_empty() || positions.iter().any(|p| p.len() != 20) {

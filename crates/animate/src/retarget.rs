@@ -237,6 +237,9 @@ impl JointMap {
     }
 
     /// The convention that maps the most body joints of `source` (then the most joints); fails listing the required joints it leaves out.
+    ///
+    /// # Errors
+    /// [`Error::UnknownSkeleton`] when no known convention maps every joint of [`REQUIRED`].
     pub fn detect(source: &Skeleton) -> Result<Self> {
         // Body joints (SMPL-X 0–21) first, then everything else: finger names shared between conventions
         // (a CMU file's `LeftHandIndex1`) must not outvote the spine they name differently.
@@ -256,6 +259,10 @@ impl JointMap {
     }
 
     /// A user map from JSON `{"source joint": "smplx joint", …}`.
+    ///
+    /// # Errors
+    /// [`Error::Value`] on malformed JSON; [`Error::UnknownJoint`] when a name is not a joint of `source` or of
+    /// SMPL-X; [`Error::UnknownSkeleton`] when the map leaves out a joint of [`REQUIRED`].
     pub fn from_json(json: &str, source: &Skeleton) -> Result<Self> {
         let raw: BTreeMap<String, String> = serde_json::from_str(json)
             .map_err(|e| crate::error::value_error("joint map JSON", e.to_string()))?;
@@ -364,6 +371,12 @@ fn snap(v: DVec3) -> DVec3 {
 impl Retarget {
     /// Prepares retargeting from `source` (its rest pose as the reference) onto `target`, with `map` (or the
     /// detected convention when `None`).
+    ///
+    /// # Errors
+    /// [`Error::Value`] when a pair of `map` is out of range of the skeletons, or the source's up and left
+    /// directions coincide; [`Error::UnknownSkeleton`] when the map (given or detected) leaves out a joint of
+    /// [`REQUIRED`]; [`Error::UnknownJoint`] when `target` lacks an SMPL-X joint name it is measured by (hips,
+    /// knees, ankles, shoulders, head).
     pub fn new(source: &Skeleton, target: &Skeleton, map: Option<JointMap>) -> Result<Self> {
         let map = match map {
             Some(m) => {
@@ -525,7 +538,17 @@ impl Retarget {
     /// The motion of `clip` (on the source skeleton) on the target skeleton: world rotations transferred relative
     /// to each skeleton's rest (`G_t = C·G_s·C⁻¹·Q`, keeping twist), local rotations for unmapped joints at
     /// identity, root translation scaled with the floor kept.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `clip` does not have one rotation per joint of `source`.
     pub fn apply(&self, source: &Skeleton, clip: &Clip) -> Result<Clip> {
+        if let Some(&s) = self.map.pairs.values().find(|&&s| s >= source.len()) {
+            return Err(crate::error::shape_error(
+                "source skeleton",
+                format!("the skeleton the retargeting was made for (joint {s} mapped)"),
+                format!("{} joints", source.len()),
+            ));
+        }
         if clip.joints != source.len() {
             return Err(crate::error::shape_error(
                 "clip",

@@ -17,6 +17,12 @@ type Frames = Vec<(u64, Vec<DVec3>)>;
 /// Reads every labelled segment under `dir` (which holds `actionLabel.txt` and `joints/`). Positions are turned
 /// from the sensor's frame (x to the sensor's left, person facing −Z) into this crate's (facing +Z, left +X):
 /// a half turn about Y.
+///
+/// # Errors
+/// [`Error::Io`](crate::Error::Io) when `actionLabel.txt` or a joints file cannot be read;
+/// [`Error::Value`](crate::Error::Value) (naming file and line) on a malformed label line (an action before any
+/// sequence, an unknown action, bad frame numbers, a sequence name that is not `sXX_eYY`) or a joints line that is
+/// not a frame number and 60 finite coordinates.
 pub fn load(dir: impl AsRef<Path>) -> Result<Vec<Sequence>> {
     let dir = dir.as_ref();
     let labels_path = dir.join("actionLabel.txt");

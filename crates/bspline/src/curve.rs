@@ -48,6 +48,10 @@ pub struct Polyline<const D: usize> {
 impl<const D: usize> Curve<D> {
     /// A curve from knots and control points: `knots.num_control_points()` of them (for periodic knots, the
     /// distinct points only).
+    ///
+    /// # Errors
+    /// [`Error::ControlPointCount`] when `ctrl.len()` is not `knots.num_control_points()`; [`Error::NonFinite`] on
+    /// a NaN or infinite control point.
     pub fn new(knots: Knots, ctrl: Vec<[f64; D]>) -> Result<Self> {
         let expected = knots.num_control_points();
         if ctrl.len() != expected {
@@ -313,6 +317,10 @@ impl<const D: usize> Curve<D> {
     /// Inserts the knot `u` `times` times (Boehm, A5.1) without changing the curve's shape.
     ///
     /// Fails if `u` lies outside the domain or the multiplicity would exceed the degree.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] when `u` is NaN or infinite; [`Error::InvalidArgument`] when `u` is outside the domain
+    /// or would repeat more than `degree` times.
     pub fn insert_knot(&self, u: f64, times: usize) -> Result<Self> {
         crate::error::check_finite_values("knot", &[u])?;
         let (a, b) = self.domain();
@@ -329,6 +337,9 @@ impl<const D: usize> Curve<D> {
     }
 
     /// Inserts every knot of `knots` once (refinement).
+    ///
+    /// # Errors
+    /// As [`Curve::insert_knot`], at the first knot that fails.
     pub fn refine(&self, knots: &[f64]) -> Result<Self> {
         knots
             .iter()
@@ -549,6 +560,9 @@ impl<const D: usize> Curve<D> {
 
     /// A polyline whose chords stay within `tolerance` of the curve: each knot span is split recursively until the
     /// curve's midpoint and quarter points lie within `tolerance` of the chord.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] when `tolerance` is not positive and finite.
     pub fn tessellate(&self, tolerance: f64) -> Result<Polyline<D>> {
         if !is_positive_finite(tolerance) {
             return Err(Error::InvalidArgument(format!(
@@ -586,6 +600,9 @@ impl<const D: usize> Curve<D> {
     }
 
     /// The same curve with control points mapped by `f` (e.g. a rigid transform).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] when `f` gives a NaN or infinite point.
     pub fn map_points(&self, f: impl Fn([f64; D]) -> [f64; D]) -> Result<Self> {
         Self::new(
             self.knots.clone(),

@@ -23,6 +23,11 @@ pub enum Parameterization {
 /// to the first included; the points must not repeat the first one at the end).
 ///
 /// Fails on fewer than two points, NaN/Inf, or coinciding consecutive points under chord-based schemes.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] on fewer than two points; [`Error::NonFinite`] on a NaN or infinite coordinate;
+/// [`Error::DuplicatePoints`] when consecutive points (for `closed`, also the last and the first) coincide under
+/// chord-length or centripetal parameters.
 pub fn parameters<const D: usize>(
     points: &[[f64; D]],
     method: Parameterization,
@@ -69,6 +74,10 @@ pub fn parameters<const D: usize>(
 /// The curve of the given degree through all points (global interpolation, NURBS Book A9.1: knots by averaging
 /// the parameters), solved as a banded system in O(n).
 ///
+/// # Errors
+/// [`Error::Degree`] on an unsupported degree; [`Error::TooFewPoints`] on fewer than `degree + 1` points; the
+/// errors of [`parameters`]; [`Error::Singular`] when the collocation system cannot be solved.
+///
 /// ```
 /// use manikin_bspline::{interpolate, Parameterization};
 /// let pts = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 1.0], [3.0, 1.0, 1.0], [4.0, 0.0, 0.0]];
@@ -86,6 +95,9 @@ pub fn interpolate<const D: usize>(
 
 /// The closed curve through all points (periodic interpolation; the points must not repeat the first one). Odd
 /// degrees place knots at the parameters, even degrees midway between them.
+///
+/// # Errors
+/// As [`interpolate`].
 pub fn interpolate_closed<const D: usize>(
     points: &[[f64; D]],
     degree: usize,
@@ -143,6 +155,11 @@ pub(crate) fn lsq_knots(u: &[f64], n: usize, p: usize, closed: bool) -> Result<K
 }
 
 /// The curve on `knots` through `points[i]` at `params[i]` (one point per control point).
+///
+/// # Errors
+/// [`Error::InvalidArgument`] when `points` and `params` differ in length or there is not one point per control
+/// point of `knots`; [`Error::NonFinite`] on a NaN or infinite point or parameter; [`Error::Singular`] when the
+/// collocation system is singular (the parameters do not suit the knots).
 pub fn interpolate_with<const D: usize>(
     points: &[[f64; D]],
     params: &[f64],
@@ -235,6 +252,11 @@ impl<const D: usize> LeastSquares<D> {
 /// data: NURBS Book eq. 9.68–9.69, or equal-count quantiles for closed curves), solved through banded normal
 /// equations.
 ///
+/// # Errors
+/// [`Error::Degree`] on an unsupported degree; [`Error::ControlPointCount`] when `opts.control_points` is below
+/// `degree + 1`; [`Error::TooFewPoints`] on fewer points than control points; the errors of [`parameters`] and of
+/// [`least_squares_with`].
+///
 /// ```
 /// use manikin_bspline::{least_squares, LeastSquares};
 /// let pts: Vec<[f64; 2]> = (0..100).map(|i| { let x = i as f64 / 99.0; [x, (6.0 * x).sin()] }).collect();
@@ -267,6 +289,11 @@ pub fn least_squares<const D: usize>(
 }
 
 /// Least squares on the given knots and parameters, with end conditions (ignored for closed knots).
+///
+/// # Errors
+/// [`Error::InvalidArgument`] when `points` and `params` differ in length or the end conditions hold more control
+/// points than there are; [`Error::NonFinite`] on a NaN or infinite point or parameter; [`Error::Singular`] when
+/// the normal equations are singular (a knot span holds no parameter).
 pub fn least_squares_with<const D: usize>(
     points: &[[f64; D]],
     params: &[f64],
@@ -275,6 +302,13 @@ pub fn least_squares_with<const D: usize>(
     end: EndCondition<D>,
 ) -> Result<Curve<D>> {
     check_lengths(points.len(), params.len())?;
+    if points.is_empty() {
+        return Err(Error::TooFewPoints {
+            what: "least squares",
+            need: 1,
+            got: 0,
+        });
+    }
     crate::error::check_finite("points", points)?;
     crate::error::check_finite_values("parameters", params)?;
     let n = knots.num_control_points();
@@ -656,6 +690,12 @@ pub struct FitReport<const D: usize> {
 /// projection (every parameter moves to its point's foot point, so the error measured is geometric) with
 /// tangent-distance least squares, until a pass gains less than 5 %. While the tolerance is not met it inserts
 /// one knot in the span whose largest error is worst, at the error-weighted median of that span's parameters.
+///
+/// # Errors
+/// [`Error::Degree`] on an unsupported degree; [`Error::InvalidArgument`] when the tolerance is not positive and
+/// finite; [`Error::TooFewPoints`] on fewer than `degree + 1` points; the errors of [`parameters`];
+/// [`Error::ToleranceNotReached`] when the control-point limit is reached first; [`Error::Singular`] when a refit
+/// from the initial parameters is still singular.
 ///
 /// ```
 /// use manikin_bspline::{fit_tolerance, ToleranceFit};
@@ -1397,5 +1437,17 @@ mod tests {
         let c = interpolate_closed(&pts, 3, Parameterization::ChordLength).unwrap();
         assert!((c.arc_length() - std::f64::consts::TAU).abs() < 1e-7);
         assert!((c.curvature(0.3) - 1.0).abs() < 1e-4);
+    }
+
+    /// No points is an error, never an index out of range.
+    #[test]
+    fn least_squares_of_nothing_is_an_error() {
+        let knots = Knots::clamped_uniform(4, 3).unwrap();
+        let none: [[f64; 2]; 0] = [];
+        let r = least_squares_with(&none, &[], knots, EndCondition::Point, EndCondition::Free);
+        assert!(
+            matches!(r, Err(Error::TooFewPoints { got: 0, .. })),
+            "{r:?}"
+        );
     }
 }

@@ -26,6 +26,10 @@ impl Knots {
     /// Knots must be finite and non-decreasing, no interior knot may repeat more than `degree` times (end knots
     /// up to `degree + 1`), and the domain `[t_p, t_n]` must not be empty.
     ///
+    /// # Errors
+    /// [`Error::Degree`] on a degree of 0 or above [`MAX_DEGREE`]; [`Error::NonFinite`] on a NaN or infinite knot;
+    /// [`Error::Knots`] when the vector is too short, decreasing, repeats a knot too often or has an empty domain.
+    ///
     /// ```
     /// use manikin_bspline::Knots;
     /// let k = Knots::new(vec![0., 0., 0., 0.5, 1., 1., 1.], 2)?;
@@ -46,6 +50,10 @@ impl Knots {
 
     /// Clamped (open uniform) knots for `n_ctrl` control points: `p + 1` zeros, uniform interior knots, `p + 1`
     /// ones. The curve starts at its first control point and ends at its last.
+    ///
+    /// # Errors
+    /// [`Error::Degree`] on a degree of 0 or above [`MAX_DEGREE`]; [`Error::ControlPointCount`] when `n_ctrl` is
+    /// below `degree + 1`.
     pub fn clamped_uniform(n_ctrl: usize, degree: usize) -> Result<Self> {
         check_degree(degree)?;
         check_count(n_ctrl, degree + 1)?;
@@ -58,6 +66,10 @@ impl Knots {
 
     /// Clamped knots with the given interior knots (strictly inside `(0, 1)`, non-decreasing), on the domain
     /// `[0, 1]`.
+    ///
+    /// # Errors
+    /// As [`Knots::new`]: [`Error::Degree`], [`Error::NonFinite`], or [`Error::Knots`] when the interior knots
+    /// decrease, leave `(0, 1)` or repeat more than `degree` times.
     pub fn clamped_with_interior(interior: &[f64], degree: usize) -> Result<Self> {
         check_degree(degree)?;
         let mut values = vec![0.0; degree + 1];
@@ -67,6 +79,10 @@ impl Knots {
     }
 
     /// Unclamped uniform knots `t_i = (i - p) / (n - p)` with the domain `[0, 1]`.
+    ///
+    /// # Errors
+    /// [`Error::Degree`] on a degree of 0 or above [`MAX_DEGREE`]; [`Error::ControlPointCount`] when `n_ctrl` is
+    /// below `degree + 1`.
     pub fn uniform(n_ctrl: usize, degree: usize) -> Result<Self> {
         check_degree(degree)?;
         check_count(n_ctrl, degree + 1)?;
@@ -78,6 +94,10 @@ impl Knots {
     }
 
     /// Periodic knots for `n_ctrl` distinct control points with uniform breaks on the period `[0, 1)`.
+    ///
+    /// # Errors
+    /// [`Error::Degree`] on a degree of 0 or above [`MAX_DEGREE`]; [`Error::Knots`] when `n_ctrl` is below
+    /// `degree + 1`.
     pub fn periodic_uniform(n_ctrl: usize, degree: usize) -> Result<Self> {
         let breaks: Vec<f64> = (0..=n_ctrl).map(|i| i as f64 / n_ctrl as f64).collect();
         Self::periodic(&breaks, degree)
@@ -85,6 +105,11 @@ impl Knots {
 
     /// Periodic knots from one period of break points `τ_0 ≤ … ≤ τ_n` (`n + 1` values, `τ_n > τ_0`): `n`
     /// distinct control points, period `T = τ_n − τ_0`. A break may repeat at most `degree` times.
+    ///
+    /// # Errors
+    /// [`Error::Degree`] on a degree of 0 or above [`MAX_DEGREE`]; [`Error::NonFinite`] on a NaN or infinite
+    /// break; [`Error::Knots`] on fewer than `degree + 2` breaks, a period that is not positive, decreasing breaks
+    /// or a break repeated more than `degree` times.
     pub fn periodic(breaks: &[f64], degree: usize) -> Result<Self> {
         check_degree(degree)?;
         if breaks.len() < degree + 2 {

@@ -33,6 +33,7 @@
 //! * `rayon` (default): parallel batch evaluation ([`Curve::par_points`], [`Surface::par_grid`]).
 
 #![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc)]
 // The numeric kernels index several arrays in step, as the textbook algorithms they follow do.
 #![allow(clippy::needless_range_loop)]
 

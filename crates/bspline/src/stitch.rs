@@ -15,6 +15,10 @@ use crate::{Curve, Error, Parameterization, Result};
 /// An empty result means the mesh is closed. Fails on indices out of range, degenerate triangles, edges shared by
 /// more than two triangles or by two triangles of opposite orientation conflicts, and boundary vertices where
 /// two loops touch (non-manifold).
+///
+/// # Errors
+/// [`Error::Mesh`] on a vertex index out of range, a triangle that repeats a vertex, an edge used twice in the
+/// same direction, a boundary vertex shared by two loops, or a boundary that does not close.
 pub fn boundary_loops(triangles: &[[u32; 3]], num_vertices: usize) -> Result<Vec<Vec<u32>>> {
     let mut edges: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 3);
     for (t, tri) in triangles.iter().enumerate() {
@@ -134,6 +138,13 @@ pub struct Stitched {
 /// surface and enters side `b` along its surface. The blend is tessellated into rings; the first and last ring
 /// are the original boundary vertices, so the merged mesh has no gap and, when both inputs had only this one
 /// boundary, is watertight.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] on a negative or non-finite `tangent_scale`, more than 1024 rings or `ring_vertices`
+/// outside `3..=2^20`; [`Error::TooFewPoints`] on a boundary of fewer than 4 vertices; [`Error::NonFinite`] on a
+/// NaN or infinite position; [`Error::Mesh`] on an index out of range, a loop that is not an open boundary of its
+/// mesh, or a boundary vertex without a surface direction; [`Error::DuplicatePoints`] or [`Error::Singular`] when
+/// a boundary's spline cannot be fitted.
 pub fn stitch(a: &OpenPart, b: &OpenPart, opts: &StitchOptions) -> Result<Stitched> {
     if !(opts.tangent_scale.is_finite() && opts.tangent_scale >= 0.0) {
         return Err(Error::InvalidArgument(format!(

@@ -74,6 +74,10 @@ impl Default for SurfaceFit {
 impl<const D: usize> Surface<D> {
     /// A surface from knots in `u` and `v` and the grid of distinct control points (`nu × nv`, row-major along
     /// `u`).
+    ///
+    /// # Errors
+    /// [`Error::ControlPointCount`] when `ctrl.len()` is not `nu × nv`; [`Error::NonFinite`] on a NaN or infinite
+    /// control point.
     pub fn new(ku: Knots, kv: Knots, ctrl: Vec<[f64; D]>) -> Result<Self> {
         let (nu, nv) = (ku.num_control_points(), kv.num_control_points());
         if ctrl.len() != nu * nv {
@@ -232,6 +236,13 @@ impl<const D: usize> Surface<D> {
     /// Fits a surface to a grid of `rows × cols` points (row-major: `points[k * cols + l]`, `u` along `k`):
     /// interpolation or least squares, in two passes of banded 1-D solves (one factorisation per direction).
     ///
+    /// # Errors
+    /// [`Error::Degree`] on an unsupported degree; [`Error::InvalidArgument`] when `points.len()` is not
+    /// `rows × cols` or `opts.control_points` does not fit the grid; [`Error::TooFewPoints`] when a side has fewer
+    /// points than its degree + 1; [`Error::NonFinite`] on a NaN or infinite point; [`Error::DuplicatePoints`]
+    /// when the averaged parameters do not increase (coinciding grid rows or columns); [`Error::Singular`] when a
+    /// solve fails.
+    ///
     /// ```
     /// use manikin_bspline::{Surface, SurfaceFit};
     /// // A cylinder: closed around (u), open along its axis (v).
@@ -273,6 +284,12 @@ impl<const D: usize> Surface<D> {
 
     /// [`Surface::fit_grid`] with given parameters: `us` (one per grid row, increasing, in `[0, 1]`, or `[0, 1)`
     /// when closed in `u`) and `vs` (one per column). `opts.parameterization` is not used.
+    ///
+    /// # Errors
+    /// [`Error::Degree`] on an unsupported degree; [`Error::InvalidArgument`] when `points.len()` is not
+    /// `rows × cols`, `us` or `vs` are not `rows` / `cols` increasing values in `[0, 1]` (`[0, 1)` when closed),
+    /// or `opts.control_points` does not fit the grid; [`Error::TooFewPoints`] when a side has fewer points than
+    /// its degree + 1; [`Error::NonFinite`] on a NaN or infinite point; [`Error::Singular`] when a solve fails.
     pub fn fit_grid_with(
         points: &[[f64; D]],
         rows: usize,
@@ -355,6 +372,9 @@ impl Surface<3> {
 
     /// A triangle mesh on a `res_u × res_v` grid of parameter cells. Closed directions share their seam vertices,
     /// so a surface closed in `u` gives a tube without a seam, and one closed in both a torus (watertight).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] when `res_u` or `res_v` is 0 or `res_u × res_v` exceeds 2²⁶.
     pub fn tessellate(&self, res_u: usize, res_v: usize) -> Result<TriMesh> {
         if res_u == 0 || res_v == 0 || res_u.saturating_mul(res_v) > 1 << 26 {
             return Err(Error::InvalidArgument(format!(

@@ -8,11 +8,19 @@ use crate::Result;
 
 /// Writes `bytes` to `path` through a temporary file in the same directory and a rename, so an existing file is
 /// replaced only by a complete new one. Creates missing parent directories.
+///
+/// # Errors
+/// [`Error::Io`](crate::Error::Io) when the directory cannot be created or the file cannot be written, synced or
+/// renamed into place.
 pub fn write_atomic(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
     write_atomic_with(path, |w| w.write_all(bytes))
 }
 
 /// Like [`write_atomic`], with the content produced by `fill` writing into the temporary file.
+///
+/// # Errors
+/// [`Error::Io`](crate::Error::Io) when the directory cannot be created, the temporary file cannot be created,
+/// `fill` or the flush and sync fail, or the rename fails.
 pub fn write_atomic_with(
     path: impl AsRef<Path>,
     fill: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,

@@ -87,6 +87,11 @@ pub struct Bvh {
 impl Bvh {
     /// Parses BVH text (tabs, CRLF and any whitespace accepted).
     ///
+    /// # Errors
+    /// [`Error::Format`] (with the line) on malformed text: an unknown keyword or channel, a bad or non-finite
+    /// number, no joints, a non-positive frame time, missing or extra frame values, joints nested deeper than 256
+    /// levels or more than 10 000 joints.
+    ///
     /// ```
     /// let text = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n \
     ///             JOINT mixamorig:Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  \
@@ -102,6 +107,9 @@ impl Bvh {
     }
 
     /// Reads a `.bvh` file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be read (or is not UTF-8); otherwise as [`Bvh::parse`].
     pub fn read(path: impl AsRef<std::path::Path>) -> Result<Self> {
         use crate::error::IoContext;
         let path = path.as_ref();
@@ -195,6 +203,9 @@ impl Bvh {
     }
 
     /// Writes the file atomically.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be written.
     pub fn write(&self, path: impl AsRef<std::path::Path>) -> Result<()> {
         crate::write_atomic(path, self.to_text().as_bytes())
     }

@@ -227,6 +227,12 @@ impl Document {
     }
 
     /// Checks every count, index, time and quaternion the writer relies on.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] / [`Error::Value`] from [`Mesh::validate`]; [`Error::Value`] for the rest: a joint before
+    /// its parent or with a non-finite transform, a skin or morph target that does not fit the mesh and skeleton,
+    /// a texture without UVs, or an animation channel that is not well formed (no target, animated twice, wrong
+    /// value count, bad times, a non-unit rotation).
     pub fn validate(&self) -> Result<()> {
         self.mesh.validate()?;
         let n = self.mesh.positions.len();
@@ -359,6 +365,9 @@ fn f32_sum(w: &[f32; 4]) -> f32 {
 /// What a glTF client should find in `model` (the expectations `tests/clients/check.mjs` reads): bone and morph
 /// counts, the animations and their durations, the texture size, and the world positions of `bones` at `times`
 /// in the first animation as [`Document::pose`] computes them.
+///
+/// # Errors
+/// [`Error::Value`] when a name in `bones` is not a joint of the skeleton.
 pub fn client_expectations(
     model: &Document,
     bones: &[&str],
@@ -394,6 +403,9 @@ pub fn client_expectations(
 /// Reduces dense per-vertex weights (`num_vertices × num_joints`, row-major) to the four largest per vertex,
 /// renormalised so that their `f32` sum in slot order is 1 within the validator's tolerance (the residual goes to
 /// the largest weight). Weights below 1e-6 are dropped; a vertex with no weight is bound fully to joint 0.
+///
+/// # Errors
+/// [`Error::Shape`] when `num_joints` is 0 or above 65 536, or `dense.len()` is not a multiple of it.
 pub fn top4_weights(dense: &[f32], num_joints: usize) -> Result<Skin> {
     if num_joints == 0
         || !dense.len().is_multiple_of(num_joints)
@@ -442,6 +454,9 @@ enum Container<'a> {
 }
 
 /// The model as `.glb` bytes.
+///
+/// # Errors
+/// As [`Document::validate`]; [`Error::Format`] when the texture, the JSON or the GLB container cannot be encoded.
 pub fn glb_bytes(model: &Document) -> Result<Vec<u8>> {
     let (root, bin, _) = build(model, Container::Glb)?;
     let json = json::serialize::to_vec(&root).map_err(|e| format_error("glTF", e.to_string()))?;
@@ -458,11 +473,18 @@ pub fn glb_bytes(model: &Document) -> Result<Vec<u8>> {
 }
 
 /// Writes the model as one `.glb` file, atomically.
+///
+/// # Errors
+/// As [`glb_bytes`]; [`Error::Io`] when the file cannot be written.
 pub fn write_glb(path: impl AsRef<Path>, model: &Document) -> Result<()> {
     crate::write_atomic(path, &glb_bytes(model)?)
 }
 
 /// Writes the model as `NAME.gltf` with `NAME.bin` and (with a texture) `NAME.png` beside it, each atomically.
+///
+/// # Errors
+/// As [`Document::validate`]; [`Error::Format`] when the texture or the JSON cannot be encoded; [`Error::Io`] when
+/// one of the files cannot be written.
 pub fn write_gltf(path: impl AsRef<Path>, model: &Document) -> Result<()> {
     let path = path.as_ref();
     let stem = path
@@ -893,6 +915,11 @@ fn build(model: &Document, container: Container) -> Result<(json::Root, Vec<u8>,
 /// Reads a `.glb` (as written by [`write_glb`], or any single-mesh skinned glTF with embedded data): the first
 /// mesh's first primitive, the first skin's joints, morph targets and names, the base-colour texture and all
 /// animations.
+///
+/// # Errors
+/// [`Error::Format`] when the bytes are not a well-formed GLB with a binary chunk, or the model is not one this
+/// reader takes (no mesh or positions, out-of-range accessors, an external image, an undecodable texture, …);
+/// errors of [`Document::validate`] on what was read.
 pub fn read_glb(bytes: &[u8]) -> Result<Document> {
     let doc = parse(bytes)?;
     let blob = doc
@@ -908,6 +935,10 @@ pub fn read_glb(bytes: &[u8]) -> Result<Document> {
 }
 
 /// Reads a `.gltf` whose one buffer and images are files beside it (as [`write_gltf`] writes them).
+///
+/// # Errors
+/// [`Error::Io`] when the file or a buffer or image beside it cannot be read; otherwise as [`read_glb`], with
+/// [`Error::Format`] also for a URI that is not a plain relative file name.
 pub fn read_gltf(path: impl AsRef<Path>) -> Result<Document> {
     use crate::error::IoContext;
     let path = path.as_ref();

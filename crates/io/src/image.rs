@@ -9,6 +9,9 @@ use crate::error::{format_error, IoContext};
 use crate::{Error, Result};
 
 /// Reads a PNG or JPEG (or any format `image` decodes) as 8-bit RGBA.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read; [`Error::Format`] when it is not an image `image` can decode.
 pub fn read_rgba8(path: impl AsRef<Path>) -> Result<RgbaImage> {
     let path = path.as_ref();
     let bytes = std::fs::read(path).at(path)?;
@@ -21,12 +24,18 @@ pub fn read_rgba8(path: impl AsRef<Path>) -> Result<RgbaImage> {
 }
 
 /// Decodes image bytes as 8-bit RGBA.
+///
+/// # Errors
+/// [`Error::Format`] when the bytes are not an image `image` can decode.
 pub fn decode_rgba8(bytes: &[u8]) -> Result<RgbaImage> {
     let img = image::load_from_memory(bytes).map_err(|e| format_error("image", e.to_string()))?;
     Ok(img.to_rgba8())
 }
 
 /// The image as PNG bytes.
+///
+/// # Errors
+/// [`Error::Format`] when the PNG encoder fails.
 pub fn png_bytes(img: &RgbaImage) -> Result<Vec<u8>> {
     let mut out = Cursor::new(Vec::new());
     img.write_to(&mut out, ImageFormat::Png)
@@ -35,11 +44,18 @@ pub fn png_bytes(img: &RgbaImage) -> Result<Vec<u8>> {
 }
 
 /// Writes a PNG atomically.
+///
+/// # Errors
+/// [`Error::Format`] when the PNG encoder fails; [`Error::Io`] when the file cannot be written.
 pub fn write_png(path: impl AsRef<Path>, img: &RgbaImage) -> Result<()> {
     crate::write_atomic(path, &png_bytes(img)?)
 }
 
 /// Writes a float RGBA image as OpenEXR (32-bit float channels), atomically.
+///
+/// # Errors
+/// [`Error::Value`] on a NaN sample; [`Error::Format`] when the OpenEXR encoder fails; [`Error::Io`] when the file
+/// cannot be written.
 pub fn write_exr(path: impl AsRef<Path>, img: &Rgba32FImage) -> Result<()> {
     if let Some(i) = img.as_raw().iter().position(|v| v.is_nan()) {
         return Err(Error::Value {
@@ -54,6 +70,9 @@ pub fn write_exr(path: impl AsRef<Path>, img: &Rgba32FImage) -> Result<()> {
 }
 
 /// Reads an OpenEXR file as float RGBA (missing channels filled as `image` does: alpha 1).
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read; [`Error::Format`] when it is not a decodable OpenEXR image.
 pub fn read_exr(path: impl AsRef<Path>) -> Result<Rgba32FImage> {
     let path = path.as_ref();
     let bytes = std::fs::read(path).at(path)?;

@@ -16,6 +16,7 @@
 //! in and out.
 
 #![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc)]
 
 mod atomic;
 pub mod bvh;

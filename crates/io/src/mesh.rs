@@ -17,6 +17,10 @@ pub struct Mesh {
 
 impl Mesh {
     /// Checks that attribute lengths match, indices are in range and coordinates are finite.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `normals` or `uvs` are not one per vertex; [`Error::Value`] on a triangle index out
+    /// of range or a non-finite position, normal or UV.
     pub fn validate(&self) -> Result<()> {
         let n = self.positions.len();
         let attr = |what: &str, len: Option<usize>| match len {
@@ -60,6 +64,10 @@ impl Mesh {
     /// `vt`/`ft`): every distinct (position, UV) pair of the triangles becomes a vertex, so vertices on UV seams
     /// are split. Also returns, for every new vertex, the original vertex it copies (to carry skin weights and
     /// morph offsets over).
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `uv_triangles` and `triangles` differ in length; [`Error::Value`] on an index out of
+    /// range or a non-finite position or UV.
     pub fn split_uv_seams(
         positions: &[[f32; 3]],
         triangles: &[[u32; 3]],

@@ -63,21 +63,33 @@ pub struct Npz {
 
 impl Array {
     /// A float32 array; fails if `data.len()` does not match `shape`.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `data.len()` is not the product of `shape`.
     pub fn f32(shape: &[usize], data: Vec<f32>) -> Result<Self> {
         Self::new(shape, Data::F32(data))
     }
 
     /// A float64 array; fails if `data.len()` does not match `shape`.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `data.len()` is not the product of `shape`.
     pub fn f64(shape: &[usize], data: Vec<f64>) -> Result<Self> {
         Self::new(shape, Data::F64(data))
     }
 
     /// An int64 array; fails if `data.len()` does not match `shape`.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `data.len()` is not the product of `shape`.
     pub fn i64(shape: &[usize], data: Vec<i64>) -> Result<Self> {
         Self::new(shape, Data::I64(data))
     }
 
     /// An array of any element type; fails if its length does not match `shape`.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] when `data.len()` is not the product of `shape`.
     pub fn new(shape: &[usize], data: Data) -> Result<Self> {
         let a = Self {
             shape: shape.to_vec(),
@@ -132,6 +144,10 @@ impl Array {
     }
 
     /// The elements as `i64`; fails on floats that are not whole numbers and on values beyond `i64`.
+    ///
+    /// # Errors
+    /// [`Error::Value`] on a float that is not a whole number (or not below 9·10¹⁵ in magnitude) and on a `uint64`
+    /// above `i64::MAX`.
     pub fn to_i64(&self) -> Result<Vec<i64>> {
         let bad = |what: String| Error::Value {
             what: "integer array".into(),
@@ -187,6 +203,9 @@ impl Npz {
     /// Reads an `.npz` file. Arrays of numbers and bools are read; others (pickled objects such as the
     /// `joint2num` of SMPL-X files, strings) are listed in [`Npz::skipped`]. Every declared array size is checked
     /// against the archive entry's size and [`MAX_ARRAY_BYTES`] before anything is allocated.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be opened; otherwise as [`Npz::from_reader`].
     pub fn read(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
         let file = std::fs::File::open(path).at(path)?;
@@ -194,11 +213,18 @@ impl Npz {
     }
 
     /// [`Npz::read`] from bytes in memory.
+    ///
+    /// # Errors
+    /// As [`Npz::from_reader`].
     pub fn from_bytes(bytes: &[u8]) -> Result<Self> {
         Self::from_reader(std::io::Cursor::new(bytes))
     }
 
     /// [`Npz::read`] from any seekable reader.
+    ///
+    /// # Errors
+    /// [`Error::Format`] when the input is not a zip archive or an entry is not a readable `.npy` array;
+    /// [`Error::TooLarge`] when an array declares more bytes than its entry holds or than [`MAX_ARRAY_BYTES`].
     pub fn from_reader<R: Read + Seek>(reader: R) -> Result<Self> {
         let mut archive = NpzArchive::new(reader)
             .map_err(|e| format_error("npz", format!("not a zip archive: {e}")))?;
@@ -235,12 +261,19 @@ impl Npz {
     }
 
     /// Writes all arrays as an uncompressed `.npz` (as `numpy.savez`), atomically.
+    ///
+    /// # Errors
+    /// As [`Npz::to_bytes`]; [`Error::Io`] when the file cannot be written.
     pub fn write(&self, path: impl AsRef<Path>) -> Result<()> {
         let bytes = self.to_bytes()?;
         crate::write_atomic(path, &bytes)
     }
 
     /// The `.npz` file as bytes.
+    ///
+    /// # Errors
+    /// [`Error::Stream`] when the `.npy` or zip writer fails, e.g. on an array whose data does not fill its shape
+    /// (the fields are public, so [`Array::new`]'s check can be bypassed).
     pub fn to_bytes(&self) -> Result<Vec<u8>> {
         let mut cursor = std::io::Cursor::new(Vec::new());
         {

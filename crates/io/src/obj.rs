@@ -8,6 +8,9 @@ use crate::{Error, Mesh, Result};
 
 /// Writes `mesh` as OBJ text. UVs are written with OBJ's bottom-left origin (`v_obj = 1 − v`), matching
 /// [`read_obj`], which flips them back.
+///
+/// # Errors
+/// As [`Mesh::validate`].
 pub fn obj_text(mesh: &Mesh) -> Result<String> {
     mesh.validate()?;
     let mut s = String::with_capacity(mesh.positions.len() * 40);
@@ -43,12 +46,19 @@ pub fn obj_text(mesh: &Mesh) -> Result<String> {
 }
 
 /// Writes `mesh` to an `.obj` file atomically.
+///
+/// # Errors
+/// As [`Mesh::validate`]; [`Error::Io`] when the file cannot be written.
 pub fn write_obj(path: impl AsRef<std::path::Path>, mesh: &Mesh) -> Result<()> {
     crate::write_atomic(path, obj_text(mesh)?.as_bytes())
 }
 
 /// Reads the first model of an `.obj` file as one indexed triangle mesh (vertices split where positions, UVs or
 /// normals differ; UVs flipped to the top-left origin used by glTF and this crate).
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be opened or read; [`Error::Format`] when `tobj` cannot parse it or it holds
+/// no mesh; errors of [`Mesh::validate`] on what was read.
 pub fn read_obj(path: impl AsRef<std::path::Path>) -> Result<Mesh> {
     let path = path.as_ref();
     let opts = tobj::LoadOptions {

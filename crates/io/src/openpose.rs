@@ -48,6 +48,10 @@ impl Keypoints {
     /// Parses OpenPose JSON. Fails on malformed JSON, arrays whose length is not a multiple of 3, and
     /// non-finite or negative-confidence values.
     ///
+    /// # Errors
+    /// [`Error::Format`] on malformed JSON; [`Error::Shape`] on a keypoint array whose length is not a multiple of
+    /// 3; [`Error::Value`] on a non-finite value or a negative confidence.
+    ///
     /// ```
     /// let k = manikin_io::openpose::Keypoints::parse(r#"{"version":1.3,"people":[{"pose_keypoints_2d":[10,20,0.9]}]}"#)?;
     /// assert_eq!(k.people[0].body[0], [10.0, 20.0, 0.9]);
@@ -73,6 +77,9 @@ impl Keypoints {
     }
 
     /// Reads an OpenPose `.json` file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be read (or is not UTF-8); otherwise as [`Keypoints::parse`].
     pub fn read(path: impl AsRef<std::path::Path>) -> Result<Self> {
         use crate::error::IoContext;
         let path = path.as_ref();

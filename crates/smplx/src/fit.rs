@@ -911,6 +911,10 @@ pub fn aligned_error(fitted: &[Vec3], truth: &[Vec3]) -> f64 {
 impl Model {
     /// Fits pose, shape, expression, hands and translation to 3-D keypoints (metres).
     ///
+    /// # Errors
+    /// [`Error::Value`] when a target names a keypoint past [`Model::num_keypoints`], has a NaN or infinite
+    /// position or weight, or a negative weight; [`Error::Empty`] when no target has a positive weight.
+    ///
     /// ```
     /// use manikin_smplx::{builtin, fit::{FitOptions, Target3}, Params};
     /// let model = builtin::model(&Default::default())?;
@@ -952,6 +956,10 @@ impl Model {
 
     /// Fits a body to 2-D keypoints seen by `camera`; the body's translation in the camera frame is estimated
     /// (returned as `params.transl`), along with global orientation, pose, shape, expression and hands.
+    ///
+    /// # Errors
+    /// As [`Model::fit_3d`] for the targets; [`Error::Value`] also when the camera has a NaN or infinite value or
+    /// a focal length that is not positive.
     pub fn fit_2d(
         &self,
         targets: &[Target2],

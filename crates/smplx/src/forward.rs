@@ -95,6 +95,10 @@ const BLOCK: usize = 64;
 impl Model {
     /// Poses one body.
     ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) when `betas`, `expression`, `body_pose` or a hand pose is neither
+    /// empty nor of the model's length; [`Error::Value`](crate::Error::Value) on a NaN or infinite parameter.
+    ///
     /// ```
     /// use manikin_smplx::{builtin, Params};
     /// let model = builtin::model(&Default::default())?;
@@ -114,6 +118,9 @@ impl Model {
     }
 
     /// Poses a batch of bodies (in parallel with the `rayon` feature).
+    ///
+    /// # Errors
+    /// As [`Model::forward`], for the first body that fails.
     pub fn forward_batch(&self, params: &[Params]) -> Result<Vec<Output>> {
         let prepared = params
             .iter()
@@ -123,6 +130,11 @@ impl Model {
     }
 
     /// Poses one body from rotation matrices (the reference `SMPLXLayer`).
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) when `betas` or `expression` is neither empty nor of the model's
+    /// length, or `rotations` is neither empty nor one matrix per joint; [`Error::Value`](crate::Error::Value) on
+    /// a NaN or infinite value.
     pub fn forward_rotations(&self, params: &RotationParams) -> Result<Output> {
         let p = self.prepare_rotations(params)?;
         Ok(self
@@ -132,6 +144,9 @@ impl Model {
     }
 
     /// Poses a batch of bodies given as rotation matrices.
+    ///
+    /// # Errors
+    /// As [`Model::forward_rotations`], for the first body that fails.
     pub fn forward_rotations_batch(&self, params: &[RotationParams]) -> Result<Vec<Output>> {
         let prepared = params
             .iter()
@@ -160,6 +175,10 @@ impl Model {
     }
 
     /// The full axis-angle pose (`3 × J`, hand mean included) of `params`, checked.
+    ///
+    /// # Errors
+    /// [`Error::Shape`](crate::Error::Shape) when `body_pose` or a hand pose is neither empty nor of the model's
+    /// length; [`Error::Value`](crate::Error::Value) on a NaN or infinite pose or translation value.
     pub fn full_pose(&self, params: &Params) -> Result<Vec<f64>> {
         let kind = self.kind;
         let nbody = 3 * kind.num_body_joints();

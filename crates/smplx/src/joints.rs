@@ -310,6 +310,9 @@ pub fn keypoint_name(index: usize) -> Option<&'static str> {
 }
 
 /// The index of an output keypoint by name (skeleton joints, vertex joints, landmarks, contour).
+///
+/// # Errors
+/// [`Error::Unknown`](crate::Error::Unknown) when no keypoint has that name.
 pub fn keypoint_index(name: &str) -> crate::Result<usize> {
     (0..NUM_KEYPOINTS[1])
         .find(|&i| keypoint_name(i) == Some(name))

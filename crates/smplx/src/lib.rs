@@ -27,6 +27,7 @@
 //! * `rayon` (default): [`Model::forward_batch`] runs blocks of bodies in parallel.
 
 #![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc)]
 #![allow(clippy::needless_range_loop)]
 
 pub mod builtin;

@@ -219,6 +219,9 @@ fn indices(key: &str, a: &Array, bound: usize) -> Result<Vec<u32>> {
 impl Model {
     /// Reads a model file (`SMPLX_*.npz`, `SMPLH_*.npz`, `SMPL_*.npz`) with the given options.
     ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be read as an `.npz`; otherwise as [`Model::from_npz`].
+    ///
     /// ```no_run
     /// use manikin_smplx::{LoadOptions, Model};
     /// let model = Model::read("models/smplx/SMPLX_NEUTRAL.npz", &LoadOptions::default())?;
@@ -230,6 +233,12 @@ impl Model {
     }
 
     /// Builds a model from the arrays of a model file, validating every shape, index and value.
+    ///
+    /// # Errors
+    /// [`Error::Missing`] when a required array is absent; [`Error::Shape`] when an array's shape does not fit the
+    /// others (or `shapedirs` has fewer than 20 directions for SMPL-X); [`Error::Value`] on a NaN or infinite
+    /// value, an index out of range, a parent after its child, a joint count other than 24, 52 or 55, or
+    /// `vertex_joint_ids` past the mesh.
     pub fn from_npz(npz: &Npz, options: &LoadOptions) -> Result<Self> {
         let vt = get(npz, "v_template")?;
         if vt.shape.len() != 2 || vt.shape[1] != 3 || vt.shape[0] == 0 {

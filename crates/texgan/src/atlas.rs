@@ -56,6 +56,9 @@ fn sample(img: &RgbaImage, p: Vec2) -> Option<Vec3> {
 }
 
 /// Bakes `views` into a `width × height` atlas of the mesh's UV layout (`vt`, per-corner `ft`, UV origin top-left).
+///
+/// # Errors
+/// [`Error::MeshShape`] when `ft` and `triangles` differ in length or an index is past `positions` or `vt`.
 pub fn bake(
     positions: &[Vec3],
     triangles: &[[u32; 3]],

@@ -190,6 +190,9 @@ pub struct Pair {
 }
 
 /// Renders one body (posed `positions`, the same vertices at rest in `rest`) in `outfit`, `size` × `size`.
+///
+/// # Errors
+/// [`Error::MeshShape`] when `rest` and `positions` differ in length or a triangle indexes past them.
 pub fn render_pair(
     positions: &[Vec3],
     rest: &[Vec3],
@@ -288,6 +291,9 @@ impl Split {
 }
 
 /// Writes a pair as `dir/SPLIT/{front,back,mask}/NAME.png` (atomically).
+///
+/// # Errors
+/// [`Error::Io`] when a folder cannot be created or an image cannot be encoded or written.
 pub fn write_pair(dir: &Path, split: Split, name: &str, pair: &Pair) -> Result<()> {
     for (kind, img) in [
         ("front", &pair.front),
@@ -319,6 +325,11 @@ pub struct Sample {
 
 /// Reads every sample of `dir/SPLIT`, checking that each front has its back and mask, that sizes agree and that
 /// masks are binary (0 or 255 in the red channel).
+///
+/// # Errors
+/// [`Error::Io`] when a folder cannot be listed or an image cannot be read or decoded; [`Error::DataSet`] when a
+/// front has no back or mask (or the other way round) or a mask is not binary; [`Error::ImageSize`] when a pair's
+/// images differ in size.
 pub fn read_split(dir: &Path, split: Split) -> Result<Vec<Sample>> {
     let base = dir.join(split.name());
     let list = |kind: &str| -> Result<Vec<String>> {

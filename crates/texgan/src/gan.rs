@@ -328,6 +328,10 @@ pub struct GeneratorConfig {
 
 impl GeneratorConfig {
     /// Writes `g` to `path.bpk` and this shape to `path.json`.
+    ///
+    /// # Errors
+    /// [`Error::Io`](crate::Error::Io) when `path.json` cannot be written;
+    /// [`Error::Weights`](crate::Error::Weights) when `path.bpk` cannot be.
     pub fn save(&self, g: &Generator, path: &std::path::Path) -> crate::Result<()> {
         let json = serde_json::to_string_pretty(self).expect("plain struct");
         manikin_io::write_atomic(path.with_extension("json"), json.as_bytes())?;
@@ -337,6 +341,11 @@ impl GeneratorConfig {
     }
 
     /// Reads a generator written by [`GeneratorConfig::save`] (`path` without extension) onto `device`.
+    ///
+    /// # Errors
+    /// [`Error::Io`](crate::Error::Io) when `path.json` cannot be read; [`Error::Weights`](crate::Error::Weights)
+    /// when it is not a generator shape (bad JSON, depth outside 3..=10, width outside 1..=512), or `path.bpk`
+    /// cannot be read or does not fit that shape.
     pub fn load(path: &std::path::Path, device: &Device) -> crate::Result<(Self, Generator)> {
         let json_path = path.with_extension("json");
         let text = std::fs::read_to_string(&json_path).map_err(|e| {
@@ -410,6 +419,10 @@ pub const SHIPPED: GeneratorConfig = GeneratorConfig {
 /// The default generator shipped with the crate: 128², trained on the **synthetic** front/back set of the
 /// built-in body (`cargo run --release --example train_back_gan`: 8,000 LSGAN steps on 2,100 pairs, seed 1, the
 /// weight average of the last eight validation snapshots, `out/gan/averaged.bpk`; figures in BENCHMARKS.md). It knows procedural clothes on the built-in body, not real photos.
+///
+/// # Errors
+/// [`Error::Weights`](crate::Error::Weights) when the embedded weights cannot be decoded or do not fit [`SHIPPED`]
+/// (a broken build, not a run-time condition).
 pub fn shipped(device: &Device) -> crate::Result<Generator> {
     static WEIGHTS: &[u8] = include_bytes!("../weights/back_128.bpk");
     let record = burn::store::ModuleRecord::from_bytes(burn::tensor::Bytes::from_bytes_vec(
@@ -423,6 +436,9 @@ pub fn shipped(device: &Device) -> crate::Result<Generator> {
 
 /// The back predicted by `g` for one `front` and its `mask` (white inside), both `2^depth` square; the result
 /// is painted inside the mirrored mask only (background transparent black).
+///
+/// # Errors
+/// [`Error::ImageSize`](crate::Error::ImageSize) when `front` or `mask` is not `side × side` ([`Generator::side`]).
 pub fn predict_back(
     g: &Generator,
     front: &RgbaImage,
@@ -600,6 +616,9 @@ impl Trainer {
     }
 
     /// Writes both optimisers' state into `dir` (`opt_g.bpk`, `opt_d.bpk`).
+    ///
+    /// # Errors
+    /// [`Error::Weights`](crate::Error::Weights) when either file cannot be written.
     pub fn save_optimizers(&self, dir: &std::path::Path) -> crate::Result<()> {
         let err = |e: burn::store::RecordError| crate::Error::weights(dir, e);
         self.opt_g.save(dir.join("opt_g")).map_err(err)?;
@@ -607,6 +626,9 @@ impl Trainer {
     }
 
     /// Reads both optimisers' state from `dir`.
+    ///
+    /// # Errors
+    /// [`Error::Weights`](crate::Error::Weights) when either file cannot be read or decoded.
     pub fn load_optimizers(&mut self, dir: &std::path::Path) -> crate::Result<()> {
         let err = |e: burn::store::RecordError| crate::Error::weights(dir, e);
         self.opt_g = adam().load(dir.join("opt_g")).map_err(err)?;

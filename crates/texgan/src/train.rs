@@ -46,6 +46,30 @@ fn io(path: &Path, e: std::io::Error) -> Error {
     })
 }
 
+/// Every pair's three images are `2^depth` square, as the networks take them.
+fn check_sizes(data: &[Sample], depth: usize) -> Result<()> {
+    let side = 1u32.checked_shl(depth as u32).filter(|_| depth <= 12);
+    let bad = data.iter().find(|s| {
+        let d = (side.unwrap_or(0), side.unwrap_or(0));
+        s.front.dimensions() != d || s.back.dimensions() != d || s.mask.dimensions() != d
+    });
+    match (side, bad) {
+        (Some(_), None) => Ok(()),
+        (_, s) => Err(Error::ImageSize {
+            what: format!("training pair {}", s.map_or("(any)", |s| s.name.as_str())),
+            expected: format!("2^{depth} square front, back and mask (depth ≤ 12)"),
+            got: s.map_or(String::new(), |s| {
+                format!(
+                    "{:?}, {:?}, {:?}",
+                    s.front.dimensions(),
+                    s.back.dimensions(),
+                    s.mask.dimensions()
+                )
+            }),
+        }),
+    }
+}
+
 fn record(path: &Path, e: impl std::fmt::Display) -> Error {
     Error::weights(path, e)
 }
@@ -122,6 +146,11 @@ pub fn lr_scale(step: usize, steps: usize) -> f64 {
 /// Trains on `data`, calling `on_step(step, losses, trainer)` after every step (and after that step's checkpoint, if one
 /// is due); resumes from `options.dir` if a checkpoint is there. `on_step` returning `ControlFlow::Break` stops
 /// at once, as a killed process would: the steps since the last checkpoint are not saved.
+///
+/// # Errors
+/// [`Error::Options`] when `data` is empty or `options.batch` is 0; the errors of
+/// [`Vgg19::load`](crate::vgg::Vgg19::load) for `options.vgg19`; [`Error::Io`] or [`Error::Weights`] when a
+/// checkpoint cannot be read (on resuming) or written.
 pub fn train(
     data: &[Sample],
     options: &TrainOptions,
@@ -132,6 +161,7 @@ pub fn train(
             "training needs pairs and a batch size above 0".into(),
         ));
     }
+    check_sizes(data, options.depth)?;
     let device = options.backend.device().autodiff();
     let mut config = options.config.clone();
     if let Some(path) = &options.vgg19 {
@@ -180,6 +210,9 @@ pub fn train(
 /// Trains a baseline of `kind` (an autoencoder or VAE with the generator's encoder and decoder) on `data`
 /// with the L1 loss (+ 10⁻³·KL for the VAE), the same optimiser, schedule, batches and seeds as [`train`]; no
 /// checkpoints (baselines are trained in the evaluation run). `on_step(step, l1)` after every step.
+///
+/// # Errors
+/// [`Error::Options`] when `data` is empty or `options.batch` is 0.
 pub fn train_baseline(
     data: &[Sample],
     kind: crate::gan::Kind,
@@ -192,6 +225,7 @@ pub fn train_baseline(
             "training needs pairs and a batch size above 0".into(),
         ));
     }
+    check_sizes(data, options.depth)?;
     let device = options.backend.device().autodiff();
     let mut g = with_seed(&device, options.seed, || {
         Generator::of_kind(kind, options.depth, options.width, &device)
@@ -354,5 +388,29 @@ mod tests {
         });
         assert!(matches!(err, Err(Error::Weights { .. })), "{:?}", err.err());
         std::fs::remove_dir_all(&base).ok();
+    }
+
+    #[test]
+    fn pairs_of_another_size_are_refused_before_training() {
+        let dir = std::env::temp_dir().join(format!("texgan_size_{}", std::process::id()));
+        let mut d = data();
+        d[1].back = RgbaImage::new(16, 32);
+        let err = train(&d, &options(dir.clone(), 2), |_, _, _| {
+            ControlFlow::Continue(())
+        });
+        assert!(
+            matches!(&err, Err(Error::ImageSize { what, .. }) if what.contains("pair 1")),
+            "{:?}",
+            err.err()
+        );
+        let deep = TrainOptions {
+            depth: 40,
+            ..options(dir.clone(), 2)
+        };
+        assert!(matches!(
+            train_baseline(&data(), crate::gan::Kind::Autoencoder, &deep, |_, _| {}),
+            Err(Error::ImageSize { .. })
+        ));
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -28,12 +28,19 @@ pub struct Vgg19 {
 
 impl Vgg19 {
     /// Reads torchvision VGG19 weights (`.pth`) onto `device`.
+    ///
+    /// # Errors
+    /// [`Error::Weights`] when `path` cannot be read as a PyTorch checkpoint or lacks (or mis-shapes) one of the
+    /// feature tensors.
     pub fn load(path: &std::path::Path, device: &Device) -> Result<Self> {
         Self::load_scaled(path, 1, device)
     }
 
     /// Reads a VGG19-shaped checkpoint whose widths are divided by `divisor` (1 for the real network; small
     /// ones test the loader).
+    ///
+    /// # Errors
+    /// [`Error::Options`] when `divisor` is 0 or does not divide 64; otherwise as [`Vgg19::load`].
     pub fn load_scaled(path: &std::path::Path, divisor: usize, device: &Device) -> Result<Self> {
         if divisor == 0 || 64 % divisor != 0 {
             return Err(Error::Options(format!(

@@ -1495,6 +1495,10 @@ pub fn npz() -> &'static Npz {
 }
 
 /// The built-in body loaded with `options` (see [`LoadOptions`]; the defaults are the reference package's).
+///
+/// # Errors
+/// [`Error::Value`](crate::Error::Value) when `options.vertex_joint_ids` names a vertex past the built-in mesh;
+/// the built-in arrays themselves always load.
 pub fn model(options: &LoadOptions) -> Result<Model> {
     Model::from_npz(npz(), options)
 }
