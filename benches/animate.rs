@@ -72,15 +72,7 @@ fn bench(c: &mut Criterion) {
     });
 
     // 1,000 frames of SMPL-X motion: the library's walk, looped and resampled to 33.3 s, retargeted.
-    let rec = library::record(
-        Action::Walk,
-        Variation {
-            subject: 1,
-            trial: 1,
-            noise_m: 0.0,
-        },
-    )
-    .unwrap();
+    let rec = library::record(Action::Walk, Variation::default()).unwrap();
     let long = MotionCurves::fit_loop(&rec.clip, CurveFit::ControlPoints(30))
         .unwrap()
         .resample(30.0, Some(999.0 / 30.0))

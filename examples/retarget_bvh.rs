@@ -15,14 +15,7 @@ use manikin::smplx::{builtin, LoadOptions};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let bvh = match std::env::args().nth(1) {
         Some(path) => Bvh::read(path)?,
-        None => {
-            let take = Variation {
-                subject: 1,
-                trial: 1,
-                noise_m: 0.0,
-            };
-            library::record(Action::Walk, take)?.to_bvh()
-        }
+        None => library::record(Action::Walk, Variation::default())?.to_bvh(),
     };
     let (source, motion) = Clip::from_bvh(&bvh)?;
     let body = builtin::model(&LoadOptions::default())?;

@@ -17,8 +17,7 @@
 //! use manikin_animate::{smooth, Clip, Retarget, Skeleton};
 //! use manikin_smplx::{builtin, LoadOptions};
 //! // A synthetic walk as BVH, retargeted onto the built-in SMPL-X body and smoothed.
-//! let take = Variation { subject: 1, trial: 1, noise_m: 0.0 };
-//! let (source, clip) = Clip::from_bvh(&record(Action::Walk, take)?.to_bvh())?;
+//! let (source, clip) = Clip::from_bvh(&record(Action::Walk, Variation::default())?.to_bvh())?;
 //! let body = builtin::model(&LoadOptions::default())?;
 //! let target = Skeleton::smplx(&body, &[])?;
 //! let retarget = Retarget::new(&source, &target, None)?;

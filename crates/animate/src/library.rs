@@ -159,6 +159,17 @@ pub struct Variation {
     pub noise_m: f64,
 }
 
+impl Default for Variation {
+    /// The first subject's first take, without capture noise (the pipeline's built-in motion).
+    fn default() -> Self {
+        Self {
+            subject: 1,
+            trial: 1,
+            noise_m: 0.0,
+        }
+    }
+}
+
 /// A subject's body: scale of the whole, of the arms, of the legs.
 fn subject_skeleton(subject: u32) -> Skeleton {
     let mut r = SplitMix64::new(0xB0D1_0000 + u64::from(subject));

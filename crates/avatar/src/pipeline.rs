@@ -605,12 +605,7 @@ fn motion(
             return Ok(((skeleton, clip), how));
         }
         Motion::Builtin(action) => {
-            let variation = Variation {
-                subject: 1,
-                trial: 1,
-                noise_m: 0.0,
-            };
-            let bvh = library::record(*action, variation)?.to_bvh();
+            let bvh = library::record(*action, Variation::default())?.to_bvh();
             (bvh, format!("built-in synthetic {}", action.label()))
         }
         Motion::Bvh(path) => (Bvh::read(path)?, path.display().to_string()),

@@ -71,14 +71,7 @@ pub fn run(args: Args) -> Result<()> {
     let source_bvh = match &bvh {
         Some(p) => crate::output::reading(p, Bvh::read(p))?,
         None => {
-            let rec = library::record(
-                Action::Walk,
-                Variation {
-                    subject: 1,
-                    trial: 1,
-                    noise_m: 0.0,
-                },
-            )?;
+            let rec = library::record(Action::Walk, Variation::default())?;
             let b = rec.to_bvh();
             let walk = out.with_file_name("walk.bvh");
             crate::output::create_parent(&walk)?;
