@@ -1,6 +1,7 @@
 //! The pipeline on its defaults (synthetic demo input): a watertight stitched body, a textured skinned GLB
 //! with expression morphs and one animation whose bones, read back, follow the retargeted motion.
 
+use manikin::animate::{place_character, ExportFrame, RootMotion};
 use manikin::avatar::Error;
 use manikin::io::gltf::read_glb;
 use manikin::pipeline::{AvatarBuilder, Motion, Stage};
@@ -45,12 +46,26 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
     assert_eq!(back.morphs.len(), 10);
     let tex = back.texture.as_ref().expect("texture");
     assert_eq!(tex.dimensions(), (512, 512));
-    // Bone world positions in the file at a few frames = the retargeted clip's forward kinematics.
+    // Bone world positions in the file at a few frames = the retargeted clip's forward kinematics, placed as
+    // a character stands (feet on y = 0, facing +Z).
+    let placed = place_character(
+        &avatar.skeleton,
+        &avatar.body.mesh.positions,
+        &avatar.body.mesh.dense_weights(),
+        Some(&avatar.clip),
+        ExportFrame::Character,
+        RootMotion::World,
+    );
+    let clip = placed.clip.as_ref().expect("animated");
+    assert!(
+        placed.clip_lift > 1.0,
+        "SMPL-X's feet sit 1.2 m below its origin"
+    );
     let mut worst = 0.0f64;
-    for f in [0, avatar.clip.frames() / 3, avatar.clip.frames() - 1] {
-        let t = (f as f64 / avatar.clip.fps) as f32;
+    for f in [0, clip.frames() / 3, clip.frames() - 1] {
+        let t = (f as f64 / clip.fps) as f32;
         let file = back.pose(&back.animations[0], t);
-        let ours = avatar.clip.positions(&avatar.skeleton, f);
+        let ours = clip.positions(&placed.skeleton, f);
         for (j, m) in file.iter().enumerate() {
             let p = m.w_axis.truncate().as_dvec3();
             worst = worst.max((p - ours[j]).length());

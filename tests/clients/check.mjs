@@ -6,7 +6,9 @@
 //   node tests/clients/check.mjs --validate FILE.gltf [...]     (validator only; .bin/.png read beside it)
 //
 // EXPECTED.json: {"bones": n, "morph_targets": [names], "animations": [{"name", "duration"}],
-//                 "texture": [w, h] | null, "samples": [{"animation", "time", "bone", "world_position": [x,y,z]}]}
+//                 "texture": [w, h] | null, "samples": [{"animation", "time", "bone", "world_position": [x,y,z]}],
+//                 "lowest_points": [{"animation" | null (rest), "time", "y"}],
+//                 "ground": true when the file must stand on y = 0 (a character asset)}
 import fs from 'node:fs';
 import path from 'node:path';
 import validator from 'gltf-validator';
@@ -77,6 +79,37 @@ async function check(file, expectedFile) {
     mixer.stopAllAction();
   }
   if ((expected.samples ?? []).length) console.log(`  bone positions: ${expected.samples.length} samples, largest difference ${worst.toExponential(2)} m`);
+
+  // Where the character stands: the lowest point of the skinned mesh as three.js draws it.
+  let worstLow = 0;
+  const lows = [];
+  for (const e of expected.lowest_points ?? []) {
+    if (!skinned || !skinned.isSkinnedMesh) break;
+    const mixer = new THREE.AnimationMixer(gltf.scene);
+    if (e.animation !== null) {
+      mixer.clipAction(gltf.animations.find((a) => a.name === e.animation)).play();
+      mixer.setTime(e.time);
+    }
+    gltf.scene.updateMatrixWorld(true);
+    skinned.skeleton.update();
+    const v = new THREE.Vector3();
+    let low = Infinity;
+    for (let i = 0; i < skinned.geometry.attributes.position.count; i++) {
+      skinned.getVertexPosition(i, v);
+      v.applyMatrix4(skinned.matrixWorld);
+      low = Math.min(low, v.y);
+    }
+    mixer.stopAllAction();
+    lows.push(low);
+    worstLow = Math.max(worstLow, Math.abs(low - e.y));
+    if (Math.abs(low - e.y) > 1e-4) fail(`${file}: lowest point at t=${e.time} (${e.animation}) is y=${low}, expected ${e.y}`);
+  }
+  // A character asset stands on y = 0: at rest exactly, and never below it while animated.
+  if (expected.ground && lows.length) {
+    if (Math.abs(lows[0]) > 1e-3) fail(`${file}: at rest the lowest point is y=${lows[0]}, not on the ground`);
+    if (lows.some((y) => y < -1e-3)) fail(`${file}: the mesh goes below the ground: ${lows}`);
+  }
+  if (lows.length) console.log(`  lowest point: ${lows.map((y) => y.toFixed(4)).join(', ')} m (rest, then the sample times), largest difference ${worstLow.toExponential(2)} m`);
 }
 
 async function validateOnly(file) {

@@ -1,7 +1,7 @@
 //! A skinned, animated glTF model of an SMPL-X body: rest mesh shaped by the betas, 55-joint skeleton, top-4
 //! skin weights, expression morph targets, UVs and texture when given, and the clip as one animation.
 
-use glam::Vec3;
+use glam::{DQuat, DVec3, Vec3};
 use manikin_io::gltf::{
     top4_weights, Animation, Channel, Document, Interpolation, Joint, MorphTarget, Property,
 };
@@ -20,6 +20,166 @@ pub struct ExportOptions {
     pub texture: Option<RgbaImage>,
     /// Name of the animation.
     pub animation_name: String,
+    /// Where the character stands (default: on the ground, as character assets do).
+    pub frame: ExportFrame,
+    /// What happens to the root's travel (default: kept).
+    pub root_motion: RootMotion,
+}
+
+/// The frame an exported character is placed in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ExportFrame {
+    /// As character assets stand (Mixamo, Ready Player Me, VRM; what Blender, three.js, Unity and Godot scenes
+    /// expect): the feet on y = 0 — at rest, and at the clip's lowest foot contact —, facing +Z at the first
+    /// frame, the first frame's root over the origin.
+    #[default]
+    Character,
+    /// The body model's own frame (SMPL-X: origin near the pelvis, feet at y ≈ −1.2 m).
+    Model,
+}
+
+/// What happens to the root's travel in an exported clip.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RootMotion {
+    /// The root travels as the motion does.
+    #[default]
+    World,
+    /// In place: the root's travel on the ground plane removed (height and turns kept), as games loop clips
+    /// and move the character themselves.
+    InPlace,
+}
+
+/// A skinned character moved into an [`ExportFrame`] (what [`gltf_skinned`] writes).
+#[derive(Clone, Debug)]
+pub struct Placed {
+    /// The skeleton, its root's rest position moved with the mesh.
+    pub skeleton: Skeleton,
+    /// The rest positions, moved.
+    pub positions: Vec<[f32; 3]>,
+    /// The clip, turned, moved and (in place) without horizontal travel.
+    pub clip: Option<Clip>,
+    /// Height the rest mesh was lifted by (m).
+    pub rest_lift: f64,
+    /// Height the clip was lifted by (m): minus its lowest foot point in the model frame.
+    pub clip_lift: f64,
+    /// Turn about the vertical applied to the clip (rad).
+    pub turn: f64,
+}
+
+/// Places a skinned character (`skeleton`, rest `positions`, dense `weights`, `clip`) in `frame`, its clip's root
+/// travel as `root_motion` says. The lowest foot point is measured on the vertices that follow the feet most
+/// (joints named `…ankle`, `…foot`, `…toe…`; all vertices when there are none), skinned at every frame.
+pub fn place_character(
+    skeleton: &Skeleton,
+    positions: &[[f32; 3]],
+    weights: &[f32],
+    clip: Option<&Clip>,
+    frame: ExportFrame,
+    root_motion: RootMotion,
+) -> Placed {
+    let nj = skeleton.len();
+    let is_foot = |j: usize| {
+        let n = skeleton.names[j].to_lowercase();
+        n.contains("ankle") || n.contains("foot") || n.contains("toe")
+    };
+    let dominant = |v: usize| {
+        (0..nj)
+            .max_by(|&a, &b| weights[v * nj + a].total_cmp(&weights[v * nj + b]))
+            .unwrap_or(0)
+    };
+    let mut feet: Vec<usize> = (0..positions.len())
+        .filter(|&v| nj > 0 && is_foot(dominant(v)))
+        .collect();
+    if feet.is_empty() {
+        feet = (0..positions.len()).collect();
+    }
+    let rest = skeleton.rest_positions();
+    let rest_rot_inv: Vec<DQuat> = skeleton
+        .rest_world_rotations()
+        .iter()
+        .map(|q| q.inverse())
+        .collect();
+    // Lowest skinned foot point of frame `f` (linear blend skinning in f64).
+    let lowest_at = |c: &Clip, f: usize| -> f64 {
+        let world = c.world(skeleton, f);
+        feet.iter()
+            .map(|&v| {
+                let p = DVec3::from(Vec3::from(positions[v]));
+                (0..nj)
+                    .filter(|&j| weights[v * nj + j] != 0.0)
+                    .map(|j| {
+                        let (q, t) = world[j];
+                        (q * rest_rot_inv[j] * (p - rest[j]) + t) * f64::from(weights[v * nj + j])
+                    })
+                    .sum::<DVec3>()
+                    .y
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let rest_low = feet
+        .iter()
+        .map(|&v| f64::from(positions[v][1]))
+        .fold(f64::INFINITY, f64::min);
+    let rest_lift = match frame {
+        ExportFrame::Character if rest_low.is_finite() => -rest_low,
+        _ => 0.0,
+    };
+    let mut placed_skeleton = skeleton.clone();
+    placed_skeleton.offsets[0].y += rest_lift;
+    let placed_positions = positions
+        .iter()
+        .map(|p| [p[0], p[1] + rest_lift as f32, p[2]])
+        .collect();
+    let (mut clip_lift, mut turn) = (0.0, 0.0);
+    let placed_clip = clip.filter(|c| c.frames() > 0).map(|c| {
+        let rest_root = skeleton.rest_rotations[0];
+        let (q0, p0) = c.world(skeleton, 0)[0];
+        let facing = q0 * rest_root.inverse() * DVec3::Z;
+        let (yaw_q, start) = match frame {
+            ExportFrame::Character => {
+                clip_lift = -(0..c.frames())
+                    .map(|f| lowest_at(c, f))
+                    .fold(f64::INFINITY, f64::min);
+                if !clip_lift.is_finite() {
+                    clip_lift = 0.0;
+                }
+                if facing.x.hypot(facing.z) > 1e-6 {
+                    turn = -facing.x.atan2(facing.z);
+                }
+                (DQuat::from_rotation_y(turn), DVec3::new(p0.x, 0.0, p0.z))
+            }
+            ExportFrame::Model => (DQuat::IDENTITY, DVec3::ZERO),
+        };
+        // The root's world rotation is `rest · local`: turning the world turns the local by the rest's conjugate.
+        let local_turn = rest_root.inverse() * yaw_q * rest_root;
+        let mut rotations = c.rotations.clone();
+        for f in 0..c.frames() {
+            let r = &mut rotations[f * c.joints];
+            *r = (local_turn * *r).normalize();
+        }
+        let lift = DVec3::new(0.0, clip_lift, 0.0);
+        let mut root: Vec<DVec3> = c.root.iter().map(|&p| yaw_q * (p - start) + lift).collect();
+        if root_motion == RootMotion::InPlace {
+            let first = root[0];
+            for p in &mut root {
+                p.x = first.x;
+                p.z = first.z;
+            }
+        }
+        Clip {
+            rotations,
+            root,
+            ..c.clone()
+        }
+    });
+    Placed {
+        skeleton: placed_skeleton,
+        positions: placed_positions,
+        clip: placed_clip,
+        rest_lift,
+        clip_lift,
+        turn,
+    }
 }
 
 /// Per-corner texture coordinates: `vt`, and for each triangle the indices of its corners in `vt`.
@@ -100,7 +260,8 @@ pub fn gltf_model(
     gltf_skinned(&skeleton, &mesh, clip, options)
 }
 
-/// The glTF model of a skinned `mesh` on `skeleton` (its rest pose), animated by `clip`.
+/// The glTF model of a skinned `mesh` on `skeleton` (its rest pose), animated by `clip`, placed in
+/// `options.frame` (see [`place_character`]).
 ///
 /// # Errors
 /// [`Error::Shape`](crate::Error::Shape) when `mesh.weights` is not vertices × joints, a morph has not one offset
@@ -139,11 +300,20 @@ pub fn gltf_skinned(
             format!("{} joints", c.joints),
         ));
     }
+    let placed = place_character(
+        skeleton,
+        mesh.positions,
+        mesh.weights,
+        clip,
+        options.frame,
+        options.root_motion,
+    );
+    let (skeleton, clip) = (&placed.skeleton, placed.clip.as_ref());
     let (geometry, origin) = match mesh.uv {
-        Some((vt, ft)) => Mesh::split_uv_seams(mesh.positions, mesh.triangles, vt, ft)?,
+        Some((vt, ft)) => Mesh::split_uv_seams(&placed.positions, mesh.triangles, vt, ft)?,
         None => (
             Mesh {
-                positions: mesh.positions.to_vec(),
+                positions: placed.positions.clone(),
                 normals: None,
                 uvs: None,
                 triangles: mesh.triangles.to_vec(),

@@ -47,8 +47,8 @@ pub use curves::{
 };
 pub use error::{Error, Result};
 pub use export::{
-    expression_morph_name, gltf_animation, gltf_model, gltf_skinned, ExportOptions, SkinnedMesh,
-    UvCorners,
+    expression_morph_name, gltf_animation, gltf_model, gltf_skinned, place_character, ExportFrame,
+    ExportOptions, Placed, RootMotion, SkinnedMesh, UvCorners,
 };
 pub use retarget::{
     normalize, Convention, JointMap, Quality, Retarget, Units, CONVENTIONS, REQUIRED,

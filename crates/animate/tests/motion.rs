@@ -5,8 +5,8 @@ use glam::{DQuat, DVec3};
 use manikin_animate::classify::{dtw, evaluate, features, Method, Sequence};
 use manikin_animate::library::{self, Action, Variation};
 use manikin_animate::{
-    angle_between, blend, gltf_model, largest_step_deg, smooth, Clip, CurveFit, ExportOptions,
-    MotionCurves, Skeleton,
+    angle_between, blend, gltf_model, largest_step_deg, smooth, Clip, CurveFit, ExportFrame,
+    ExportOptions, MotionCurves, RootMotion, Skeleton,
 };
 
 fn recording(action: Action, noise_m: f64) -> library::Recording {
@@ -186,7 +186,11 @@ fn exported_animation_reads_back_as_retargeted() {
     let rec = recording(Action::Push, 0.0);
     let r = manikin_animate::Retarget::new(&rec.skeleton, &target, None).unwrap();
     let clip = r.apply(&rec.skeleton, &rec.clip).unwrap();
-    let m = gltf_model(&model, &[], 10, Some(&clip), &ExportOptions::default()).unwrap();
+    let model_frame = ExportOptions {
+        frame: ExportFrame::Model,
+        ..Default::default()
+    };
+    let m = gltf_model(&model, &[], 10, Some(&clip), &model_frame).unwrap();
     let back = manikin_io::gltf::read_glb(&manikin_io::gltf::glb_bytes(&m).unwrap()).unwrap();
     assert_eq!(
         (
@@ -204,6 +208,73 @@ fn exported_animation_reads_back_as_retargeted() {
                 "joint {j} frame {f}"
             );
         }
+    }
+}
+
+#[test]
+fn characters_stand_on_the_ground_facing_forward() {
+    let model = manikin_smplx::builtin::model(&Default::default()).unwrap();
+    let target = Skeleton::smplx(&model, &[]).unwrap();
+    let rec = recording(Action::Walk, 0.0);
+    let r = manikin_animate::Retarget::new(&rec.skeleton, &target, None).unwrap();
+    let clip = r.apply(&rec.skeleton, &rec.clip).unwrap();
+    let read = |options: &ExportOptions, clip: Option<&Clip>| {
+        let m = gltf_model(&model, &[], 0, clip, options).unwrap();
+        manikin_io::gltf::read_glb(&manikin_io::gltf::glb_bytes(&m).unwrap()).unwrap()
+    };
+    let lowest = |doc: &manikin_io::gltf::Document, t: f32| {
+        doc.skinned_positions(doc.animations.first(), t)
+            .iter()
+            .map(|p| p.y)
+            .fold(f32::INFINITY, f32::min)
+    };
+    let times: Vec<f32> = (0..clip.frames())
+        .map(|f| (f as f64 / clip.fps) as f32)
+        .collect();
+    // The model frame keeps SMPL-X's origin: the feet are well below y = 0.
+    let model_frame = ExportOptions {
+        frame: ExportFrame::Model,
+        ..Default::default()
+    };
+    assert!(lowest(&read(&model_frame, None), 0.0) < -1.0);
+    // At rest, and over the clip: the lowest point touches y = 0 (to 1 mm) and never goes below.
+    let still = read(&ExportOptions::default(), None);
+    assert!(lowest(&still, 0.0).abs() < 1e-3, "{}", lowest(&still, 0.0));
+    let walk = read(&ExportOptions::default(), Some(&clip));
+    let per_frame: Vec<f32> = times.iter().map(|&t| lowest(&walk, t)).collect();
+    let low = per_frame.iter().copied().fold(f32::INFINITY, f32::min);
+    assert!(low.abs() < 1e-3, "lowest foot point {low}");
+    assert!(
+        per_frame.iter().all(|&y| y < 0.05),
+        "a foot touches the ground in every frame: {per_frame:?}"
+    );
+    // Facing +Z at the first frame, starting over the origin.
+    let root = |doc: &manikin_io::gltf::Document, t: f32| doc.pose(&doc.animations[0], t)[0];
+    let r0 = root(&walk, 0.0);
+    let forward = r0.transform_vector3(glam::Vec3::Z).with_y(0.0).normalize();
+    assert!(forward.z > 0.9999, "{forward}");
+    assert!(
+        r0.w_axis.x.abs() < 1e-5 && r0.w_axis.z.abs() < 1e-5,
+        "{:?}",
+        r0.w_axis
+    );
+    // The walk travels; in place, it does not (height kept).
+    let end = root(&walk, *times.last().unwrap()).w_axis;
+    assert!(
+        end.truncate().with_y(0.0).length() > 0.5,
+        "the walk travels: {end}"
+    );
+    let in_place = read(
+        &ExportOptions {
+            root_motion: RootMotion::InPlace,
+            ..Default::default()
+        },
+        Some(&clip),
+    );
+    for &t in &times {
+        let w = root(&in_place, t).w_axis;
+        assert!(w.x.abs() < 1e-5 && w.z.abs() < 1e-5, "{t}: {w}");
+        assert!((w.y - root(&walk, t).w_axis.y).abs() < 1e-5);
     }
 }
 

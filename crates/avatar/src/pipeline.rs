@@ -26,8 +26,8 @@ use std::time::Instant;
 use glam::{DQuat, DVec3, Mat4, Vec3};
 use manikin_animate::library::{self, Action, Variation};
 use manikin_animate::{
-    expression_morph_name, gltf_skinned, smooth, Clip, CurveFit, ExportOptions, MotionCurves,
-    Retarget, Skeleton, SkinnedMesh,
+    expression_morph_name, gltf_skinned, smooth, Clip, CurveFit, ExportFrame, ExportOptions,
+    MotionCurves, Retarget, RootMotion, Skeleton, SkinnedMesh,
 };
 use manikin_io::bvh::Bvh;
 use manikin_io::gltf::Document;
@@ -90,6 +90,11 @@ pub struct AvatarBuilder {
     pub fps: f64,
     /// Smoothing of the retargeted motion (expected capture noise, degrees; 0: none).
     pub smooth_deg: f64,
+    /// Where the exported character stands (default: on y = 0 facing +Z, as character assets do; the body
+    /// model's frame on request). The [`Avatar`]'s own skeleton and clip stay in the model frame.
+    pub frame: ExportFrame,
+    /// The exported clip's root travel: kept, or removed on the ground plane (in place).
+    pub root_motion: RootMotion,
 }
 
 impl Default for AvatarBuilder {
@@ -108,6 +113,8 @@ impl Default for AvatarBuilder {
             expressions: 10,
             fps: 30.0,
             smooth_deg: 1.0,
+            frame: ExportFrame::default(),
+            root_motion: RootMotion::default(),
         }
     }
 }
@@ -325,6 +332,7 @@ impl AvatarBuilder {
                 (&vt, &ft),
                 &atlas.image,
                 animated.then_some(&clip),
+                (self.frame, self.root_motion),
             )
         })?;
 
@@ -640,6 +648,7 @@ fn export(
     uv: (&[[f32; 2]], &[[u32; 3]]),
     texture: &RgbaImage,
     clip: Option<&Clip>,
+    (frame, root_motion): (ExportFrame, RootMotion),
 ) -> Result<(Document, String)> {
     let weights = mesh.dense_weights();
     let morphs: Vec<(String, Vec<[f32; 3]>)> = mesh
@@ -662,12 +671,20 @@ fn export(
             name: "manikin avatar".into(),
             texture: Some(texture.clone()),
             animation_name: "motion".into(),
+            frame,
+            root_motion,
         },
     )?;
     let how = format!(
-        "glTF: {} vertices after UV seams, {} morph targets",
+        "glTF: {} vertices after UV seams, {} morph targets, {}",
         gltf.mesh.positions.len(),
-        gltf.morphs.len()
+        gltf.morphs.len(),
+        match (frame, root_motion) {
+            (ExportFrame::Character, RootMotion::World) => "feet on y = 0, facing +Z",
+            (ExportFrame::Character, RootMotion::InPlace) => "feet on y = 0, facing +Z, in place",
+            (ExportFrame::Model, RootMotion::World) => "body-model frame",
+            (ExportFrame::Model, RootMotion::InPlace) => "body-model frame, in place",
+        }
     );
     Ok((gltf, how))
 }

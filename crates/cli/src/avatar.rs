@@ -7,6 +7,7 @@ use anyhow::{bail, Context, Result};
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame};
 use manikin::animate::library::Action;
+use manikin::animate::{ExportFrame, RootMotion};
 use manikin::io::openpose::Keypoints;
 use manikin::io::RgbaImage;
 use manikin::pipeline::{Avatar, AvatarBuilder, Motion, Stage};
@@ -50,6 +51,12 @@ pub struct Args {
     /// Frames per second of the exported animation.
     #[arg(long, default_value_t = 30.0)]
     fps: f64,
+    /// Keep the body model's frame (SMPL-X: feet at y ≈ −1.2 m) instead of standing on y = 0 facing +Z.
+    #[arg(long)]
+    model_frame: bool,
+    /// Remove the root's travel on the ground plane (the clip plays in place).
+    #[arg(long)]
+    in_place: bool,
     /// Where the back-texture GAN runs: flex (default), or ndarray, wgpu, cuda when built with that feature.
     #[arg(long, default_value = "flex")]
     backend: String,
@@ -103,6 +110,8 @@ pub fn run(args: Args) -> Result<()> {
         motion,
         texture_size: args.texture_size,
         fps: args.fps,
+        frame: frame_of(args.model_frame),
+        root_motion: root_motion_of(args.in_place),
         ..Default::default()
     };
     create_dir(&args.out)?;
@@ -142,6 +151,8 @@ pub fn run(args: Args) -> Result<()> {
             &["pelvis", "left_wrist", "right_ankle", "head"],
             &[0.0, 0.3 * d, 0.77 * d],
         )?;
+        let mut e = e;
+        e["ground"] = (!args.model_frame).into();
         write_json(path, &e)?;
     }
     if args.json {
@@ -175,6 +186,24 @@ pub fn run(args: Args) -> Result<()> {
         }
     );
     Ok(())
+}
+
+/// The export frame `--model-frame` asks for.
+pub fn frame_of(model_frame: bool) -> ExportFrame {
+    if model_frame {
+        ExportFrame::Model
+    } else {
+        ExportFrame::Character
+    }
+}
+
+/// The root motion `--in-place` asks for.
+pub fn root_motion_of(in_place: bool) -> RootMotion {
+    if in_place {
+        RootMotion::InPlace
+    } else {
+        RootMotion::World
+    }
 }
 
 /// Writes the preview, the turntable GIF and the overview strip; returns the seconds the first two took.

@@ -43,6 +43,12 @@ pub struct Args {
     /// Also write what a glTF client should find in the GLB (for `tests/clients/check.mjs`).
     #[arg(long)]
     expect: Option<PathBuf>,
+    /// Keep the body model's frame (SMPL-X: feet at y ≈ −1.2 m) instead of standing on y = 0 facing +Z.
+    #[arg(long)]
+    model_frame: bool,
+    /// Remove the root's travel on the ground plane (the clip plays in place).
+    #[arg(long)]
+    in_place: bool,
     /// Print the report as JSON on standard output (instead of the report lines).
     #[arg(long)]
     json: bool,
@@ -58,6 +64,8 @@ pub fn run(args: Args) -> Result<()> {
         model,
         flat_hands,
         expect,
+        model_frame,
+        in_place,
         json,
     } = args;
     // Report lines go to standard output unless the report is printed as JSON at the end.
@@ -157,6 +165,8 @@ pub fn run(args: Args) -> Result<()> {
         Some(&final_clip),
         &ExportOptions {
             name: "manikin body".into(),
+            frame: crate::avatar::frame_of(model_frame),
+            root_motion: crate::avatar::root_motion_of(in_place),
             ..Default::default()
         },
     )?;
@@ -178,6 +188,8 @@ pub fn run(args: Args) -> Result<()> {
             &["pelvis", "left_wrist", "right_ankle", "head"],
             &[0.0, 0.3 * d, 0.77 * d, 0.95 * d],
         )?;
+        let mut e = e;
+        e["ground"] = (!model_frame).into();
         crate::output::write_json(&path, &e)?;
         say!("wrote {}", path.display());
     }

@@ -226,6 +226,32 @@ impl Document {
         world
     }
 
+    /// The mesh as a viewer draws it at time `t` of `clip` (`None`: at rest): each vertex skinned by its four
+    /// joints (world pose times inverse rest), morph targets at zero weight. A rigid mesh is returned as it is.
+    pub fn skinned_positions(&self, clip: Option<&Animation>, t: f32) -> Vec<Vec3> {
+        let positions = self.mesh.positions.iter().map(|&p| Vec3::from(p));
+        let Some(skin) = &self.skin else {
+            return positions.collect();
+        };
+        let pose = match clip {
+            Some(c) => self.pose(c, t),
+            None => self.rest_world(),
+        };
+        let m: Vec<Mat4> = pose
+            .iter()
+            .zip(self.rest_world())
+            .map(|(w, r)| *w * r.inverse())
+            .collect();
+        positions
+            .zip(skin.joints.iter().zip(&skin.weights))
+            .map(|(p, (j, w))| {
+                (0..4)
+                    .map(|k| m[usize::from(j[k])].transform_point3(p) * w[k])
+                    .sum()
+            })
+            .collect()
+    }
+
     /// Checks every count, index, time and quaternion the writer relies on.
     ///
     /// # Errors
@@ -363,8 +389,9 @@ fn f32_sum(w: &[f32; 4]) -> f32 {
 }
 
 /// What a glTF client should find in `model` (the expectations `tests/clients/check.mjs` reads): bone and morph
-/// counts, the animations and their durations, the texture size, and the world positions of `bones` at `times`
-/// in the first animation as [`Document::pose`] computes them.
+/// counts, the animations and their durations, the texture size, the world positions of `bones` at `times`
+/// in the first animation as [`Document::pose`] computes them, and the lowest point of the drawn mesh
+/// ([`Document::skinned_positions`]) at rest and at those times.
 ///
 /// # Errors
 /// [`Error::Value`] when a name in `bones` is not a joint of the skeleton.
@@ -391,12 +418,28 @@ pub fn client_expectations(
             }
         }
     }
+    // The lowest point of the drawn mesh at rest and at each time: where the character stands.
+    let lowest = |clip: Option<&Animation>, t: f32| {
+        model
+            .skinned_positions(clip, t)
+            .iter()
+            .map(|p| p.y)
+            .fold(f32::INFINITY, f32::min)
+    };
+    let mut lowest_points =
+        vec![serde_json::json!({ "animation": null, "time": 0.0, "y": lowest(None, 0.0) })];
+    if let Some(clip) = model.animations.first() {
+        for &t in times {
+            lowest_points.push(serde_json::json!({ "animation": clip.name, "time": t, "y": lowest(Some(clip), t) }));
+        }
+    }
     Ok(serde_json::json!({
         "bones": model.skeleton.len(),
         "morph_targets": model.morphs.iter().map(|m| m.name.clone()).collect::<Vec<_>>(),
         "animations": model.animations.iter().map(|c| serde_json::json!({ "name": c.name, "duration": c.duration() })).collect::<Vec<_>>(),
         "texture": model.texture.as_ref().map(|t| [t.width(), t.height()]),
         "samples": samples,
+        "lowest_points": lowest_points,
     }))
 }
 
