@@ -51,5 +51,5 @@ pub use export::{
     ExportOptions, Placed, RootMotion, SkinnedMesh, UvCorners,
 };
 pub use retarget::{
-    normalize, Convention, JointMap, Quality, Retarget, Units, CONVENTIONS, REQUIRED,
+    normalize, Convention, JointMap, Quality, Retarget, Units, CONVENTIONS, REQUIRED, SPINE,
 };

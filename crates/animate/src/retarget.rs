@@ -11,23 +11,34 @@ use crate::{Error, Result};
 /// SMPL-X joints 0–21 (pelvis to wrists): the body, without jaw, eyes and fingers.
 const BODY_JOINTS: usize = 22;
 
-/// SMPL-X joints every map must reach (the body's large bones).
-pub const REQUIRED: [&str; 14] = [
+/// SMPL-X joints every map must reach: the core of the body (hips, both legs to the knee, both arms to the
+/// elbow), and one of [`SPINE`]. Hands, feet and the head may be missing: they stay at rest relative to their
+/// parent, and [`JointMap::unmapped`] lists them.
+pub const REQUIRED: [&str; 9] = [
     "pelvis",
     "left_hip",
     "right_hip",
     "left_knee",
     "right_knee",
-    "left_ankle",
-    "right_ankle",
     "left_shoulder",
     "right_shoulder",
     "left_elbow",
     "right_elbow",
-    "left_wrist",
-    "right_wrist",
-    "head",
 ];
+
+/// The spine joints; a map must reach at least one.
+pub const SPINE: [&str; 3] = ["spine1", "spine2", "spine3"];
+
+/// The highest joints that tell where "up" is, best first.
+const TOPS: [&str; 5] = ["head", "neck", "spine3", "spine2", "spine1"];
+
+/// SMPL-X joint index of a name it has.
+fn smplx_index(name: &str) -> usize {
+    manikin_smplx::joints::JOINT_NAMES
+        .iter()
+        .position(|n| *n == name)
+        .expect("an SMPL-X joint name")
+}
 
 /// A naming convention: for each SMPL-X joint, the source names that mean it (compared after [`normalize`]).
 pub struct Convention {
@@ -254,6 +265,8 @@ impl JointMap {
             .rev()
             .max_by_key(score)
             .expect("conventions exist");
+        let mut best = best;
+        best.find_head(source);
         best.check()?;
         Ok(best)
     }
@@ -286,17 +299,17 @@ impl JointMap {
     }
 
     fn check(&self) -> Result<()> {
-        let unmapped: Vec<String> = REQUIRED
+        let mut unmapped: Vec<String> = REQUIRED
             .iter()
-            .filter(|t| {
-                let ti = manikin_smplx::joints::JOINT_NAMES
-                    .iter()
-                    .position(|n| n == *t)
-                    .expect("known");
-                !self.pairs.contains_key(&ti)
-            })
+            .filter(|t| !self.pairs.contains_key(&smplx_index(t)))
             .map(|t| t.to_string())
             .collect();
+        if !SPINE
+            .iter()
+            .any(|t| self.pairs.contains_key(&smplx_index(t)))
+        {
+            unmapped.push(format!("a spine joint ({})", SPINE.join(", ")));
+        }
         if unmapped.is_empty() {
             Ok(())
         } else {
@@ -308,6 +321,35 @@ impl JointMap {
                     .collect::<Vec<_>>()
                     .join(", "),
             })
+        }
+    }
+
+    /// A lone head-like bone for an unmapped head: a joint below the mapped neck (or top of the spine) whose
+    /// name says head or face (`face`, `Head.001`, `HeadTop_End`), not mapped to anything else.
+    fn find_head(&mut self, source: &Skeleton) {
+        let head = smplx_index("head");
+        if self.pairs.contains_key(&head) {
+            return;
+        }
+        let Some(&top) = ["neck", "spine3", "spine2", "spine1"]
+            .iter()
+            .find_map(|t| self.pairs.get(&smplx_index(t)))
+        else {
+            return;
+        };
+        let below = |mut j: usize| loop {
+            match source.parents[j] {
+                Some(p) if p == top => return true,
+                Some(p) => j = p,
+                None => return false,
+            }
+        };
+        let used: Vec<usize> = self.pairs.values().copied().collect();
+        if let Some(s) = (0..source.len()).find(|&s| {
+            let n = normalize(&source.names[s]);
+            (n.contains("head") || n.contains("face")) && !used.contains(&s) && below(s)
+        }) {
+            self.pairs.insert(head, s);
         }
     }
 
@@ -354,6 +396,24 @@ pub struct Retarget {
     rest_pose: Vec<DQuat>,
     source_floor: f64,
     target_floor: f64,
+}
+
+/// The mapped joints that touch the ground, `(target, source)`: ankles and feet, else the knees (a skeleton
+/// without feet).
+fn ground_joints(map: &JointMap, target: &Skeleton) -> Vec<(usize, usize)> {
+    let pick = |names: &[&str]| -> Vec<(usize, usize)> {
+        names
+            .iter()
+            .filter_map(|n| target.index(n))
+            .filter_map(|t| map.pairs.get(&t).map(|&s| (t, s)))
+            .collect()
+    };
+    let feet = pick(&["left_ankle", "right_ankle", "left_foot", "right_foot"]);
+    if feet.is_empty() {
+        pick(&["left_knee", "right_knee"])
+    } else {
+        feet
+    }
 }
 
 /// The axis (±X, ±Y, ±Z) closest to `v`.
@@ -408,9 +468,21 @@ impl Retarget {
         let src_rest = source.rest_positions();
         let tgt_rest = target.rest_positions();
         let s_of = |n: &str| -> Result<DVec3> { Ok(src_rest[map.pairs[&t_index(n)?]]) };
-        // Up: feet to head; left: right hip to left hip. Snapped to axes, then turned onto +Y and +X.
-        let feet = (s_of("left_ankle")? + s_of("right_ankle")?) * 0.5;
-        let up = snap(s_of("head")? - feet);
+        let t_of = |n: &str| -> Result<DVec3> { Ok(tgt_rest[t_index(n)?]) };
+        // Up: feet (ankles, else knees) to the highest mapped joint of the spine; left: right hip to left hip.
+        // Snapped to axes, then turned onto +Y and +X.
+        let mapped = |n: &str| t_index(n).is_ok_and(|t| map.pairs.contains_key(&t));
+        let lower = if mapped("left_ankle") && mapped("right_ankle") {
+            ["left_ankle", "right_ankle"]
+        } else {
+            ["left_knee", "right_knee"]
+        };
+        let top = *TOPS
+            .iter()
+            .find(|n| mapped(n))
+            .expect("a spine joint is required");
+        let feet = (s_of(lower[0])? + s_of(lower[1])?) * 0.5;
+        let up = snap(s_of(top)? - feet);
         let left = snap(
             (s_of("left_hip")? - s_of("right_hip")?)
                 + (s_of("left_shoulder")? - s_of("right_shoulder")?),
@@ -424,41 +496,47 @@ impl Retarget {
         let forward = left.cross(up);
         let from = glam::DMat3::from_cols(left, up, forward);
         let axes = DQuat::from_mat3(&from.transpose()).normalize();
-        let height = (s_of("head")? - feet).dot(up).abs();
+        // Units from the standing height, scaled up from the joints there are (a neck sits at ≈ 0.85 of the
+        // head's height above the ankles, a spine joint lower; knees ≈ 0.28 above them).
+        let (t_feet, t_top) = ((t_of(lower[0])? + t_of(lower[1])?) * 0.5, t_of(top)?);
+        let t_full = (t_of("head")? - (t_of("left_ankle")? + t_of("right_ankle")?) * 0.5).y;
+        let height = (s_of(top)? - feet).dot(up).abs() * t_full / (t_top - t_feet).y.max(1e-9);
         let units = match height {
             h if h < 5.0 => Units::Metres,
             h if h < 120.0 => Units::Inches,
             h if h < 500.0 => Units::Centimetres,
             _ => Units::Millimetres,
         };
+        // Leg length over the segments both skeletons have (hip → knee, and knee → ankle when mapped).
+        let with_shins = lower[0] == "left_ankle";
         let leg = |rest: &dyn Fn(&str) -> Result<DVec3>| -> Result<f64> {
             Ok(["left", "right"]
                 .iter()
                 .map(|s| {
-                    Ok(
-                        (rest(&format!("{s}_hip"))? - rest(&format!("{s}_knee"))?).length()
-                            + (rest(&format!("{s}_knee"))? - rest(&format!("{s}_ankle"))?).length(),
-                    )
+                    let thigh = (rest(&format!("{s}_hip"))? - rest(&format!("{s}_knee"))?).length();
+                    let shin = if with_shins {
+                        (rest(&format!("{s}_knee"))? - rest(&format!("{s}_ankle"))?).length()
+                    } else {
+                        0.0
+                    };
+                    Ok(thigh + shin)
                 })
                 .collect::<Result<Vec<f64>>>()?
                 .iter()
                 .sum::<f64>()
                 / 2.0)
         };
-        let t_of = |n: &str| -> Result<DVec3> { Ok(tgt_rest[t_index(n)?]) };
-        let foot_names = ["left_ankle", "right_ankle", "left_foot", "right_foot"];
-        let source_floor = foot_names
+        let ground = ground_joints(&map, target);
+        let source_floor = ground
             .iter()
-            .filter_map(|n| t_index(n).ok().and_then(|t| map.pairs.get(&t)))
-            .map(|&s| (axes * src_rest[s]).y)
+            .map(|&(_, s)| (axes * src_rest[s]).y)
             .fold(f64::INFINITY, f64::min);
-        let target_floor = foot_names
+        let target_floor = ground
             .iter()
-            .filter_map(|n| t_index(n).ok().filter(|t| map.pairs.contains_key(t)))
-            .map(|t| tgt_rest[t].y)
+            .map(|&(t, _)| tgt_rest[t].y)
             .fold(f64::INFINITY, f64::min);
-        // Leg-length ratio (hip → knee → ankle, both sides averaged; includes the unit change). The height is
-        // not scaled but set from the feet in `apply`.
+        // Leg-length ratio (includes the unit change). The height is not scaled but set from the feet in
+        // `apply`.
         let scale = leg(&t_of)? / leg(&s_of)?.max(1e-12);
 
         // Which source joint's rotation drives each target joint: its own when mapped; for an unmapped joint
@@ -641,11 +719,7 @@ impl Retarget {
 
     /// (target joint, source joint) of the mapped ankles and toes.
     fn feet(&self) -> Vec<(usize, usize)> {
-        ["left_ankle", "right_ankle", "left_foot", "right_foot"]
-            .iter()
-            .filter_map(|n| self.target.index(n))
-            .filter_map(|t| self.map.pairs.get(&t).map(|&s| (t, s)))
-            .collect()
+        ground_joints(&self.map, &self.target)
     }
 
     /// The source's lowest foot height per frame (target axes) and its floor, taken from the motion itself: a
