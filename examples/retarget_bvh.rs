@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (source, motion) = Clip::from_bvh(&bvh)?;
     let body = builtin::model(&LoadOptions::default())?;
     let target = Skeleton::smplx(&body, &[])?;
-    let retarget = Retarget::new(&source, &target, None)?;
+    let retarget = Retarget::with_motion(&source, &motion, &target, None)?;
     let moved = smooth(&retarget.apply(&source, &motion)?, 1.0)?;
     let q = retarget.quality(&source, &motion, &moved);
     println!(

@@ -20,7 +20,7 @@
 //! let (source, clip) = Clip::from_bvh(&record(Action::Walk, Variation::default())?.to_bvh())?;
 //! let body = builtin::model(&LoadOptions::default())?;
 //! let target = Skeleton::smplx(&body, &[])?;
-//! let retarget = Retarget::new(&source, &target, None)?;
+//! let retarget = Retarget::with_motion(&source, &clip, &target, None)?;
 //! let moved = smooth(&retarget.apply(&source, &clip)?, 1.0)?;
 //! let quality = retarget.quality(&source, &clip, &moved);
 //! assert_eq!(moved.joints, 55);
@@ -51,5 +51,5 @@ pub use export::{
     ExportOptions, Placed, RootMotion, SkinnedMesh, UvCorners,
 };
 pub use retarget::{
-    normalize, Convention, JointMap, Quality, Retarget, Units, CONVENTIONS, REQUIRED, SPINE,
+    normalize, Convention, JointMap, Quality, Retarget, Units, UpFrom, CONVENTIONS, REQUIRED, SPINE,
 };

@@ -396,6 +396,26 @@ pub struct Retarget {
     rest_pose: Vec<DQuat>,
     source_floor: f64,
     target_floor: f64,
+    /// Where the up axis and units were read from.
+    pub up_from: UpFrom,
+}
+
+/// Where a source's up axis and units were read from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UpFrom {
+    /// The motion: the head's side of the feet over the clip ([`Retarget::with_motion`]).
+    Motion,
+    /// The rest pose (no clip given, or one without usable motion).
+    RestPose,
+}
+
+impl std::fmt::Display for UpFrom {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            UpFrom::Motion => "the motion",
+            UpFrom::RestPose => "the rest pose",
+        })
+    }
 }
 
 /// The mapped joints that touch the ground, `(target, source)`: ankles and feet, else the knees (a skeleton
@@ -438,6 +458,31 @@ impl Retarget {
     /// [`REQUIRED`]; [`Error::UnknownJoint`] when `target` lacks an SMPL-X joint name it is measured by (hips,
     /// knees, ankles, shoulders, head).
     pub fn new(source: &Skeleton, target: &Skeleton, map: Option<JointMap>) -> Result<Self> {
+        Self::prepare(source, None, target, map)
+    }
+
+    /// As [`Retarget::new`], the up axis and units read from `clip` (the source's motion): where the head is
+    /// relative to the feet over the clip. Files whose rest pose says nothing about "up" (LAFAN1's: every bone
+    /// along its parent's +X) then stand up as their motion does; a clip without usable motion falls back to the
+    /// rest pose. [`Retarget::up_from`] says which was used.
+    ///
+    /// # Errors
+    /// As [`Retarget::new`].
+    pub fn with_motion(
+        source: &Skeleton,
+        clip: &Clip,
+        target: &Skeleton,
+        map: Option<JointMap>,
+    ) -> Result<Self> {
+        Self::prepare(source, Some(clip), target, map)
+    }
+
+    fn prepare(
+        source: &Skeleton,
+        clip: Option<&Clip>,
+        target: &Skeleton,
+        map: Option<JointMap>,
+    ) -> Result<Self> {
         let map = match map {
             Some(m) => {
                 // A map built by hand: every pair must name real joints, and the required ones must be there.
@@ -482,11 +527,47 @@ impl Retarget {
             .find(|n| mapped(n))
             .expect("a spine joint is required");
         let feet = (s_of(lower[0])? + s_of(lower[1])?) * 0.5;
-        let up = snap(s_of(top)? - feet);
-        let left = snap(
-            (s_of("left_hip")? - s_of("right_hip")?)
-                + (s_of("left_shoulder")? - s_of("right_shoulder")?),
+        let lateral_rest = (s_of("left_hip")? - s_of("right_hip")?)
+            + (s_of("left_shoulder")? - s_of("right_shoulder")?);
+        // The motion's view of the body: head over feet (mean and median height) and the first frame's left.
+        let src = |n: &str| -> Result<usize> { Ok(map.pairs[&t_index(n)?]) };
+        let (s_top, s_low) = (src(top)?, [src(lower[0])?, src(lower[1])?]);
+        let (s_lh, s_rh, s_ls, s_rs) = (
+            src("left_hip")?,
+            src("right_hip")?,
+            src("left_shoulder")?,
+            src("right_shoulder")?,
         );
+        let motion = clip
+            .filter(|c| c.frames() > 0 && c.joints == source.len())
+            .and_then(|c| {
+                // At most 200 frames, evenly spread: enough to tell up from a whole clip.
+                let step = c.frames().div_ceil(200);
+                let spans: Vec<DVec3> = (0..c.frames())
+                    .step_by(step)
+                    .map(|f| {
+                        let p = c.positions(source, f);
+                        p[s_top] - (p[s_low[0]] + p[s_low[1]]) * 0.5
+                    })
+                    .collect();
+                let mean = spans.iter().sum::<DVec3>() / spans.len() as f64;
+                let p0 = c.positions(source, 0);
+                let lateral = (p0[s_lh] - p0[s_rh]) + (p0[s_ls] - p0[s_rs]);
+                // Unusable: the head does not stay on one side of the feet (a tumble, a still heap).
+                (mean.length() > 0.5 * (s_of(top).ok()? - feet).length())
+                    .then_some((mean, spans, lateral))
+            });
+        let (up, up_from) = match &motion {
+            Some((mean, _, _)) => (snap(*mean), UpFrom::Motion),
+            None => (snap(s_of(top)? - feet), UpFrom::RestPose),
+        };
+        // Left across the hips and shoulders at rest, or in the first frame when the rest pose lays it along up.
+        let mut left = snap(lateral_rest);
+        if up.dot(left).abs() > 0.5 {
+            if let Some((_, _, lateral)) = &motion {
+                left = snap(*lateral - up * lateral.dot(up));
+            }
+        }
         if up.dot(left).abs() > 0.5 {
             return Err(crate::error::value_error(
                 "source skeleton",
@@ -500,7 +581,15 @@ impl Retarget {
         // head's height above the ankles, a spine joint lower; knees ≈ 0.28 above them).
         let (t_feet, t_top) = ((t_of(lower[0])? + t_of(lower[1])?) * 0.5, t_of(top)?);
         let t_full = (t_of("head")? - (t_of("left_ankle")? + t_of("right_ankle")?) * 0.5).y;
-        let height = (s_of(top)? - feet).dot(up).abs() * t_full / (t_top - t_feet).y.max(1e-9);
+        let span = match &motion {
+            Some((_, spans, _)) => {
+                let mut h: Vec<f64> = spans.iter().map(|v| v.dot(up).abs()).collect();
+                h.sort_by(f64::total_cmp);
+                h[h.len() / 2]
+            }
+            None => (s_of(top)? - feet).dot(up).abs(),
+        };
+        let height = span * t_full / (t_top - t_feet).y.max(1e-9);
         let units = match height {
             h if h < 5.0 => Units::Metres,
             h if h < 120.0 => Units::Inches,
@@ -610,6 +699,7 @@ impl Retarget {
             rest_pose: vec![DQuat::IDENTITY; target.len()],
             source_floor,
             target_floor,
+            up_from,
         })
     }
 

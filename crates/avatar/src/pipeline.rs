@@ -621,7 +621,7 @@ fn motion(
     };
     let (bvh, what) = bvh;
     let (source, source_clip) = Clip::from_bvh(&bvh)?;
-    let mut retarget = Retarget::new(&source, &skeleton, None)?;
+    let mut retarget = Retarget::with_motion(&source, &source_clip, &skeleton, None)?;
     retarget.set_undriven_pose(&Retarget::relaxed_hands(&body.model));
     let moved = retarget.apply(&source, &source_clip)?;
     let q = retarget.quality(&source, &source_clip, &moved);
@@ -632,9 +632,11 @@ fn motion(
     };
     let clip = MotionCurves::fit(&smoothed, CurveFit::Interpolate)?
         .resample(fps, Some(smoothed.duration()))?;
+    let undriven = retarget.map.unmapped(&skeleton).len();
     let how = format!(
-        "{what} ({} convention): {} frames at {fps} fps, bones within {:.1}° of the source",
+        "{what} ({} convention, up from {}): {} frames at {fps} fps, bones within {:.1}° of the source, {undriven} SMPL-X joints undriven",
         retarget.map.convention,
+        retarget.up_from,
         clip.frames(),
         q.max_bone_deg
     );

@@ -107,7 +107,7 @@ pub fn run(args: Args) -> Result<()> {
         }
         None => None,
     };
-    let mut retarget = Retarget::new(&skeleton, &target, joint_map)?;
+    let mut retarget = Retarget::with_motion(&skeleton, &clip, &target, joint_map)?;
     if !flat_hands {
         retarget.set_undriven_pose(&Retarget::relaxed_hands(&body));
     }
@@ -116,10 +116,11 @@ pub fn run(args: Args) -> Result<()> {
         .map(|s| skeleton.names[s].as_str())
         .collect();
     say!(
-        "joint map: {} ({} SMPL-X joints driven; source units {:?}, leg scale {:.3})",
+        "joint map: {} ({} SMPL-X joints driven; source units {:?} and up axis from {}, leg scale {:.3})",
         retarget.map.convention,
         retarget.map.pairs.len(),
         retarget.units,
+        retarget.up_from,
         retarget.scale
     );
     say!(
@@ -200,6 +201,7 @@ pub fn run(args: Args) -> Result<()> {
             "undriven_joints": undriven,
             "unused_source_joints": unmapped_source,
             "source_units": format!("{:?}", retarget.units),
+            "up_from": retarget.up_from.to_string(),
             "leg_scale": retarget.scale,
             "frames": final_clip.frames(),
             "fps": final_clip.fps,
