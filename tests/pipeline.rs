@@ -72,6 +72,25 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
         }
     }
     assert!(worst < 1e-4, "bones read back differ by {worst} m");
+
+    // As VRM 1.0: a GLB whose JSON names the humanoid bones and the expressions.
+    let vrm = avatar.vrm(manikin::io::vrm::Meta::default()).unwrap();
+    let json_len = u32::from_le_bytes(vrm[12..16].try_into().unwrap()) as usize;
+    let json: serde_json::Value = serde_json::from_slice(&vrm[20..20 + json_len]).unwrap();
+    let ext = &json["extensions"]["VRMC_vrm"];
+    assert_eq!(ext["specVersion"], "1.0");
+    let bones = ext["humanoid"]["humanBones"].as_object().unwrap();
+    for b in manikin::io::vrm::REQUIRED_BONES {
+        assert!(bones.contains_key(b), "{b}");
+    }
+    assert_eq!(bones.len(), 55);
+    let presets = ext["expressions"]["preset"].as_object().unwrap();
+    assert!(
+        presets.contains_key("happy")
+            && presets.contains_key("blink")
+            && presets.contains_key("aa")
+    );
+    assert!(read_glb(&vrm).is_ok(), "a VRM is a GLB");
 }
 
 #[test]

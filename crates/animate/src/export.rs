@@ -445,3 +445,134 @@ pub fn gltf_animation(clip: &Clip, name: &str) -> Animation {
         channels,
     }
 }
+
+/// SMPL-X joints as VRM 1.0 humanoid bones (`(VRM bone, SMPL-X joint)`): the trunk, eyes and jaw, arms, legs,
+/// toes and every finger bone (SMPL-X's thumb1–3 are VRM's metacarpal, proximal and distal).
+pub const VRM_BONES: [(&str, &str); 55] = [
+    ("hips", "pelvis"),
+    ("spine", "spine1"),
+    ("chest", "spine2"),
+    ("upperChest", "spine3"),
+    ("neck", "neck"),
+    ("head", "head"),
+    ("jaw", "jaw"),
+    ("leftEye", "left_eye_smplhf"),
+    ("rightEye", "right_eye_smplhf"),
+    ("leftUpperLeg", "left_hip"),
+    ("leftLowerLeg", "left_knee"),
+    ("leftFoot", "left_ankle"),
+    ("leftToes", "left_foot"),
+    ("rightUpperLeg", "right_hip"),
+    ("rightLowerLeg", "right_knee"),
+    ("rightFoot", "right_ankle"),
+    ("rightToes", "right_foot"),
+    ("leftShoulder", "left_collar"),
+    ("leftUpperArm", "left_shoulder"),
+    ("leftLowerArm", "left_elbow"),
+    ("leftHand", "left_wrist"),
+    ("rightShoulder", "right_collar"),
+    ("rightUpperArm", "right_shoulder"),
+    ("rightLowerArm", "right_elbow"),
+    ("rightHand", "right_wrist"),
+    ("leftThumbMetacarpal", "left_thumb1"),
+    ("leftThumbProximal", "left_thumb2"),
+    ("leftThumbDistal", "left_thumb3"),
+    ("leftIndexProximal", "left_index1"),
+    ("leftIndexIntermediate", "left_index2"),
+    ("leftIndexDistal", "left_index3"),
+    ("leftMiddleProximal", "left_middle1"),
+    ("leftMiddleIntermediate", "left_middle2"),
+    ("leftMiddleDistal", "left_middle3"),
+    ("leftRingProximal", "left_ring1"),
+    ("leftRingIntermediate", "left_ring2"),
+    ("leftRingDistal", "left_ring3"),
+    ("leftLittleProximal", "left_pinky1"),
+    ("leftLittleIntermediate", "left_pinky2"),
+    ("leftLittleDistal", "left_pinky3"),
+    ("rightThumbMetacarpal", "right_thumb1"),
+    ("rightThumbProximal", "right_thumb2"),
+    ("rightThumbDistal", "right_thumb3"),
+    ("rightIndexProximal", "right_index1"),
+    ("rightIndexIntermediate", "right_index2"),
+    ("rightIndexDistal", "right_index3"),
+    ("rightMiddleProximal", "right_middle1"),
+    ("rightMiddleIntermediate", "right_middle2"),
+    ("rightMiddleDistal", "right_middle3"),
+    ("rightRingProximal", "right_ring1"),
+    ("rightRingIntermediate", "right_ring2"),
+    ("rightRingDistal", "right_ring3"),
+    ("rightLittleProximal", "right_pinky1"),
+    ("rightLittleIntermediate", "right_pinky2"),
+    ("rightLittleDistal", "right_pinky3"),
+];
+
+/// VRM presets from the built-in body's named expressions: `(preset, [(morph name, weight)])`. Every morph
+/// target a preset does not use becomes a custom expression of its own name.
+pub const VRM_PRESETS: [(&str, &[(&str, f32)]); 12] = [
+    ("happy", &[("smile", 1.0)]),
+    ("sad", &[("frown", 1.0)]),
+    ("angry", &[("brows_furrow", 1.0), ("frown", 0.5)]),
+    ("surprised", &[("brows_up", 1.0), ("mouth_wide", 0.5)]),
+    ("relaxed", &[("smile", 0.4)]),
+    (
+        "blink",
+        &[("left_eye_closed", 1.0), ("right_eye_closed", 1.0)],
+    ),
+    ("blinkLeft", &[("left_eye_closed", 1.0)]),
+    ("blinkRight", &[("right_eye_closed", 1.0)]),
+    ("aa", &[("mouth_wide", 1.0)]),
+    ("ou", &[("lips_pucker", 1.0)]),
+    ("oh", &[("lips_pucker", 0.6), ("mouth_wide", 0.5)]),
+    ("ee", &[("smile", 0.6), ("mouth_wide", 0.3)]),
+];
+
+/// The VRM description of a document exported from the SMPL-X skeleton: the humanoid bones of [`VRM_BONES`]
+/// that `skeleton` has, the presets of [`VRM_PRESETS`] whose morph targets `morphs` has (by name), and one
+/// custom expression per morph target no preset uses.
+pub fn vrm_avatar(
+    skeleton: &Skeleton,
+    morphs: &[String],
+    meta: manikin_io::vrm::Meta,
+) -> manikin_io::vrm::Vrm {
+    use manikin_io::vrm::{Expression, Vrm};
+    let bones = VRM_BONES
+        .iter()
+        .filter_map(|(vrm, smplx)| skeleton.index(smplx).map(|j| (vrm.to_string(), j)))
+        .collect();
+    let index = |name: &str| morphs.iter().position(|m| m == name);
+    let mut used = vec![false; morphs.len()];
+    let mut expressions: Vec<Expression> = VRM_PRESETS
+        .iter()
+        .filter_map(|(preset, parts)| {
+            let binds: Option<Vec<(usize, f32)>> = parts
+                .iter()
+                .map(|(n, w)| index(n).map(|m| (m, *w)))
+                .collect();
+            let binds = binds?;
+            for &(m, _) in &binds {
+                used[m] = true;
+            }
+            Some(Expression {
+                name: preset.to_string(),
+                preset: true,
+                binds,
+            })
+        })
+        .collect();
+    expressions.extend(
+        morphs
+            .iter()
+            .enumerate()
+            .filter(|(m, _)| !used[*m])
+            .map(|(m, name)| Expression {
+                name: name.clone(),
+                preset: false,
+                binds: vec![(m, 1.0)],
+            }),
+    );
+    Vrm {
+        meta,
+        bones,
+        expressions,
+    }
+}

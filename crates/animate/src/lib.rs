@@ -47,8 +47,8 @@ pub use curves::{
 };
 pub use error::{Error, Result};
 pub use export::{
-    expression_morph_name, gltf_animation, gltf_model, gltf_skinned, place_character, ExportFrame,
-    ExportOptions, Placed, RootMotion, SkinnedMesh, UvCorners,
+    expression_morph_name, gltf_animation, gltf_model, gltf_skinned, place_character, vrm_avatar,
+    ExportFrame, ExportOptions, Placed, RootMotion, SkinnedMesh, UvCorners, VRM_BONES, VRM_PRESETS,
 };
 pub use retarget::{
     normalize, Convention, JointMap, Quality, Retarget, Units, UpFrom, CONVENTIONS, REQUIRED, SPINE,

@@ -235,6 +235,8 @@ pub struct Avatar {
     pub clip: Clip,
     /// The exported document.
     pub gltf: Document,
+    /// The frame it was exported in.
+    pub frame: ExportFrame,
     /// Numbers.
     pub summary: Summary,
 }
@@ -362,6 +364,7 @@ impl AvatarBuilder {
             skeleton,
             clip,
             gltf,
+            frame: self.frame,
             summary,
             body: hands,
         })
@@ -775,6 +778,25 @@ impl Avatar {
     /// When the document fails validation (it cannot, as the pipeline made it) or encoding fails.
     pub fn glb(&self) -> Result<Vec<u8>> {
         Ok(manikin_io::gltf::glb_bytes(&self.gltf)?)
+    }
+
+    /// The avatar as a VRM 1.0 file: the exported document with its SMPL-X humanoid bones, the built-in
+    /// expressions as VRM presets (the other morph targets as custom expressions) and `meta`.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the avatar was exported in the body model's frame (VRM stands on y = 0 facing +Z), or a
+    /// required humanoid bone is missing from a custom skeleton.
+    pub fn vrm(&self, meta: manikin_io::vrm::Meta) -> Result<Vec<u8>> {
+        if self.frame != ExportFrame::Character {
+            return Err(Error::Io(manikin_io::Error::Value {
+                what: "VRM".into(),
+                message: "VRM avatars stand on y = 0 facing +Z: export in the character frame"
+                    .into(),
+            }));
+        }
+        let morphs: Vec<String> = self.gltf.morphs.iter().map(|m| m.name.clone()).collect();
+        let vrm = manikin_animate::vrm_avatar(&self.skeleton, &morphs, meta);
+        Ok(manikin_io::vrm::vrm_bytes(&self.gltf, &vrm)?)
     }
 
     /// Writes the GLB to `path` atomically (its folder is created).

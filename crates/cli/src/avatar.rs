@@ -57,6 +57,10 @@ pub struct Args {
     /// Remove the root's travel on the ground plane (the clip plays in place).
     #[arg(long)]
     in_place: bool,
+    /// Also write `OUT/avatar.vrm` (VRM 1.0: humanoid bones, expressions, licence; for VRoid, VSeeFace, UniVRM,
+    /// three-vrm).
+    #[arg(long, conflicts_with = "model_frame")]
+    vrm: bool,
     /// Where the back-texture GAN runs: flex (default), or ndarray, wgpu, cuda when built with that feature.
     #[arg(long, default_value = "flex")]
     backend: String,
@@ -132,6 +136,18 @@ pub fn run(args: Args) -> Result<()> {
         })
         .inspect_err(|_| progress.abandon())?;
     avatar.write_glb(args.out.join("avatar.glb"))?;
+    if args.vrm {
+        let meta = manikin::io::vrm::Meta {
+            name: "manikin avatar".into(),
+            copyright: if avatar.summary.synthetic_input {
+                "synthetic: the built-in body and a procedural demo outfit, no human data".into()
+            } else {
+                "made by manikin from the user's photo".into()
+            },
+            ..Default::default()
+        };
+        manikin::io::write_atomic(args.out.join("avatar.vrm"), &avatar.vrm(meta)?)?;
+    }
     write_png(&args.out.join("front.png"), &avatar.front)?;
     write_png(&args.out.join("back.png"), &avatar.back)?;
     write_png(&args.out.join("texture.png"), &avatar.texture)?;
@@ -153,6 +169,19 @@ pub fn run(args: Args) -> Result<()> {
         )?;
         let mut e = e;
         e["ground"] = (!args.model_frame).into();
+        if args.vrm {
+            // What three-vrm must find in `avatar.vrm`.
+            let morphs: Vec<String> = avatar.gltf.morphs.iter().map(|m| m.name.clone()).collect();
+            let vrm = manikin::animate::vrm_avatar(&avatar.skeleton, &morphs, Default::default());
+            e["vrm"] = serde_json::json!({
+                "bones": vrm.bones.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(),
+                "expressions": vrm.expressions.iter().map(|x| serde_json::json!({
+                    "name": x.name,
+                    "preset": x.preset,
+                    "binds": x.binds.iter().map(|(m, w)| serde_json::json!([morphs[*m], w])).collect::<Vec<_>>(),
+                })).collect::<Vec<_>>(),
+            });
+        }
         write_json(path, &e)?;
     }
     if args.json {

@@ -503,6 +503,22 @@ enum Container<'a> {
 pub fn glb_bytes(model: &Document) -> Result<Vec<u8>> {
     let (root, bin, _) = build(model, Container::Glb)?;
     let json = json::serialize::to_vec(&root).map_err(|e| format_error("glTF", e.to_string()))?;
+    pack_glb(json, bin)
+}
+
+/// [`glb_bytes`] with the glTF JSON changed by `edit` before it is packed (extensions such as VRM's).
+pub(crate) fn glb_bytes_with(
+    model: &Document,
+    edit: impl FnOnce(&mut serde_json::Value) -> Result<()>,
+) -> Result<Vec<u8>> {
+    let (root, bin, _) = build(model, Container::Glb)?;
+    let mut value = serde_json::to_value(&root).map_err(|e| format_error("glTF", e.to_string()))?;
+    edit(&mut value)?;
+    let json = serde_json::to_vec(&value).map_err(|e| format_error("glTF", e.to_string()))?;
+    pack_glb(json, bin)
+}
+
+fn pack_glb(json: Vec<u8>, bin: Vec<u8>) -> Result<Vec<u8>> {
     let glb = gltf::binary::Glb {
         header: gltf::binary::Header {
             magic: *b"glTF",

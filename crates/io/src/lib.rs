@@ -8,6 +8,7 @@
 //! | OpenPose JSON keypoints | [`openpose`] | ✔ | |
 //! | Wavefront OBJ | [`obj`] | ✔ (`tobj`) | ✔ |
 //! | PNG / JPEG, OpenEXR float maps | [`image`] | ✔ | ✔ |
+//! | VRM 1.0 avatars (`VRMC_vrm` on a GLB) | [`vrm`] | | ✔ |
 //!
 //! Every reader checks declared sizes against what the input holds before it allocates and reports bad input as
 //! an [`Error`]; every writer writes atomically (temporary file, then rename; see [`write_atomic`]).
@@ -27,6 +28,7 @@ mod mesh;
 pub mod npz;
 pub mod obj;
 pub mod openpose;
+pub mod vrm;
 
 pub use ::image::{Rgba, Rgba32FImage, RgbaImage};
 pub use atomic::{write_atomic, write_atomic_with};
