@@ -226,10 +226,26 @@ impl Document {
         world
     }
 
-    /// The mesh as a viewer draws it at time `t` of `clip` (`None`: at rest): each vertex skinned by its four
-    /// joints (world pose times inverse rest), morph targets at zero weight. A rigid mesh is returned as it is.
+    /// The mesh as a viewer draws it at time `t` of `clip` (`None`: at rest): morph targets at the clip's
+    /// weights (zero without a weights channel), then each vertex skinned by its four joints (world pose times
+    /// inverse rest). A rigid mesh is only morphed.
     pub fn skinned_positions(&self, clip: Option<&Animation>, t: f32) -> Vec<Vec3> {
-        let positions = self.mesh.positions.iter().map(|&p| Vec3::from(p));
+        let weights: Vec<f32> = clip
+            .and_then(|c| {
+                c.channels
+                    .iter()
+                    .find(|ch| ch.property == Property::MorphWeights)
+            })
+            .map(|ch| ch.sample(t))
+            .unwrap_or_default();
+        let positions = self.mesh.positions.iter().enumerate().map(|(v, &p)| {
+            self.morphs
+                .iter()
+                .zip(&weights)
+                .fold(Vec3::from(p), |acc, (m, &w)| {
+                    acc + Vec3::from(m.positions[v]) * w
+                })
+        });
         let Some(skin) = &self.skin else {
             return positions.collect();
         };
