@@ -11,36 +11,15 @@
 //                 "ground": true when the file must stand on y = 0 (a character asset)}
 import fs from 'node:fs';
 import path from 'node:path';
-import validator from 'gltf-validator';
 import * as THREE from 'three';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-
-// three.js decodes embedded images through createImageBitmap; node has none. The checks need only the size,
-// which a PNG states in its IHDR chunk.
-globalThis.self = globalThis;
-globalThis.createImageBitmap = async (blob) => {
-  const b = new DataView(await blob.arrayBuffer());
-  return { width: b.getUint32(16), height: b.getUint32(20), close() {} };
-};
-
-function fail(msg) {
-  console.error(`FAIL ${msg}`);
-  process.exitCode = 1;
-}
+import { fail, loadGltf, validate } from './common.mjs';
 
 async function check(file, expectedFile) {
   const bytes = new Uint8Array(fs.readFileSync(file));
   const expected = JSON.parse(fs.readFileSync(expectedFile, 'utf8'));
-  const report = await validator.validateBytes(bytes, { maxIssues: 0, writeTimestamp: false });
-  const { numErrors, numWarnings, numInfos, numHints } = report.issues;
-  console.log(`${file}: validator errors ${numErrors}, warnings ${numWarnings}, infos ${numInfos}, hints ${numHints}`);
-  for (const m of report.issues.messages.filter((m) => m.severity <= 2)) {
-    console.log(`  ${["error", "warning", "info"][m.severity]} ${m.code} at ${m.pointer}: ${m.message}`);
-  }
-  if (numErrors !== 0 || numWarnings !== 0) fail(`${file}: validator reports ${numErrors} errors, ${numWarnings} warnings`);
+  await validate(file, bytes);
 
-  const gltf = await new Promise((resolve, reject) =>
-    new GLTFLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', resolve, reject));
+  const gltf = await loadGltf(bytes);
   const bones = [];
   let skinned = null;
   gltf.scene.traverse((o) => {
@@ -114,18 +93,10 @@ async function check(file, expectedFile) {
 
 async function validateOnly(file) {
   const dir = path.dirname(file);
-  const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)), {
-    maxIssues: 0,
-    writeTimestamp: false,
+  await validate(file, new Uint8Array(fs.readFileSync(file)), {
     uri: path.basename(file),
     externalResourceFunction: async (uri) => new Uint8Array(fs.readFileSync(path.join(dir, decodeURIComponent(uri)))),
   });
-  const { numErrors, numWarnings, numInfos, numHints } = report.issues;
-  console.log(`${file}: validator errors ${numErrors}, warnings ${numWarnings}, infos ${numInfos}, hints ${numHints}`);
-  for (const m of report.issues.messages.filter((m) => m.severity <= 2)) {
-    console.log(`  ${["error", "warning", "info"][m.severity]} ${m.code} at ${m.pointer}: ${m.message}`);
-  }
-  if (numErrors !== 0 || numWarnings !== 0) fail(`${file}: validator reports ${numErrors} errors, ${numWarnings} warnings`);
 }
 
 let args = process.argv.slice(2);

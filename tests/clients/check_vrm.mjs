@@ -4,24 +4,11 @@
 //
 //   node tests/clients/check_vrm.mjs FILE.vrm EXPECTED.json     (EXPECTED.json: `manikin avatar --vrm --expect`)
 import fs from 'node:fs';
-import validator from 'gltf-validator';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { VRMLoaderPlugin } from '@pixiv/three-vrm';
-
-globalThis.self = globalThis;
-globalThis.createImageBitmap = async (blob) => {
-  const b = new DataView(await blob.arrayBuffer());
-  return { width: b.getUint32(16), height: b.getUint32(20), close() {} };
-};
+import { fail, failed, loadGltf, validate } from './common.mjs';
 
 const REQUIRED = ['hips', 'spine', 'head', 'leftUpperArm', 'leftLowerArm', 'leftHand', 'rightUpperArm',
   'rightLowerArm', 'rightHand', 'leftUpperLeg', 'leftLowerLeg', 'leftFoot', 'rightUpperLeg', 'rightLowerLeg', 'rightFoot'];
-
-let failed = false;
-function fail(msg) {
-  console.error(`FAIL ${msg}`);
-  failed = true;
-}
 
 const [file, expectedFile] = process.argv.slice(2);
 if (!file || !expectedFile) {
@@ -32,18 +19,8 @@ const bytes = new Uint8Array(fs.readFileSync(file));
 const expected = JSON.parse(fs.readFileSync(expectedFile, 'utf8')).vrm;
 if (!expected) { console.error(`${expectedFile} has no "vrm" block`); process.exit(2); }
 
-const report = await validator.validateBytes(bytes, { maxIssues: 0, writeTimestamp: false });
-const { numErrors, numWarnings, numInfos } = report.issues;
-console.log(`${file}: validator errors ${numErrors}, warnings ${numWarnings}, infos ${numInfos}`);
-for (const m of report.issues.messages.filter((m) => m.severity <= 2)) {
-  console.log(`  ${['error', 'warning', 'info'][m.severity]} ${m.code} at ${m.pointer}: ${m.message}`);
-}
-if (numErrors !== 0 || numWarnings !== 0) fail(`${file}: validator reports ${numErrors} errors, ${numWarnings} warnings`);
-
-const loader = new GLTFLoader();
-loader.register((parser) => new VRMLoaderPlugin(parser));
-const gltf = await new Promise((resolve, reject) =>
-  loader.parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', resolve, reject));
+await validate(file, bytes);
+const gltf = await loadGltf(bytes, [(parser) => new VRMLoaderPlugin(parser)]);
 const vrm = gltf.userData.vrm;
 if (!vrm) {
   fail(`${file}: three-vrm found no VRM`);
@@ -74,5 +51,5 @@ if (!vrm) {
   const presets = expected.expressions.filter((e) => e.preset).map((e) => e.name);
   console.log(`  expressions: ${checked} drive their morph targets (presets ${presets.join(', ')}; ${checked - presets.length} custom)`);
 }
-if (failed) { console.error('VRM checks FAILED'); process.exit(1); }
+if (failed()) { console.error('VRM checks FAILED'); process.exit(1); }
 console.log('VRM checks passed');
