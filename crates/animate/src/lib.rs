@@ -4,13 +4,14 @@
 //! | task | entry points |
 //! |---|---|
 //! | skeletons and clips | [`Skeleton`] (from BVH, from SMPL-X), [`Clip`] (from BVH, from positions-only tracks) |
-//! | retargeting | [`Retarget`], [`JointMap`] (conventions detected by name, or a user map) |
+//! | retargeting | [`Retarget`] (up axis and units from the motion: [`Retarget::with_motion`]; partial skeletons), [`JointMap`] (conventions detected by name, or a user map) |
 //! | motion curves | [`MotionCurves`] (smooth, resample, time-warp, loop, compress, keyframes), [`blend`], [`smooth`] |
-//! | export | [`gltf_model`], [`gltf_skinned`] (any skinned mesh): skinned, animated, expression morph targets |
+//! | export | [`gltf_model`], [`gltf_skinned`] (any skinned mesh): skinned, animated, expression morph targets, standing on y = 0 facing +Z ([`place_character`], [`ExportFrame`], [`RootMotion`]); [`vrm_avatar`] for VRM 1.0 |
 //! | motion library (synthetic) | [`library::record`], [`library::dataset`]: the ten UTKinect actions, Kinect tracks and BVH |
 //! | action matching | [`classify::evaluate`] (DTW and covariance 1-NN, leave one subject out), [`utkinect::load`] |
 //!
-//! Conventions: metres, seconds, Y up, characters face +Z with their left on +X (the SMPL-X rest pose).
+//! Conventions: metres, seconds, Y up, characters face +Z with their left on +X (the SMPL-X rest pose); exported
+//! characters stand on y = 0.
 //!
 //! ```
 //! use manikin_animate::library::{record, Action, Variation};

@@ -10,7 +10,7 @@
 //! | curves | [`Curve`]: points, batches, derivatives, curvature, knot insertion, arc length, closest point, tessellation |
 //! | fitting | [`parameters`], [`interpolate`], [`interpolate_closed`], [`least_squares`] (end constraints, closed), [`fit_tolerance`] (fewest control points under an L∞ bound) |
 //! | surfaces | [`Surface`]: tensor product, closed in u and/or v, grid evaluation, grid interpolation and approximation, triangle meshes |
-//! | stitching | [`boundary_loops`], [`stitch`]: bridge two open boundaries with a smooth B-spline blend |
+//! | stitching | [`boundary_loops`], [`stitch`] of two [`OpenPart`]s: bridge two open boundaries with a smooth B-spline blend |
 //!
 //! # Example: the fewest control points for 1 mm
 //! ```
