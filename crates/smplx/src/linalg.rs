@@ -4,7 +4,9 @@
 
 use std::mem::MaybeUninit;
 
-use crate::sparse::{Chunked, CHUNK};
+use crate::sparse::Chunked;
+#[cfg(target_arch = "x86_64")]
+use crate::sparse::CHUNK;
 
 /// Rows per panel: one 512-bit register of f32.
 pub(crate) const PANEL: usize = 16;
@@ -13,6 +15,7 @@ const TILE_PANELS: usize = 3;
 /// Bodies per register tile of the many-body kernel.
 const TILE_BODIES: usize = 8;
 /// Columns per block of the many-body kernel: 3 panels × 128 columns × 64 bytes = 24 KiB stay in L1.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 const TILE_COLUMNS: usize = 128;
 /// Panels per parallel task of the one-body kernel (2 MiB of a 506-column matrix).
 const GEMV_TASK_PANELS: usize = 64;
@@ -370,6 +373,14 @@ enum Kernel {
 }
 
 impl Kernel {
+    /// Whether this is the AVX-512 kernel (never, off x86-64).
+    fn is_avx512(self) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        return self == Self::Avx512;
+        #[cfg(not(target_arch = "x86_64"))]
+        false
+    }
+
     fn detect() -> Self {
         #[cfg(target_arch = "x86_64")]
         {
@@ -411,6 +422,12 @@ impl Kernel {
     /// [`Panels::blend`] for the panels from `p0` on that `task` covers; `packed` holds the bodies'
     /// coefficients in groups.
     #[allow(clippy::too_many_arguments)]
+    // Off x86-64 the AVX-512 branch below is compiled out: its state (split column, column blocks, partial
+    // sums) is then unused.
+    #[cfg_attr(
+        not(target_arch = "x86_64"),
+        allow(unused_variables, unused_mut, dead_code)
+    )]
     fn gemm(
         self,
         m: &Panels,
@@ -440,7 +457,7 @@ impl Kernel {
             let d = &m.values()[(p0 + p) * stride..];
             let start = PANEL * p;
             let base = &task.base[start..];
-            if self == Self::Avx512 {
+            if self.is_avx512() {
                 // Columns in blocks whose panels stay in L1 while every group of bodies passes over them.
                 for k0 in (0..kc).step_by(TILE_COLUMNS) {
                     let ks = k0..(k0 + TILE_COLUMNS).min(kc);
