@@ -488,14 +488,15 @@ fn hands(
     options: Option<&HandOptions>,
 ) -> Result<(StitchedBody, String)> {
     let rest = BodyMesh::of_model(&body.model, &body.params.betas, expressions)?;
+    let before = rest.positions.len();
     let stitched = match options {
         Some(opts) => replace_hands(&rest, &body.model, opts)?,
-        None => StitchedBody::unchanged(rest.clone())?,
+        None => StitchedBody::unchanged(rest)?,
     };
     let how = match stitched.seams.first() {
         Some(s) => format!(
             "hands replaced and stitched: {} → {} vertices, watertight {}, seam bends ≤ {:.1}° (forearm {:.1}°)",
-            rest.positions.len(),
+            before,
             stitched.mesh.positions.len(),
             stitched.watertight,
             stitched
@@ -780,8 +781,14 @@ impl Avatar {
         Ok(manikin_io::gltf::glb_bytes(&self.gltf)?)
     }
 
-    /// The avatar as a VRM 1.0 file: the exported document with its SMPL-X humanoid bones, the built-in
-    /// expressions as VRM presets (the other morph targets as custom expressions) and `meta`.
+    /// What makes the exported document a VRM 1.0 avatar: its SMPL-X humanoid bones, the built-in expressions as
+    /// VRM presets (the other morph targets as custom expressions) and `meta`.
+    pub fn vrm_description(&self, meta: manikin_io::vrm::Meta) -> manikin_io::vrm::Vrm {
+        let morphs: Vec<String> = self.gltf.morphs.iter().map(|m| m.name.clone()).collect();
+        manikin_animate::vrm_avatar(&self.skeleton, &morphs, meta)
+    }
+
+    /// The avatar as a VRM 1.0 file: the exported document with its [`Avatar::vrm_description`].
     ///
     /// # Errors
     /// [`Error::Io`] when the avatar was exported in the body model's frame (VRM stands on y = 0 facing +Z), or a
@@ -794,9 +801,10 @@ impl Avatar {
                     .into(),
             }));
         }
-        let morphs: Vec<String> = self.gltf.morphs.iter().map(|m| m.name.clone()).collect();
-        let vrm = manikin_animate::vrm_avatar(&self.skeleton, &morphs, meta);
-        Ok(manikin_io::vrm::vrm_bytes(&self.gltf, &vrm)?)
+        Ok(manikin_io::vrm::vrm_bytes(
+            &self.gltf,
+            &self.vrm_description(meta),
+        )?)
     }
 
     /// Writes the GLB to `path` atomically (its folder is created).

@@ -171,14 +171,14 @@ pub fn run(args: Args) -> Result<()> {
         e["ground"] = (!args.model_frame).into();
         if args.vrm {
             // What three-vrm must find in `avatar.vrm`.
-            let morphs: Vec<String> = avatar.gltf.morphs.iter().map(|m| m.name.clone()).collect();
-            let vrm = manikin::animate::vrm_avatar(&avatar.skeleton, &morphs, Default::default());
+            let morphs = &avatar.gltf.morphs;
+            let vrm = avatar.vrm_description(Default::default());
             e["vrm"] = serde_json::json!({
                 "bones": vrm.bones.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(),
                 "expressions": vrm.expressions.iter().map(|x| serde_json::json!({
                     "name": x.name,
                     "preset": x.preset,
-                    "binds": x.binds.iter().map(|(m, w)| serde_json::json!([morphs[*m], w])).collect::<Vec<_>>(),
+                    "binds": x.binds.iter().map(|(m, w)| serde_json::json!([morphs[*m].name, w])).collect::<Vec<_>>(),
                 })).collect::<Vec<_>>(),
             });
         }

@@ -48,24 +48,25 @@ fn io(path: &Path, e: std::io::Error) -> Error {
 
 /// Every pair's three images are `2^depth` square, as the networks take them.
 fn check_sizes(data: &[Sample], depth: usize) -> Result<()> {
-    let side = 1u32.checked_shl(depth as u32).filter(|_| depth <= 12);
+    let side = 1u32 << depth.min(12);
     let bad = data.iter().find(|s| {
-        let d = (side.unwrap_or(0), side.unwrap_or(0));
-        s.front.dimensions() != d || s.back.dimensions() != d || s.mask.dimensions() != d
+        let d = (side, side);
+        depth > 12
+            || s.front.dimensions() != d
+            || s.back.dimensions() != d
+            || s.mask.dimensions() != d
     });
-    match (side, bad) {
-        (Some(_), None) => Ok(()),
-        (_, s) => Err(Error::ImageSize {
-            what: format!("training pair {}", s.map_or("(any)", |s| s.name.as_str())),
+    match bad {
+        None => Ok(()),
+        Some(s) => Err(Error::ImageSize {
+            what: format!("training pair {}", s.name),
             expected: format!("2^{depth} square front, back and mask (depth ≤ 12)"),
-            got: s.map_or(String::new(), |s| {
-                format!(
-                    "{:?}, {:?}, {:?}",
-                    s.front.dimensions(),
-                    s.back.dimensions(),
-                    s.mask.dimensions()
-                )
-            }),
+            got: format!(
+                "{:?}, {:?}, {:?}",
+                s.front.dimensions(),
+                s.back.dimensions(),
+                s.mask.dimensions()
+            ),
         }),
     }
 }
