@@ -1,0 +1,180 @@
+//! Landmark networks' outputs in photo coordinates, and the squares the hand and face networks look at.
+
+use crate::detect::{distance, sigmoid};
+use crate::roi::Roi;
+
+/// BlazePose's 33 body landmarks (the network predicts 39: the last six steer the next crop).
+pub const BODY_LANDMARKS: usize = 33;
+/// The names of BlazePose's 33 landmarks, in order ("left" is the person's left).
+pub const BODY_NAMES: [&str; BODY_LANDMARKS] = [
+    "nose",
+    "left_eye_inner",
+    "left_eye",
+    "left_eye_outer",
+    "right_eye_inner",
+    "right_eye",
+    "right_eye_outer",
+    "left_ear",
+    "right_ear",
+    "mouth_left",
+    "mouth_right",
+    "left_shoulder",
+    "right_shoulder",
+    "left_elbow",
+    "right_elbow",
+    "left_wrist",
+    "right_wrist",
+    "left_pinky",
+    "right_pinky",
+    "left_index",
+    "right_index",
+    "left_thumb",
+    "right_thumb",
+    "left_hip",
+    "right_hip",
+    "left_knee",
+    "right_knee",
+    "left_ankle",
+    "right_ankle",
+    "left_heel",
+    "right_heel",
+    "left_foot_index",
+    "right_foot_index",
+];
+/// Points of the hand network (MediaPipe's order, which is OpenPose's hand order).
+pub const HAND_LANDMARKS: usize = 21;
+/// Points of the face mesh network.
+pub const FACE_LANDMARKS: usize = 468;
+
+/// One landmark in the photo.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Landmark {
+    /// Photo pixels, x right, y down.
+    pub x: f32,
+    /// Photo pixels.
+    pub y: f32,
+    /// Depth relative to the hips (body) or the wrist (hand), at the scale of x: smaller is nearer the camera.
+    pub z: f32,
+    /// Probability that the point is visible (not occluded); 1 for hand and face points.
+    pub visibility: f32,
+    /// Probability that the point is inside the picture.
+    pub presence: f32,
+}
+
+impl Landmark {
+    /// Whether the point lies inside a `width × height` photo.
+    pub fn inside(&self, width: u32, height: u32) -> bool {
+        self.x >= 0.0 && self.y >= 0.0 && self.x < width as f32 && self.y < height as f32
+    }
+
+    /// The point as `[x, y]`.
+    pub fn xy(&self) -> [f32; 2] {
+        [self.x, self.y]
+    }
+}
+
+/// Landmarks from a network's flat output (`stride` values per point: x, y, z, then visibility and presence
+/// logits when `stride` is 5) in `side`-pixel crop coordinates, brought to the photo through `roi`.
+pub fn landmarks_in_photo(raw: &[f32], stride: usize, side: usize, roi: &Roi) -> Vec<Landmark> {
+    let n = side as f32;
+    raw.chunks_exact(stride)
+        .map(|p| {
+            let [x, y] = roi.to_image(p[0] / n, p[1] / n);
+            let (visibility, presence) = if stride >= 5 {
+                (sigmoid(p[3]), sigmoid(p[4]))
+            } else {
+                (1.0, 1.0)
+            };
+            Landmark {
+                x,
+                y,
+                z: p[2] / n * roi.side,
+                visibility,
+                presence,
+            }
+        })
+        .collect()
+}
+
+/// World landmarks (metres, origin between the hips, y down like the photo), turned back by the crop's rotation
+/// so that they are upright in the photo's frame.
+pub fn world_in_photo(raw: &[f32], roi: &Roi) -> Vec<[f32; 3]> {
+    let (s, c) = roi.rotation.sin_cos();
+    raw.chunks_exact(3)
+        .map(|p| [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]])
+        .collect()
+}
+
+/// The square of the next landmark pass, from the network's own alignment points (33: centre, 34: size).
+pub fn refined_roi(all: &[Landmark]) -> Roi {
+    let (centre, size) = (all[33].xy(), all[34].xy());
+    Roi::aligned(
+        centre,
+        2.0 * distance(centre, size) * 1.25,
+        centre,
+        size,
+        std::f32::consts::FRAC_PI_2,
+    )
+}
+
+/// The square the hand network looks at, from the body's wrist, pinky and index points (MediaPipe Holistic's
+/// rule without its re-crop network): centred on the estimated middle-finger knuckle, the hand upright.
+pub fn hand_roi(wrist: [f32; 2], pinky: [f32; 2], index: [f32; 2]) -> Roi {
+    let middle = [
+        (2.0 * index[0] + pinky[0]) / 3.0,
+        (2.0 * index[1] + pinky[1]) / 3.0,
+    ];
+    let side = 0.79494 * distance(middle, wrist) + 0.49580 * distance(index, pinky);
+    Roi::aligned(middle, side, wrist, middle, std::f32::consts::FRAC_PI_2)
+        .scaled(2.7)
+        .shifted([0.0, -0.1])
+}
+
+/// The square the face network looks at, from the body's head points (nose, eyes, ears, mouth: landmarks
+/// 0–10): their bounding square doubled, turned so that the eyes are level.
+pub fn face_roi(body: &[Landmark]) -> Roi {
+    let head = &body[..11];
+    let (mut lo, mut hi) = ([f32::MAX; 2], [f32::MIN; 2]);
+    for p in head {
+        lo = [lo[0].min(p.x), lo[1].min(p.y)];
+        hi = [hi[0].max(p.x), hi[1].max(p.y)];
+    }
+    let centre = [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0];
+    let side = 2.0 * (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    Roi::aligned(centre, side, body[5].xy(), body[2].xy(), 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crop_landmarks_come_back_in_photo_pixels() {
+        let roi = Roi {
+            center: [100.0, 200.0],
+            side: 50.0,
+            rotation: 0.0,
+        };
+        let raw = [128.0, 0.0, 25.6, 0.0, 100.0];
+        let p = landmarks_in_photo(&raw, 5, 256, &roi)[0];
+        assert!((p.x - 100.0).abs() < 1e-4 && (p.y - 175.0).abs() < 1e-4);
+        assert!((p.z - 5.0).abs() < 1e-4);
+        assert!((p.visibility - 0.5).abs() < 1e-6 && p.presence > 0.999);
+    }
+
+    #[test]
+    fn a_hand_pointing_down_gets_a_square_turned_half_round() {
+        // Hanging arm: fingers below the wrist.
+        let roi = hand_roi([50.0, 50.0], [44.0, 60.0], [53.0, 60.0]);
+        assert!(
+            (roi.rotation.abs() - std::f32::consts::PI).abs() < 1e-4,
+            "{}",
+            roi.rotation
+        );
+        assert!(
+            roi.center[1] > 60.0,
+            "shifted towards the fingers: {:?}",
+            roi.center
+        );
+    }
+}

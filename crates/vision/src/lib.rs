@@ -1,0 +1,301 @@
+//! The photo front end of manikin: the people in a photo, each with 33 body landmarks (and 3-D world
+//! landmarks), a soft person mask, hands and face, from Google's MediaPipe networks run in burn on the CPU.
+//!
+//! ```no_run
+//! let photo = manikin_io::image::read_rgba8("photo.jpg")?;
+//! let vision = manikin_vision::Vision::new()?;
+//! let people = vision.people(&photo)?; // largest first
+//! let person = &people[0];
+//! println!("{} landmarks, mask covers {:.0} %", person.landmarks.len(), 100.0 * person.mask.coverage());
+//! let openpose = person.to_openpose(photo.width(), photo.height()); // what `smplx::fit` reads
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! The networks (BlazePose GHUM "full" landmarks + segmentation, the BlazePose person detector, MediaPipe
+//! Hands' landmark network and Face Mesh) come from the PyPI wheel `mediapipe==0.10.21` (Apache-2.0),
+//! converted to ONNX by `scripts/vision/tflite_to_onnx.py` and to burn code by `scripts/vision/generate.sh`;
+//! their weights ship inside this crate in half precision, as the originals store them. See the crate's
+//! `models/NOTICE` for licence and model cards.
+//!
+//! The steps are MediaPipe's: detect people on the letterboxed photo (224²), crop each upright around the
+//! hips (256²), run the landmark network twice (the second time on the square its first answer steers to),
+//! bring the 256² segmentation back to the photo and refine its edge with the photo as guide; then crop each
+//! visible hand from the wrist, pinky and index points (224²) and the face from the head points (192²).
+
+#![warn(missing_docs, clippy::missing_errors_doc)]
+
+pub mod detect;
+mod error;
+pub mod landmarks;
+pub mod mask;
+mod nets;
+pub mod openpose;
+pub mod roi;
+
+pub use detect::Detection;
+pub use error::{Error, Result};
+pub use landmarks::{Landmark, BODY_NAMES};
+pub use mask::Mask;
+pub use roi::{Border, Roi};
+
+use image::RgbaImage;
+
+use crate::landmarks::{face_roi, hand_roi, landmarks_in_photo, refined_roi, world_in_photo};
+use crate::nets::Nets;
+
+/// The largest photo accepted, in pixels (the mask holds one float per pixel).
+pub const MAX_PIXELS: u64 = 64 << 20;
+/// Side of the landmark network's input and segmentation.
+pub const POSE_SIDE: usize = 256;
+pub(crate) const HAND_SIDE: usize = 224;
+pub(crate) const FACE_SIDE: usize = 192;
+/// Hands and faces whose presence is below this are dropped.
+pub const MIN_PRESENCE: f32 = 0.5;
+
+/// One person found in a photo.
+#[derive(Debug, Clone)]
+pub struct Person {
+    /// What the detector found.
+    pub detection: Detection,
+    /// The square the landmarks were read from.
+    pub roi: Roi,
+    /// The pose network's confidence that the square holds a person.
+    pub presence: f32,
+    /// BlazePose's 33 body landmarks ([`BODY_NAMES`]), photo pixels.
+    pub landmarks: Vec<Landmark>,
+    /// The same 33 points in metres, origin between the hips, x right, y down, z away from the camera.
+    pub world: Vec<[f32; 3]>,
+    /// Soft person mask over the whole photo.
+    pub mask: Mask,
+    /// The person's left hand, when visible and found.
+    pub left_hand: Option<Hand>,
+    /// The person's right hand.
+    pub right_hand: Option<Hand>,
+    /// The face, when found.
+    pub face: Option<Face>,
+}
+
+/// A hand's 21 points (OpenPose's hand order).
+#[derive(Debug, Clone)]
+pub struct Hand {
+    /// Photo pixels.
+    pub points: Vec<Landmark>,
+    /// The hand network's confidence that the crop shows a hand.
+    pub presence: f32,
+    /// The square the points were read from.
+    pub roi: Roi,
+}
+
+/// The face mesh's 468 points.
+#[derive(Debug, Clone)]
+pub struct Face {
+    /// Photo pixels.
+    pub points: Vec<Landmark>,
+    /// The face network's confidence that the crop shows a face.
+    pub presence: f32,
+    /// The square the points were read from.
+    pub roi: Roi,
+}
+
+impl Person {
+    /// The person in OpenPose's BODY_25 + hands + face layout ([`openpose::to_openpose`]).
+    pub fn to_openpose(&self, width: u32, height: u32) -> manikin_io::openpose::Person {
+        openpose::to_openpose(self, width, height)
+    }
+
+    /// Names of the body landmarks outside a `width × height` photo or predicted absent: empty when the whole
+    /// body is in the picture.
+    pub fn missing(&self, width: u32, height: u32) -> Vec<&'static str> {
+        self.landmarks
+            .iter()
+            .zip(BODY_NAMES)
+            .filter(|(l, _)| !l.inside(width, height) || l.presence < MIN_PRESENCE)
+            .map(|(_, name)| name)
+            .collect()
+    }
+}
+
+/// The networks, loaded once.
+pub struct Vision {
+    nets: Nets,
+}
+
+impl Vision {
+    /// Loads the shipped networks onto burn's Flex CPU backend.
+    ///
+    /// # Errors
+    /// [`Error::Weights`] when the embedded weights do not load (a broken build).
+    pub fn new() -> Result<Self> {
+        Ok(Vision {
+            nets: Nets::load()?,
+        })
+    }
+
+    /// The people the detector finds, photo pixels, the largest (by body size) first.
+    ///
+    /// # Errors
+    /// [`Error::Photo`] for a photo with no pixels or more than [`MAX_PIXELS`]; [`Error::Output`] when the
+    /// network misbehaves.
+    pub fn detect(&self, photo: &RgbaImage) -> Result<Vec<Detection>> {
+        Ok(self.detect_scored(photo)?.0)
+    }
+
+    /// [`Vision::detect`], and the best score of any anchor (for the error when nobody is found).
+    fn detect_scored(&self, photo: &RgbaImage) -> Result<(Vec<Detection>, f32)> {
+        check_photo(photo)?;
+        let (w, h) = (photo.width() as f32, photo.height() as f32);
+        // The letterbox: the photo centred in a square of its longer side.
+        let letterbox = Roi {
+            center: [w / 2.0, h / 2.0],
+            side: w.max(h),
+            rotation: 0.0,
+        };
+        let input = letterbox.crop(photo, detect::DETECTOR_SIDE, (-1.0, 1.0), Border::Zero);
+        let (regressors, logits) = self.nets.detector(input)?;
+        let to_photo = |p: [f32; 2]| letterbox.to_image(p[0], p[1]);
+        let mut found: Vec<Detection> = detect::decode(&regressors, &logits, &self.nets.anchors)
+            .into_iter()
+            .map(|d| {
+                let (a, b) = (
+                    to_photo([d.bbox[0], d.bbox[1]]),
+                    to_photo([d.bbox[2], d.bbox[3]]),
+                );
+                Detection {
+                    bbox: [a[0], a[1], b[0], b[1]],
+                    keypoints: d.keypoints.map(to_photo),
+                    ..d
+                }
+            })
+            .collect();
+        found.sort_by(|a, b| b.body_size().total_cmp(&a.body_size()));
+        let best = logits.iter().fold(-100.0f32, |m, &l| m.max(l.min(100.0)));
+        Ok((found, detect::sigmoid(best)))
+    }
+
+    /// Everyone in the photo, the largest first.
+    ///
+    /// # Errors
+    /// [`Error::NoPerson`] when the detector finds nobody; [`Error::Photo`], [`Error::Output`] as
+    /// [`Vision::detect`].
+    pub fn people(&self, photo: &RgbaImage) -> Result<Vec<Person>> {
+        let (found, best_score) = self.detect_scored(photo)?;
+        if found.is_empty() {
+            return Err(Error::NoPerson {
+                best_score,
+                min_score: detect::MIN_SCORE,
+            });
+        }
+        found.iter().map(|d| self.person(photo, d)).collect()
+    }
+
+    /// The `index`-th largest person of the photo (0: the largest).
+    ///
+    /// # Errors
+    /// [`Error::NoPerson`], [`Error::PersonIndex`] when there are fewer people; others as [`Vision::detect`].
+    pub fn nth_person(&self, photo: &RgbaImage, index: usize) -> Result<Person> {
+        let (found, best_score) = self.detect_scored(photo)?;
+        if found.is_empty() {
+            return Err(Error::NoPerson {
+                best_score,
+                min_score: detect::MIN_SCORE,
+            });
+        }
+        let d = found.get(index).ok_or(Error::PersonIndex {
+            index,
+            found: found.len(),
+        })?;
+        self.person(photo, d)
+    }
+
+    /// Landmarks, mask, hands and face of the person behind one detection.
+    ///
+    /// # Errors
+    /// [`Error::Photo`], [`Error::Output`] as [`Vision::detect`].
+    pub fn person(&self, photo: &RgbaImage, detection: &Detection) -> Result<Person> {
+        check_photo(photo)?;
+        let first = self.nets.pose(detection.roi().crop(
+            photo,
+            POSE_SIDE,
+            (0.0, 1.0),
+            Border::Replicate,
+        ))?;
+        let first_points = landmarks_in_photo(&first.landmarks, 5, POSE_SIDE, &detection.roi());
+        // The second pass looks at the square the first one's alignment points give: tighter, better aligned.
+        let roi = refined_roi(&first_points);
+        let out = self
+            .nets
+            .pose(roi.crop(photo, POSE_SIDE, (0.0, 1.0), Border::Replicate))?;
+        let all = landmarks_in_photo(&out.landmarks, 5, POSE_SIDE, &roi);
+        let landmarks = all[..landmarks::BODY_LANDMARKS].to_vec();
+        let world = world_in_photo(&out.world, &roi)[..landmarks::BODY_LANDMARKS].to_vec();
+        let coarse = Mask::from_logits(
+            &out.segmentation,
+            POSE_SIDE,
+            &roi,
+            photo.width(),
+            photo.height(),
+        );
+        // The mask's 256² grid spans the square: refine over about two of its cells.
+        let radius = ((2.0 * roi.side / POSE_SIDE as f32).round() as u32).clamp(2, 32);
+        let mask = coarse.refined(photo, radius, 1e-3);
+        let (w, h) = (photo.width(), photo.height());
+        let hand = |wrist: usize, pinky: usize, index: usize| -> Result<Option<Hand>> {
+            let p = &landmarks[wrist];
+            if p.visibility < MIN_PRESENCE || !p.inside(w, h) {
+                return Ok(None);
+            }
+            let roi = hand_roi(p.xy(), landmarks[pinky].xy(), landmarks[index].xy());
+            let (raw, presence) =
+                self.nets
+                    .hand(roi.crop(photo, HAND_SIDE, (0.0, 1.0), Border::Replicate))?;
+            Ok((presence >= MIN_PRESENCE).then(|| Hand {
+                points: landmarks_in_photo(&raw, 3, HAND_SIDE, &roi),
+                presence,
+                roi,
+            }))
+        };
+        let (left_hand, right_hand) = (hand(15, 17, 19)?, hand(16, 18, 20)?);
+        let face = if landmarks[..11].iter().all(|p| p.inside(w, h))
+            && landmarks[0].visibility >= MIN_PRESENCE
+        {
+            let roi = face_roi(&landmarks);
+            let (raw, presence) =
+                self.nets
+                    .face(roi.crop(photo, FACE_SIDE, (0.0, 1.0), Border::Replicate))?;
+            (presence >= MIN_PRESENCE).then(|| Face {
+                points: landmarks_in_photo(&raw, 3, FACE_SIDE, &roi),
+                presence,
+                roi,
+            })
+        } else {
+            None
+        };
+        Ok(Person {
+            detection: detection.clone(),
+            roi,
+            presence: out.presence,
+            landmarks,
+            world,
+            mask,
+            left_hand,
+            right_hand,
+            face,
+        })
+    }
+}
+
+fn check_photo(photo: &RgbaImage) -> Result<()> {
+    let (width, height) = photo.dimensions();
+    let reason = if width == 0 || height == 0 {
+        "it has no pixels"
+    } else if width as u64 * height as u64 > MAX_PIXELS {
+        "more than 64 megapixels; scale it down first"
+    } else {
+        return Ok(());
+    };
+    Err(Error::Photo {
+        width,
+        height,
+        reason,
+    })
+}
