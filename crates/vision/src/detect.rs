@@ -6,7 +6,7 @@ use crate::roi::Roi;
 pub const DETECTOR_SIDE: usize = 224;
 /// Anchors of the detector: 28² · 2 + 14² · 2 + 7² · 6.
 pub const ANCHORS: usize = 2254;
-/// Detections scoring below this are dropped (MediaPipe's pose detector setting).
+/// Detections scoring below this are dropped by default (MediaPipe's pose detector setting).
 pub const MIN_SCORE: f32 = 0.5;
 /// Detections overlapping a better one by more than this IoU are merged into it.
 const NMS_IOU: f32 = 0.3;
@@ -57,8 +57,14 @@ pub fn anchors() -> Vec<[f32; 2]> {
 }
 
 /// Decodes the detector's raw outputs (`regressors`: 12 values per anchor, `logits`: one per anchor) into
-/// detections in letterbox coordinates `[0, 1]²`, best first, after weighted non-maximum suppression.
-pub fn decode(regressors: &[f32], logits: &[f32], anchors: &[[f32; 2]]) -> Vec<Detection> {
+/// detections in letterbox coordinates `[0, 1]²` scoring at least `min_score`, best first, after weighted
+/// non-maximum suppression.
+pub fn decode(
+    regressors: &[f32],
+    logits: &[f32],
+    anchors: &[[f32; 2]],
+    min_score: f32,
+) -> Vec<Detection> {
     let scale = DETECTOR_SIDE as f32;
     let mut found: Vec<Detection> = anchors
         .iter()
@@ -66,7 +72,7 @@ pub fn decode(regressors: &[f32], logits: &[f32], anchors: &[[f32; 2]]) -> Vec<D
         .enumerate()
         .filter_map(|(i, (anchor, &logit))| {
             let score = sigmoid(logit.clamp(-100.0, 100.0));
-            if score.is_nan() || score < MIN_SCORE {
+            if score.is_nan() || score < min_score {
                 return None;
             }
             let r = &regressors[12 * i..12 * i + 12];
@@ -89,7 +95,61 @@ pub fn decode(regressors: &[f32], logits: &[f32], anchors: &[[f32; 2]]) -> Vec<D
     weighted_nms(found)
 }
 
-/// MediaPipe's weighted NMS: each kept detection is the score-weighted mean of the ones it suppresses.
+/// The squares the detector looks at: the whole photo letterboxed (centred in a square of its longer side),
+/// and for a photo wider or taller than 1.2 : 1 also squares of its shorter side stepping half a side along
+/// the longer one, so that people in a group photo are not too small for the detector.
+pub fn windows(width: u32, height: u32) -> Vec<Roi> {
+    let (w, h) = (width as f32, height as f32);
+    let (long, short) = (w.max(h), w.min(h));
+    let mut out = vec![Roi {
+        center: [w / 2.0, h / 2.0],
+        side: long,
+        rotation: 0.0,
+    }];
+    if long > 1.2 * short {
+        let steps = ((long - short) / (short / 2.0)).ceil() as usize;
+        for i in 0..=steps {
+            let c = short / 2.0 + (long - short) * i as f32 / steps as f32;
+            let center = if w >= h { [c, h / 2.0] } else { [w / 2.0, c] };
+            out.push(Roi {
+                center,
+                side: short,
+                rotation: 0.0,
+            });
+        }
+    }
+    out
+}
+
+/// Whether two detections are one person: their landmark squares overlap by more than half.
+pub(crate) fn same_person(a: &Detection, b: &Detection) -> bool {
+    let square = |d: &Detection| {
+        let r = d.roi();
+        let h = r.side / 2.0;
+        [
+            r.center[0] - h,
+            r.center[1] - h,
+            r.center[0] + h,
+            r.center[1] + h,
+        ]
+    };
+    iou(&square(a), &square(b)) > 0.5
+}
+
+/// Detections of several windows merged: the same person seen in two windows (their landmark squares
+/// overlapping by more than half) is kept once, from the window where it scored best.
+pub(crate) fn merge_windows(mut found: Vec<Detection>) -> Vec<Detection> {
+    found.sort_by(|a, b| b.score.total_cmp(&a.score));
+    let mut kept: Vec<Detection> = Vec::new();
+    for d in found {
+        if !kept.iter().any(|k| same_person(k, &d)) {
+            kept.push(d);
+        }
+    }
+    kept
+}
+
+/// MediaPipe's weighted NMS (detections sorted best first): each kept detection is the score-weighted mean of the ones it suppresses.
 fn weighted_nms(mut sorted: Vec<Detection>) -> Vec<Detection> {
     let mut kept = Vec::new();
     while !sorted.is_empty() {
@@ -146,6 +206,15 @@ mod tests {
     }
 
     #[test]
+    fn a_wide_photo_gets_square_windows_across_it() {
+        assert_eq!(windows(500, 500).len(), 1);
+        let w = windows(1000, 400);
+        assert_eq!(w.len(), 5);
+        assert_eq!((w[1].center, w[1].side), ([200.0, 200.0], 400.0));
+        assert_eq!(w[4].center, [800.0, 200.0]);
+    }
+
+    #[test]
     fn overlapping_detections_merge_and_separate_ones_stay() {
         let anchors = vec![[0.3, 0.5], [0.31, 0.5], [0.8, 0.5]];
         let mut regressors = vec![0.0; 36];
@@ -153,7 +222,7 @@ mod tests {
             r[2] = 0.2 * 224.0;
             r[3] = 0.4 * 224.0;
         }
-        let found = decode(&regressors, &[3.0, 2.0, 1.0], &anchors);
+        let found = decode(&regressors, &[3.0, 2.0, 1.0], &anchors, MIN_SCORE);
         assert_eq!(found.len(), 2);
         assert!(found[0].score > found[1].score);
         let centre = (found[0].bbox[0] + found[0].bbox[2]) / 2.0;
@@ -161,6 +230,6 @@ mod tests {
             centre > 0.3 && centre < 0.31,
             "weighted mean of the two overlapping boxes: {centre}"
         );
-        assert!(decode(&regressors, &[-3.0, -2.0, 0.1], &anchors).len() == 1);
+        assert!(decode(&regressors, &[-3.0, -2.0, 0.1], &anchors, MIN_SCORE).len() == 1);
     }
 }

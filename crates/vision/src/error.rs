@@ -13,8 +13,9 @@ pub enum Error {
         /// Why it cannot be used.
         reason: &'static str,
     },
-    /// The detector found no person in the photo.
-    #[error("no person found in the photo (the detector's best score was {best_score:.2}, {min_score} needed)")]
+    /// No person in the photo: the detector found nobody scoring `min_score`, or the landmark network did not
+    /// confirm what it found.
+    #[error("no person found in the photo (the detector's best score was {best_score:.2}, {min_score} needed, and the landmark network must confirm it)")]
     NoPerson {
         /// The best detection score seen, 0 when none.
         best_score: f32,

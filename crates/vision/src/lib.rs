@@ -25,6 +25,7 @@
 #![warn(missing_docs, clippy::missing_errors_doc)]
 
 pub mod detect;
+pub mod draw;
 mod error;
 pub mod landmarks;
 pub mod mask;
@@ -49,7 +50,9 @@ pub const MAX_PIXELS: u64 = 64 << 20;
 pub const POSE_SIDE: usize = 256;
 pub(crate) const HAND_SIDE: usize = 224;
 pub(crate) const FACE_SIDE: usize = 192;
-/// Hands and faces whose presence is below this are dropped.
+/// The most people [`Vision::people`] looks for.
+pub const MAX_PEOPLE: usize = 8;
+/// People, hands and faces whose presence (the landmark network's confidence) is below this are dropped.
 pub const MIN_PRESENCE: f32 = 0.5;
 
 /// One person found in a photo.
@@ -118,6 +121,7 @@ impl Person {
 /// The networks, loaded once.
 pub struct Vision {
     nets: Nets,
+    min_score: f32,
 }
 
 impl Vision {
@@ -128,7 +132,18 @@ impl Vision {
     pub fn new() -> Result<Self> {
         Ok(Vision {
             nets: Nets::load()?,
+            min_score: detect::MIN_SCORE,
         })
+    }
+
+    /// The same networks, keeping detections that score at least `min_score` (default
+    /// [`detect::MIN_SCORE`], MediaPipe's 0.5; lower finds people the detector is less sure of, such as a
+    /// body filling the picture, at the risk of false finds).
+    pub fn with_min_score(self, min_score: f32) -> Self {
+        Vision {
+            min_score: min_score.clamp(0.0, 1.0),
+            ..self
+        }
     }
 
     /// The people the detector finds, photo pixels, the largest (by body size) first.
@@ -143,68 +158,107 @@ impl Vision {
     /// [`Vision::detect`], and the best score of any anchor (for the error when nobody is found).
     fn detect_scored(&self, photo: &RgbaImage) -> Result<(Vec<Detection>, f32)> {
         check_photo(photo)?;
-        let (w, h) = (photo.width() as f32, photo.height() as f32);
-        // The letterbox: the photo centred in a square of its longer side.
-        let letterbox = Roi {
-            center: [w / 2.0, h / 2.0],
-            side: w.max(h),
-            rotation: 0.0,
-        };
-        let input = letterbox.crop(photo, detect::DETECTOR_SIDE, (-1.0, 1.0), Border::Zero);
-        let (regressors, logits) = self.nets.detector(input)?;
-        let to_photo = |p: [f32; 2]| letterbox.to_image(p[0], p[1]);
-        let mut found: Vec<Detection> = detect::decode(&regressors, &logits, &self.nets.anchors)
-            .into_iter()
-            .map(|d| {
-                let (a, b) = (
-                    to_photo([d.bbox[0], d.bbox[1]]),
-                    to_photo([d.bbox[2], d.bbox[3]]),
-                );
-                Detection {
-                    bbox: [a[0], a[1], b[0], b[1]],
-                    keypoints: d.keypoints.map(to_photo),
-                    ..d
-                }
-            })
-            .collect();
+        let mut found = Vec::new();
+        let mut best = f32::NEG_INFINITY;
+        for window in detect::windows(photo.width(), photo.height()) {
+            let input = window.crop(photo, detect::DETECTOR_SIDE, (-1.0, 1.0), Border::Zero);
+            let (regressors, logits) = self.nets.detector(input)?;
+            best = logits.iter().fold(best, |m, &l| m.max(l));
+            let to_photo = |p: [f32; 2]| window.to_image(p[0], p[1]);
+            found.extend(
+                detect::decode(&regressors, &logits, &self.nets.anchors, self.min_score)
+                    .into_iter()
+                    .map(|d| {
+                        let (a, b) = (
+                            to_photo([d.bbox[0], d.bbox[1]]),
+                            to_photo([d.bbox[2], d.bbox[3]]),
+                        );
+                        Detection {
+                            bbox: [a[0], a[1], b[0], b[1]],
+                            keypoints: d.keypoints.map(to_photo),
+                            ..d
+                        }
+                    }),
+            );
+        }
+        // One person seen in several windows is one detection.
+        let mut found = detect::merge_windows(found);
         found.sort_by(|a, b| b.body_size().total_cmp(&a.body_size()));
-        let best = logits.iter().fold(-100.0f32, |m, &l| m.max(l.min(100.0)));
-        Ok((found, detect::sigmoid(best)))
+        Ok((found, detect::sigmoid(best.clamp(-100.0, 100.0))))
     }
 
     /// Everyone in the photo, the largest first.
+    ///
+    /// BlazePose's detector answers mostly for the most prominent person, so people are found in rounds:
+    /// each round detects on the photo with everyone found so far painted out (their masks, grey), until a
+    /// round finds nobody new or [`MAX_PEOPLE`] are found. Everyone after the first must show their face (a
+    /// guard against false finds); the first is the detector's best.
     ///
     /// # Errors
     /// [`Error::NoPerson`] when the detector finds nobody; [`Error::Photo`], [`Error::Output`] as
     /// [`Vision::detect`].
     pub fn people(&self, photo: &RgbaImage) -> Result<Vec<Person>> {
-        let (found, best_score) = self.detect_scored(photo)?;
-        if found.is_empty() {
+        let (first, best_score) = self.detect_scored(photo)?;
+        if first.is_empty() {
             return Err(Error::NoPerson {
                 best_score,
-                min_score: detect::MIN_SCORE,
+                min_score: self.min_score,
             });
         }
-        found.iter().map(|d| self.person(photo, d)).collect()
+        let mut people: Vec<Person> = Vec::new();
+        let mut round = first;
+        let mut rest = photo.clone();
+        while !round.is_empty() && people.len() < MAX_PEOPLE {
+            let mut new = 0;
+            for d in &round {
+                if people.len() == MAX_PEOPLE
+                    || people.iter().any(|p| detect::same_person(&p.detection, d))
+                {
+                    continue;
+                }
+                let person = self.person(photo, d)?;
+                // The landmark network must see a person there; after the first, they must show their face
+                // (painted-out photos and round objects give the detector false finds).
+                if person.presence < MIN_PRESENCE || (!people.is_empty() && person.face.is_none()) {
+                    continue;
+                }
+                // A detection whose landmarks land on someone already found is that person again.
+                let hips = person.landmarks[23].xy();
+                if people.iter().any(|p| p.mask.at_point(hips) > 0.5) {
+                    continue;
+                }
+                paint_out(&mut rest, &person.mask);
+                people.push(person);
+                new += 1;
+            }
+            if new == 0 {
+                break;
+            }
+            round = self.detect_scored(&rest)?.0;
+        }
+        if people.is_empty() {
+            return Err(Error::NoPerson {
+                best_score,
+                min_score: self.min_score,
+            });
+        }
+        people.sort_by(|a, b| b.detection.body_size().total_cmp(&a.detection.body_size()));
+        Ok(people)
     }
 
-    /// The `index`-th largest person of the photo (0: the largest).
+    /// The `index`-th largest person of the photo (0: the largest), as [`Vision::people`] orders them.
     ///
     /// # Errors
     /// [`Error::NoPerson`], [`Error::PersonIndex`] when there are fewer people; others as [`Vision::detect`].
     pub fn nth_person(&self, photo: &RgbaImage, index: usize) -> Result<Person> {
-        let (found, best_score) = self.detect_scored(photo)?;
-        if found.is_empty() {
-            return Err(Error::NoPerson {
-                best_score,
-                min_score: detect::MIN_SCORE,
+        let mut people = self.people(photo)?;
+        if index >= people.len() {
+            return Err(Error::PersonIndex {
+                index,
+                found: people.len(),
             });
         }
-        let d = found.get(index).ok_or(Error::PersonIndex {
-            index,
-            found: found.len(),
-        })?;
-        self.person(photo, d)
+        Ok(people.swap_remove(index))
     }
 
     /// Landmarks, mask, hands and face of the person behind one detection.
@@ -281,6 +335,17 @@ impl Vision {
             right_hand,
             face,
         })
+    }
+}
+
+/// Paints a found person out of the photo (mid grey where the mask is above a quarter, grown by a few
+/// pixels) so that the next detection round sees the others.
+fn paint_out(photo: &mut RgbaImage, mask: &Mask) {
+    let grown = mask.grown(3);
+    for (x, y, p) in photo.enumerate_pixels_mut() {
+        if grown.at(x, y) > 0.25 {
+            *p = image::Rgba([128, 128, 128, 255]);
+        }
     }
 }
 

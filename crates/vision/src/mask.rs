@@ -23,6 +23,36 @@ impl Mask {
         self.values[(y * self.width + x) as usize]
     }
 
+    /// The probability at a photo point (nearest pixel; 0 outside the photo).
+    pub fn at_point(&self, p: [f32; 2]) -> f32 {
+        if p[0] < 0.0 || p[1] < 0.0 || p[0] >= self.width as f32 || p[1] >= self.height as f32 {
+            return 0.0;
+        }
+        self.at(p[0] as u32, p[1] as u32)
+    }
+
+    /// The mask grown by `radius` pixels: each pixel the largest value in its `(2r + 1)²` window.
+    pub fn grown(&self, radius: u32) -> Self {
+        let (w, h, r) = (self.width as i64, self.height as i64, radius as i64);
+        let pass = |src: &[f32], dx: i64, dy: i64| -> Vec<f32> {
+            (0..w * h)
+                .map(|i| {
+                    let (x, y) = (i % w, i / w);
+                    (-r..=r)
+                        .map(|k| ((x + k * dx).clamp(0, w - 1), (y + k * dy).clamp(0, h - 1)))
+                        .map(|(x, y)| src[(y * w + x) as usize])
+                        .fold(0.0, f32::max)
+                })
+                .collect()
+        };
+        let values = pass(&pass(&self.values, 1, 0), 0, 1);
+        Mask {
+            width: self.width,
+            height: self.height,
+            values,
+        }
+    }
+
     /// The mask as an 8-bit grey image (255 = person).
     pub fn to_luma8(&self) -> GrayImage {
         GrayImage::from_fn(self.width, self.height, |x, y| {

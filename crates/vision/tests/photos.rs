@@ -1,0 +1,200 @@
+//! The front end on real photos (see `tests/photos/README.md` for where each comes from): people found or
+//! not, partial bodies flagged, masks where the person is, the OpenPose layout the fitter reads.
+
+use image::RgbaImage;
+use manikin_vision::{Error, Vision};
+
+fn photo(name: &str) -> RgbaImage {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/photos")
+        .join(name);
+    manikin_io::image::read_rgba8(path).unwrap()
+}
+
+fn near(p: [f32; 2], q: [f32; 2], px: f32) -> bool {
+    (p[0] - q[0]).hypot(p[1] - q[1]) <= px
+}
+
+#[test]
+fn a_whole_person_facing_the_camera() {
+    let img = photo("basketball1.png");
+    let vision = Vision::new().unwrap();
+    let people = vision.people(&img).unwrap();
+    assert_eq!(
+        people.len(),
+        1,
+        "the man turned away on the right is not found at the default score"
+    );
+    let p = &people[0];
+    let missing = p.missing(img.width(), img.height());
+    assert!(
+        missing.iter().all(|m| m.ends_with("foot_index")),
+        "whole body in the picture: {missing:?}"
+    );
+    // Hand-labelled points of this photo (pixels): nose, left and right ankle.
+    assert!(
+        near(p.landmarks[0].xy(), [96.0, 116.0], 10.0),
+        "nose at {:?}",
+        p.landmarks[0].xy()
+    );
+    assert!(
+        near(p.landmarks[27].xy(), [120.0, 440.0], 15.0),
+        "left ankle at {:?}",
+        p.landmarks[27].xy()
+    );
+    assert!(
+        near(p.landmarks[28].xy(), [62.0, 455.0], 15.0),
+        "right ankle at {:?}",
+        p.landmarks[28].xy()
+    );
+    // The mask holds the torso and not the wall or the other man.
+    let hips = [
+        (p.landmarks[23].x + p.landmarks[24].x) / 2.0,
+        (p.landmarks[23].y + p.landmarks[24].y) / 2.0,
+    ];
+    assert!(p.mask.at(hips[0] as u32, hips[1] as u32 - 20) > 0.9);
+    for (x, y) in [(300, 200), (560, 300), (200, 400)] {
+        assert!(
+            p.mask.at(x, y) < 0.1,
+            "background at ({x}, {y}): {}",
+            p.mask.at(x, y)
+        );
+    }
+    assert!(
+        (0.05..0.2).contains(&p.mask.coverage()),
+        "{}",
+        p.mask.coverage()
+    );
+    // World landmarks: metres, standing (head above the feet by about a body height).
+    let height = p.world[27][1].max(p.world[28][1]) - p.world[0][1];
+    assert!((1.2..2.0).contains(&height), "nose to ankles {height} m");
+    // OpenPose layout: 25 body points, no small toes, the mid-hip between the hips.
+    let op = p.to_openpose(img.width(), img.height());
+    assert_eq!(op.body.len(), 25);
+    assert_eq!((op.body[20][2], op.body[23][2]), (0.0, 0.0));
+    assert!(near([op.body[8][0], op.body[8][1]], hips, 0.01));
+    assert!(
+        op.body[11][2] > 0.5 && op.body[14][2] > 0.5,
+        "ankles visible"
+    );
+    assert!(op.face.is_empty() || op.face.len() == 70);
+}
+
+#[test]
+fn a_half_body_is_found_and_flagged() {
+    let img = photo("astronaut.jpg");
+    let p = Vision::new().unwrap().nth_person(&img, 0).unwrap();
+    let missing = p.missing(img.width(), img.height());
+    for part in ["left_knee", "right_knee", "left_ankle", "right_ankle"] {
+        assert!(
+            missing.contains(&part),
+            "{part} should be flagged: {missing:?}"
+        );
+    }
+    assert!(!missing.contains(&"nose") && !missing.contains(&"left_shoulder"));
+    assert!(
+        near(p.landmarks[0].xy(), [224.0, 128.0], 15.0),
+        "nose at {:?}",
+        p.landmarks[0].xy()
+    );
+    // The face mesh sits on the face; its OpenPose points come with the face's presence.
+    let face = p.face.as_ref().expect("the face is found");
+    assert!(face.presence > 0.9);
+    let op = p.to_openpose(img.width(), img.height());
+    assert_eq!(op.face.len(), 70);
+    for q in &op.face[..68] {
+        assert!(
+            (150.0..300.0).contains(&q[0]) && (40.0..200.0).contains(&q[1]),
+            "face point {q:?}"
+        );
+    }
+    // Knees and ankles outside the picture get confidence 0.
+    assert_eq!(
+        (
+            op.body[10][2],
+            op.body[13][2],
+            op.body[11][2],
+            op.body[14][2]
+        ),
+        (0.0, 0.0, 0.0, 0.0)
+    );
+}
+
+#[test]
+fn two_people_largest_first_and_a_clear_error_past_them() {
+    // Two real photos side by side: the whole man of the basketball scene (left, small) and the astronaut
+    // (right, large). The detector answers for the most prominent person; the second is found in the next round.
+    let man = image::imageops::crop_imm(&photo("basketball1.png"), 0, 0, 260, 480).to_image();
+    let astronaut = image::imageops::resize(
+        &photo("astronaut.jpg"),
+        480,
+        480,
+        image::imageops::FilterType::Triangle,
+    );
+    let mut both = RgbaImage::from_pixel(740, 480, image::Rgba([0, 0, 0, 255]));
+    image::imageops::overlay(&mut both, &man, 0, 0);
+    image::imageops::overlay(&mut both, &astronaut, 260, 0);
+    let vision = Vision::new().unwrap();
+    let people = vision.people(&both).unwrap();
+    assert_eq!(
+        people.len(),
+        2,
+        "{:?}",
+        people
+            .iter()
+            .map(|p| p.landmarks[0].xy())
+            .collect::<Vec<_>>()
+    );
+    assert!(people[0].detection.body_size() > people[1].detection.body_size());
+    let (n0, n1) = (people[0].landmarks[0].xy(), people[1].landmarks[0].xy());
+    assert!(
+        n0[0] > 260.0 && n1[0] < 260.0,
+        "astronaut first, then the man: {n0:?} {n1:?}"
+    );
+    // Each mask covers its own person only.
+    assert!(people[0].mask.at_point(n0) > 0.5 && people[0].mask.at_point(n1) < 0.1);
+    assert!(people[1].mask.at_point(n1) > 0.5 && people[1].mask.at_point(n0) < 0.1);
+    match vision.nth_person(&both, 2) {
+        Err(Error::PersonIndex { index: 2, found: 2 }) => {}
+        other => panic!("expected PersonIndex, got {other:?}"),
+    }
+}
+
+#[test]
+fn nobody_in_the_picture_is_a_clear_error() {
+    let vision = Vision::new().unwrap();
+    for img in [
+        photo("rocket.jpg"),
+        RgbaImage::from_pixel(300, 200, image::Rgba([40, 40, 40, 255])),
+    ] {
+        match vision.people(&img) {
+            Err(Error::NoPerson { .. }) => {}
+            other => panic!("expected NoPerson, got {other:?}"),
+        }
+    }
+    assert!(matches!(
+        vision.people(&RgbaImage::new(0, 10)),
+        Err(Error::Photo { .. })
+    ));
+}
+
+#[test]
+fn a_body_filling_the_picture_needs_a_lower_score_and_is_flagged_cut() {
+    // The detector is less sure of a person cut at the knees who fills the frame.
+    let img = photo("camera.png");
+    assert!(matches!(
+        Vision::new().unwrap().people(&img),
+        Err(Error::NoPerson { .. })
+    ));
+    let p = Vision::new()
+        .unwrap()
+        .with_min_score(0.4)
+        .nth_person(&img, 0)
+        .unwrap();
+    let missing = p.missing(img.width(), img.height());
+    assert!(
+        missing.contains(&"left_ankle") && missing.contains(&"right_ankle"),
+        "{missing:?}"
+    );
+    assert!(!missing.contains(&"nose"));
+}
