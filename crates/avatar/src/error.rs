@@ -18,6 +18,9 @@ pub enum Error {
     /// Fitting or stitching B-splines failed.
     #[error(transparent)]
     Bspline(#[from] manikin_bspline::Error),
+    /// The photo front end failed (nobody in the photo, a person index past those found).
+    #[error(transparent)]
+    Vision(#[from] manikin_vision::Error),
     /// A mesh's arrays do not fit together.
     #[error("mesh arrays do not fit: {vertices} vertices, {attributes} attribute values at stride {stride}, a triangle index ≥ {vertices}")]
     MeshShape {

@@ -8,7 +8,8 @@
 //! | [`uv`] | the UV rule: the built-in front/back atlas for any mesh with template positions | [`uv_layout`] |
 //! | [`camera`] | where the fitted body sits in the photo (weak perspective from keypoints) | [`frame_from_keypoints`] |
 //! | [`demo`] | the **synthetic** demo body and front, and the front/back data set on the built-in body | [`demo::synthetic_pair`] |
-//! | [`pipeline`] | the stages in order: body, front, hands, back, texture, motion, export | [`AvatarBuilder`], [`Avatar`], [`Stage`] |
+//! | [`photo`] | a photo of any size in, a square front view around one person with mask and keypoints out (found by [`manikin_vision`] where not given) | [`photo::prepare`], [`photo::Crop`] |
+//! | [`pipeline`] | the stages in order: photo, body, front, hands, back, texture, motion, export | [`AvatarBuilder`], [`Avatar`], [`Stage`] |
 //!
 //! ```
 //! use manikin_avatar::{AvatarBuilder, Motion};
@@ -28,6 +29,7 @@ pub mod demo;
 mod error;
 pub mod hands;
 pub mod mesh;
+pub mod photo;
 pub mod pipeline;
 pub mod uv;
 
@@ -35,5 +37,5 @@ pub use camera::frame_from_keypoints;
 pub use error::{Error, Result};
 pub use hands::{replace_hands, HandOptions, HandSource, SeamReport, Side, StitchedBody};
 pub use mesh::{BodyMesh, Layout};
-pub use pipeline::{Avatar, AvatarBuilder, Motion, Stage, StageReport, Summary};
+pub use pipeline::{Avatar, AvatarBuilder, FitReport, Motion, Stage, StageReport, Summary};
 pub use uv::uv_layout;

@@ -2,15 +2,18 @@
 //!
 //! [`AvatarBuilder::build`] runs these stages in order, each a function of this module:
 //!
-//! 1. [`Stage::Body`]: SMPL-X parameters fitted to OpenPose keypoints when given, else the given parameters,
-//!    else the synthetic demo body of the built-in model.
-//! 2. [`Stage::Front`]: the user's image and mask (or alpha channel), or the synthetic demo front.
-//! 3. [`Stage::Hands`]: cut at the wrists, refined (or the user's), joined with the B-spline stitch.
-//! 4. [`Stage::Back`]: predicted from the front by the back-texture GAN (the shipped weights by default).
-//! 5. [`Stage::Texture`]: front and back projected onto the mesh's UV layout, one atlas.
-//! 6. [`Stage::Motion`]: a BVH file or a built-in clip retargeted onto the body, smoothed with B-splines,
+//! 1. [`Stage::Photo`]: the user's photo (any size and aspect) cut to a square around the person, with the
+//!    person's mask and keypoints: the user's where given, else found by the photo front end
+//!    ([`manikin_vision`]); skipped for the demo and for a square photo that comes with both.
+//! 2. [`Stage::Body`]: SMPL-X parameters fitted to the keypoints, else the given parameters, else the
+//!    synthetic demo body of the built-in model.
+//! 3. [`Stage::Front`]: the front view and its mask, or the synthetic demo front.
+//! 4. [`Stage::Hands`]: cut at the wrists, refined (or the user's), joined with the B-spline stitch.
+//! 5. [`Stage::Back`]: predicted from the front by the back-texture GAN (the shipped weights by default).
+//! 6. [`Stage::Texture`]: front and back projected onto the mesh's UV layout, one atlas.
+//! 7. [`Stage::Motion`]: a BVH file or a built-in clip retargeted onto the body, smoothed with B-splines,
 //!    resampled; or keyframes.
-//! 7. [`Stage::Export`]: a skinned, textured, animated glTF document with expression morph targets.
+//! 8. [`Stage::Export`]: a skinned, textured, animated glTF document with expression morph targets.
 //!
 //! ```no_run
 //! use manikin_avatar::pipeline::AvatarBuilder;
@@ -42,6 +45,7 @@ use manikin_texgan::render::{render, Frame, Shading, View};
 
 use crate::camera::frame_from_keypoints;
 use crate::hands::{replace_hands, HandOptions, StitchedBody};
+use crate::photo::{self, Detected, PreparedPhoto};
 use crate::{demo, uv_layout, BodyMesh, Error, Result};
 
 /// Where the motion comes from.
@@ -65,13 +69,14 @@ pub enum Motion {
 pub struct AvatarBuilder {
     /// The body model (default: the built-in synthetic SMPL-X body).
     pub model: Option<Model>,
-    /// The front image (default: the synthetic demo front); square, the body framed as [`Frame::fit`] does
-    /// (3 % margin) unless keypoints are given.
+    /// The front photo (default: the synthetic demo front), any size and aspect.
     pub front: Option<RgbaImage>,
-    /// Its mask (white = body); default: the front's alpha channel.
+    /// Its person mask (white = person); default: the photo's alpha channel, else found in the photo.
     pub mask: Option<RgbaImage>,
-    /// OpenPose keypoints of the person in the front image: the body is fitted to them.
+    /// OpenPose keypoints of the person in the photo (the body is fitted to them); default: found in it.
     pub keypoints: Option<Person>,
+    /// Which person of the photo, when they are found in it (0: the largest).
+    pub person: usize,
     /// Body parameters when no keypoints are given.
     pub params: Option<Params>,
     /// The back-texture generator (default: the shipped weights on `backend`); it predicts at its own size.
@@ -104,6 +109,7 @@ impl Default for AvatarBuilder {
             front: None,
             mask: None,
             keypoints: None,
+            person: 0,
             params: None,
             generator: None,
             backend: Backend::default(),
@@ -123,6 +129,8 @@ impl Default for AvatarBuilder {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Stage {
+    /// The photo cut around the person, with mask and keypoints.
+    Photo,
     /// Body parameters: fitted, given or the demo's.
     Body,
     /// The front view and where the body sits in it.
@@ -141,7 +149,8 @@ pub enum Stage {
 
 impl Stage {
     /// Every stage in the order they run.
-    pub const ALL: [Stage; 7] = [
+    pub const ALL: [Stage; 8] = [
+        Stage::Photo,
         Stage::Body,
         Stage::Front,
         Stage::Hands,
@@ -154,6 +163,7 @@ impl Stage {
     /// The stage's name in reports (`body`, `front`, …).
     pub const fn name(self) -> &'static str {
         match self {
+            Stage::Photo => "photo",
             Stage::Body => "body",
             Stage::Front => "front",
             Stage::Hands => "hands",
@@ -211,6 +221,20 @@ pub struct Summary {
     pub morph_targets: usize,
     /// Whether the front image (and motion) were the built-in **synthetic** demo.
     pub synthetic_input: bool,
+    /// How well the body fits the photo, when it was fitted to keypoints.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fit: Option<FitReport>,
+}
+
+/// How well the fitted body matches the photo.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct FitReport {
+    /// Mean distance between the keypoints and the fitted body's projected joints, front-view pixels.
+    pub reprojection_px_mean: f64,
+    /// Intersection over union of the fitted body's silhouette and the person mask.
+    pub mask_iou: f64,
+    /// Keypoints the fit used (confidence above 0).
+    pub keypoints: usize,
 }
 
 /// The result: the mesh, its texture, motion and the exported glTF document.
@@ -225,6 +249,12 @@ pub struct Avatar {
     pub ft: Vec<[u32; 3]>,
     /// The front view used.
     pub front: RgbaImage,
+    /// Its person mask (white = person).
+    pub mask: RgbaImage,
+    /// The keypoints the body was fitted to, front-view pixels.
+    pub keypoints: Option<Person>,
+    /// What the photo front end found, when it ran.
+    pub detected: Option<Detected>,
     /// The predicted back view.
     pub back: RgbaImage,
     /// The texture atlas.
@@ -290,22 +320,43 @@ impl AvatarBuilder {
             done: Vec::new(),
         };
         let synthetic_input = self.front.is_none();
-        let body = stages.run(Stage::Body, || {
+        let prepared = stages.run(Stage::Photo, || {
+            photo_stage(
+                self.front.as_ref(),
+                self.mask.as_ref(),
+                self.keypoints.as_ref(),
+                self.person,
+            )
+        })?;
+        let (front_image, mask, keypoints, detected) = match prepared {
+            Some(p) => (Some(p.image), Some(p.mask), Some(p.keypoints), p.detected),
+            None => (self.front, self.mask, self.keypoints, None),
+        };
+        let parts = if detected.is_some() {
+            // Detected face points outweigh the body's at weight 1 and inflate the shape: body and hands only.
+            KeypointParts {
+                hands: true,
+                face: false,
+            }
+        } else {
+            KeypointParts::ALL
+        };
+        let (body, fit) = stages.run(Stage::Body, || {
             body(
                 self.model.clone(),
-                self.front.as_ref(),
-                self.keypoints.as_ref(),
+                front_image.as_ref(),
+                keypoints.as_ref().map(|k| (k, parts)),
                 self.params.as_ref(),
             )
         })?;
-        let front = stages.run(Stage::Front, || {
-            front_view(
-                &body,
-                self.front.clone(),
-                self.mask.clone(),
-                self.keypoints.as_ref(),
-            )
+        let (front, mask_iou) = stages.run(Stage::Front, || {
+            front_view(&body, front_image, mask, keypoints.as_ref())
         })?;
+        let fit = fit.map(|(reprojection_px_mean, used)| FitReport {
+            reprojection_px_mean,
+            mask_iou,
+            keypoints: used,
+        });
         let hands = stages.run(Stage::Hands, || {
             hands(&body, self.expressions, self.hands.as_ref())
         })?;
@@ -352,6 +403,7 @@ impl AvatarBuilder {
             duration: clip.duration(),
             morph_targets: m.layout.expressions,
             synthetic_input,
+            fit,
             stages: stages.done,
         };
         Ok(Avatar {
@@ -359,6 +411,9 @@ impl AvatarBuilder {
             vt,
             ft,
             front: front.image,
+            mask: front.mask,
+            keypoints,
+            detected,
             back,
             texture: atlas.image,
             skeleton,
@@ -371,6 +426,49 @@ impl AvatarBuilder {
     }
 }
 
+/// 1. The photo: cut to a square around the person, with mask and keypoints (found where not given); `None`
+///    for the demo and for a square photo that comes with mask (or alpha) and keypoints.
+fn photo_stage(
+    front: Option<&RgbaImage>,
+    mask: Option<&RgbaImage>,
+    keypoints: Option<&Person>,
+    person: usize,
+) -> Result<(Option<PreparedPhoto>, String)> {
+    let Some(image) = front else {
+        return Ok((None, "no photo: the synthetic demo".into()));
+    };
+    if photo::is_ready(image, mask, keypoints) {
+        return Ok((
+            None,
+            format!(
+                "photo {}² with mask and keypoints, used as given",
+                image.width()
+            ),
+        ));
+    }
+    let p = photo::prepare(image, mask, keypoints, person)?;
+    let found = match &p.detected {
+        Some(d) if d.missing.is_empty() => format!(
+            "person {} of {} found, whole body in the picture; ",
+            d.index, d.people
+        ),
+        Some(d) => format!(
+            "person {} of {} found, not in the picture: {}; ",
+            d.index,
+            d.people,
+            d.missing.join(", ")
+        ),
+        None => String::new(),
+    };
+    let how = format!(
+        "{found}photo {}×{} cut to {}² around the person",
+        image.width(),
+        image.height(),
+        p.image.width()
+    );
+    Ok((Some(p), how))
+}
+
 /// Body keypoints a fit needs at the least.
 const MIN_FIT_KEYPOINTS: usize = 6;
 
@@ -379,17 +477,18 @@ const MIN_FIT_KEYPOINTS: usize = 6;
 fn body(
     model: Option<Model>,
     front: Option<&RgbaImage>,
-    keypoints: Option<&Person>,
+    keypoints: Option<(&Person, KeypointParts)>,
     params: Option<&Params>,
-) -> Result<(Body, String)> {
+) -> Result<((Body, Option<(f64, usize)>), String)> {
     let model = match model {
         Some(m) => m,
         None => builtin::model(&LoadOptions::default())?,
     };
+    let mut report = None;
     let (params, how) = match (keypoints, params) {
-        (Some(person), _) => {
+        (Some((person, parts)), _) => {
             let front = front.ok_or(Error::KeypointsWithoutFront)?;
-            let targets = openpose_targets(person, KeypointParts::ALL);
+            let targets = openpose_targets(person, parts);
             let found = targets.iter().filter(|t| t.weight > 0.0).count();
             if found < MIN_FIT_KEYPOINTS {
                 return Err(Error::TooFewKeypoints {
@@ -401,10 +500,10 @@ fn body(
             let camera = Camera::for_image(w, h, 1.2 * w.max(h) as f32);
             let fit = model.fit_2d(&targets, &camera, &FitOptions::for_2d())?;
             let how = format!(
-                "fitted to {} keypoints: {:.2} px mean reprojection error",
-                targets.len(),
+                "fitted to {found} keypoints: {:.2} px mean reprojection error",
                 fit.mean_error
             );
+            report = Some((fit.mean_error, found));
             (fit.params, how)
         }
         (None, Some(p)) => (p.clone(), "given parameters".to_string()),
@@ -424,11 +523,14 @@ fn body(
         model.num_joints()
     );
     Ok((
-        Body {
-            model,
-            params,
-            posed,
-        },
+        (
+            Body {
+                model,
+                params,
+                posed,
+            },
+            report,
+        ),
         how,
     ))
 }
@@ -439,18 +541,17 @@ fn front_view(
     front: Option<RgbaImage>,
     mask: Option<RgbaImage>,
     keypoints: Option<&Person>,
-) -> Result<(FrontView, String)> {
+) -> Result<((FrontView, f64), String)> {
     let Some(image) = front else {
         let pair = demo::demo_front(&body.model, &body.posed)?;
         let how = format!("synthetic demo front, {}²", demo::DEMO_SIDE);
-        return Ok((
-            FrontView {
-                image: pair.front,
-                mask: pair.mask,
-                frame: pair.frame,
-            },
-            how,
-        ));
+        let front = FrontView {
+            image: pair.front,
+            mask: pair.mask,
+            frame: pair.frame,
+        };
+        let iou = silhouette_iou(body, &front);
+        return Ok(((front, iou), how));
     };
     let (w, h) = image.dimensions();
     if w != h || w < 32 {
@@ -478,7 +579,35 @@ fn front_view(
         Some(person) => frame_from_keypoints(&body.posed, person, w)?,
         None => Frame::fit(&body.posed.vertices, w, 0.03),
     };
-    Ok((FrontView { image, mask, frame }, format!("user image {w}²")))
+    let front = FrontView { image, mask, frame };
+    let iou = silhouette_iou(body, &front);
+    Ok((
+        (front, iou),
+        format!("user image {w}²; body silhouette vs mask IoU {iou:.3}"),
+    ))
+}
+
+/// Intersection over union of the posed body's silhouette in the front view's frame and the front's mask.
+fn silhouette_iou(body: &Body, front: &FrontView) -> f64 {
+    let drawn = render(
+        &body.posed.vertices,
+        body.model.faces(),
+        &front.frame,
+        View::Front,
+        Shading::Flat,
+        &|_, _| Vec3::ONE,
+    );
+    let (mut both, mut either) = (0usize, 0usize);
+    for (a, b) in drawn.mask.pixels().zip(front.mask.pixels()) {
+        let (a, b) = (a.0[0] > 127, b.0[0] > 127);
+        both += usize::from(a && b);
+        either += usize::from(a || b);
+    }
+    if either == 0 {
+        0.0
+    } else {
+        both as f64 / either as f64
+    }
 }
 
 /// 3. The shaped rest mesh with attributes, its hands replaced as `options` say (or kept).

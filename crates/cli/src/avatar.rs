@@ -21,18 +21,23 @@ use crate::output::{bar, create_dir, reading, write_json, write_png};
 /// Without `--front` it runs on the built-in synthetic body, a synthetic demo front (a procedural outfit the GAN
 /// never saw in training), the shipped GAN weights and the built-in synthetic walk. Writes `OUT/avatar.glb`,
 /// `OUT/preview.png`, `OUT/turntable.gif`, `OUT/summary.json`, the views used (`front.png`, `back.png`,
-/// `texture.png`) and `OUT/overview.png` (front, predicted back, atlas, three turntable frames).
+/// `texture.png`) and `OUT/overview.png` (what was found in the photo, front, predicted back, atlas, three
+/// turntable frames). With a photo, also the person's keypoints and mask on `front.png` (`keypoints.json` in
+/// OpenPose's layout, `mask.png`): found in the photo where `--keypoints` or `--mask` do not give them.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The front photo (square; PNG or JPEG); without it, the synthetic demo.
+    /// The front photo (PNG or JPEG, any size); without it, the synthetic demo.
     #[arg(long)]
     front: Option<PathBuf>,
-    /// Its person mask (white = person); default: the photo's alpha channel.
+    /// Its person mask (white = person, the photo's size); default: the photo's alpha channel, else found.
     #[arg(long, requires = "front")]
     mask: Option<PathBuf>,
-    /// OpenPose JSON of the person in the photo: the body is fitted to it.
+    /// OpenPose JSON of the person in the photo (the body is fitted to it); default: found in the photo.
     #[arg(long, requires = "front")]
     keypoints: Option<PathBuf>,
+    /// Which person of the photo when they are found in it (0: the largest).
+    #[arg(long, default_value_t = 0, requires = "front")]
+    person: usize,
     /// An SMPL-X model file (`SMPLX_NEUTRAL.npz`); default: the built-in synthetic body.
     #[arg(long)]
     model: Option<PathBuf>,
@@ -100,6 +105,7 @@ pub fn run(args: Args) -> Result<()> {
         front: args.front.as_ref().map(read_image).transpose()?,
         mask: args.mask.as_ref().map(read_image).transpose()?,
         keypoints,
+        person: args.person,
         backend: Backend::from_name(&args.backend).with_context(|| {
             format!(
                 "--backend {}: not in this build (flex always; ndarray, wgpu, cuda with their cargo features)",
@@ -122,7 +128,7 @@ pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
     let pictures = if args.no_pictures { 0 } else { 2 };
     let progress = bar((Stage::ALL.len() + pictures) as u64);
-    progress.set_message("body");
+    progress.set_message(Stage::ALL[0].name());
     let json = args.json;
     let avatar = builder
         .build(|s| {
@@ -152,6 +158,21 @@ pub fn run(args: Args) -> Result<()> {
     write_png(&args.out.join("back.png"), &avatar.back)?;
     write_png(&args.out.join("texture.png"), &avatar.texture)?;
     let mut summary = serde_json::to_value(&avatar.summary)?;
+    if args.front.is_some() {
+        // What the body was fitted to, on front.png (found in the photo unless given).
+        write_png(&args.out.join("mask.png"), &avatar.mask)?;
+        if let Some(k) = &avatar.keypoints {
+            let json = Keypoints {
+                people: vec![k.clone()],
+            }
+            .to_json();
+            manikin::io::write_atomic(args.out.join("keypoints.json"), json.as_bytes())?;
+        }
+    }
+    if let Some(d) = &avatar.detected {
+        summary["photo"] =
+            serde_json::json!({ "people": d.people, "person": d.index, "missing": d.missing });
+    }
     if !args.no_pictures {
         let (preview_s, turntable_s) = pictures_of(&avatar, &args.out, &progress)?;
         summary["preview_seconds"] = preview_s.into();
@@ -235,6 +256,24 @@ pub fn root_motion_of(in_place: bool) -> RootMotion {
     }
 }
 
+/// `img` scaled to fit a `side`² square, centred on white.
+fn letterbox(img: &RgbaImage, side: u32) -> RgbaImage {
+    let s = side as f32 / img.width().max(img.height()) as f32;
+    let (w, h) = (
+        ((img.width() as f32 * s).round() as u32).max(1),
+        ((img.height() as f32 * s).round() as u32).max(1),
+    );
+    let scaled = image::imageops::resize(img, w, h, image::imageops::FilterType::Triangle);
+    let mut out = RgbaImage::from_pixel(side, side, image::Rgba([255; 4]));
+    image::imageops::overlay(
+        &mut out,
+        &scaled,
+        ((side - w) / 2) as i64,
+        ((side - h) / 2) as i64,
+    );
+    out
+}
+
 /// Writes the preview, the turntable GIF and the overview strip; returns the seconds the first two took.
 fn pictures_of(
     avatar: &Avatar,
@@ -255,8 +294,11 @@ fn pictures_of(
             flatten(&avatar.render(d * k as f64 / 24.0, yaw, 256))
         })
         .collect();
-    // One picture of it all: front in, predicted back, the atlas, three turntable frames.
-    let mut overview = image::RgbaImage::from_pixel(256 * 6, 256, image::Rgba([255; 4]));
+    // One picture of it all: what was found in the photo, front in, predicted back, the atlas, three
+    // turntable frames.
+    let found = avatar.detected.as_ref().map(|d| letterbox(&d.overlay, 256));
+    let tiles = 6 + usize::from(found.is_some());
+    let mut overview = image::RgbaImage::from_pixel(256 * tiles as u32, 256, image::Rgba([255; 4]));
     let small = |img: &RgbaImage| {
         flatten(&image::imageops::resize(
             img,
@@ -265,14 +307,17 @@ fn pictures_of(
             image::imageops::FilterType::Triangle,
         ))
     };
-    let strip = [
-        small(&avatar.front),
-        small(&avatar.back),
-        small(&avatar.texture),
-        frames[3].clone(),
-        frames[9].clone(),
-        frames[15].clone(),
-    ];
+    let strip: Vec<RgbaImage> = found
+        .into_iter()
+        .chain([
+            small(&avatar.front),
+            small(&avatar.back),
+            small(&avatar.texture),
+            frames[3].clone(),
+            frames[9].clone(),
+            frames[15].clone(),
+        ])
+        .collect();
     for (k, img) in strip.iter().enumerate() {
         image::imageops::overlay(&mut overview, img, 256 * k as i64, 0);
     }

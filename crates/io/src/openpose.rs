@@ -76,6 +76,33 @@ impl Keypoints {
         Ok(Self { people })
     }
 
+    /// The keypoints as OpenPose JSON (`version` 1.3, flat `x, y, confidence` arrays per part), which
+    /// [`Keypoints::parse`] reads back.
+    ///
+    /// ```
+    /// use manikin_io::openpose::{Keypoints, Person};
+    /// let k = Keypoints { people: vec![Person { body: vec![[10.0, 20.0, 0.9]], ..Default::default() }] };
+    /// assert_eq!(Keypoints::parse(&k.to_json())?, k);
+    /// # Ok::<(), manikin_io::Error>(())
+    /// ```
+    pub fn to_json(&self) -> String {
+        let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+        let people: Vec<serde_json::Value> = self
+            .people
+            .iter()
+            .map(|p| {
+                serde_json::json!({
+                    "person_id": [-1],
+                    "pose_keypoints_2d": flat(&p.body),
+                    "face_keypoints_2d": flat(&p.face),
+                    "hand_left_keypoints_2d": flat(&p.left_hand),
+                    "hand_right_keypoints_2d": flat(&p.right_hand),
+                })
+            })
+            .collect();
+        serde_json::json!({ "version": 1.3, "people": people }).to_string()
+    }
+
     /// Reads an OpenPose `.json` file.
     ///
     /// # Errors
