@@ -23,6 +23,10 @@ pub enum Error {
     #[cfg(feature = "bspline")]
     #[error(transparent)]
     Bspline(#[from] manikin_bspline::Error),
+    /// The photo front end failed (nobody in the photo, a person index past those found).
+    #[cfg(feature = "vision")]
+    #[error(transparent)]
+    Vision(#[from] manikin_vision::Error),
     /// Body assembly or the pipeline failed (bad images, keypoints, meshes, or a stage's crate).
     #[cfg(feature = "pipeline")]
     #[error(transparent)]

@@ -14,6 +14,7 @@
 //! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
 //! | [`texgan`] | `manikin-texgan` | back textures: the conditional GAN in burn, image metrics, the synthetic front/back data set, texture atlas baking |
 //! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
+//! | [`vision`] | `manikin-vision` | the photo front end: people, 33 body landmarks (2-D and 3-D), a soft person mask, hands and face, from MediaPipe's networks run in burn |
 //! | [`avatar`] | `manikin-avatar` | body assembly: the attributed body mesh, hand replacement, the UV rule, the photo's camera, the synthetic demo, the [`pipeline`] |
 //! | [`rng`] | `manikin-rng` | the one seeded generator every synthetic input is drawn from |
 //!
@@ -44,6 +45,7 @@
 //! * `smplx` (default): the [`smplx`] module.
 //! * `animate` (default): the [`animate`] module.
 //! * `texgan` (default): the [`texgan`] module (the GAN on burn's Flex CPU backend).
+//! * `vision` (default): the [`vision`] module (MediaPipe's pose, hand and face networks, ≈ 19 MB of weights).
 //! * `pipeline` (default): the [`avatar`] crate and its [`pipeline`] (needs all of the above).
 //! * `rayon` (default): multi-threaded batch paths in the member crates.
 //! * `ndarray`, `wgpu`, `cuda`: further backends for the GAN (`texgan::gan::Backend`).
@@ -65,6 +67,8 @@ pub use manikin_rng as rng;
 pub use manikin_smplx as smplx;
 #[cfg(feature = "texgan")]
 pub use manikin_texgan as texgan;
+#[cfg(feature = "vision")]
+pub use manikin_vision as vision;
 
 mod error;
 pub use error::{Error, Result};

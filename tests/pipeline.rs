@@ -95,7 +95,7 @@ fn the_default_avatar_is_watertight_textured_and_animated() {
 
 #[test]
 fn bad_inputs_get_clear_errors() {
-    // A front image without a mask or transparency.
+    // An opaque photo with nobody in it: the photo front end finds no person.
     let opaque =
         manikin::io::RgbaImage::from_pixel(64, 64, manikin::io::Rgba([200, 180, 160, 255]));
     let err = AvatarBuilder {
@@ -105,30 +105,25 @@ fn bad_inputs_get_clear_errors() {
     }
     .build(|_| {})
     .err()
-    .expect("needs a mask");
-    assert!(matches!(err, Error::NoMask), "{err}");
-    // Not square.
-    let wide = manikin::io::RgbaImage::new(80, 64);
+    .expect("nobody in it");
+    assert!(
+        matches!(err, Error::Vision(manikin::vision::Error::NoPerson { .. })),
+        "{err}"
+    );
+    // A mask of another size than the photo.
     let err = AvatarBuilder {
-        front: Some(wide),
+        front: Some(opaque.clone()),
+        mask: Some(manikin::io::RgbaImage::new(32, 32)),
         ..Default::default()
     }
     .build(|_| {})
     .err()
-    .expect("square only");
-    assert!(
-        matches!(
-            err,
-            Error::FrontImage {
-                width: 80,
-                height: 64
-            }
-        ),
-        "{err}"
-    );
-    // Keypoints for no person.
+    .expect("mask size");
+    assert!(matches!(err, Error::MaskSize { .. }), "{err}");
+    // Keypoints for no person, with a mask: nothing to fit.
     let err = AvatarBuilder {
-        front: Some(opaque),
+        front: Some(opaque.clone()),
+        mask: Some(opaque),
         keypoints: Some(manikin::io::openpose::Person::default()),
         ..Default::default()
     }

@@ -39,6 +39,8 @@ pub struct Detected {
     pub missing: Vec<&'static str>,
     /// The photo with the mask, landmarks, hands and face of that person drawn over it.
     pub overlay: RgbaImage,
+    /// How the front view was cut from the photo.
+    pub crop: Crop,
 }
 
 /// How the square front view sits in the photo: front pixel = (photo pixel − origin) · scale.
@@ -56,6 +58,15 @@ impl Crop {
     /// Front-view pixels per photo pixel.
     pub fn scale(&self) -> f32 {
         self.out as f32 / self.side as f32
+    }
+
+    /// A front-view point in photo pixels (inverse of [`Crop::apply`]).
+    pub fn unapply(&self, p: [f32; 2]) -> [f32; 2] {
+        let s = self.scale();
+        [
+            p[0] / s + self.origin[0] as f32,
+            p[1] / s + self.origin[1] as f32,
+        ]
     }
 
     /// A photo point in front-view pixels.
@@ -123,11 +134,17 @@ pub fn prepare(
                 index: person,
                 missing: chosen.missing(w, h),
                 overlay: manikin_vision::draw::overlay(photo, std::slice::from_ref(&chosen)),
+                crop: Crop {
+                    origin: [0, 0],
+                    side: 1,
+                    out: 1,
+                },
             };
             (mask, keypoints, Some(detected))
         }
     };
     let crop = square_around(&mask, &keypoints, w, h);
+    let detected = detected.map(|d| Detected { crop, ..d });
     let image = cut(photo, &crop, Rgba([0, 0, 0, 0]));
     let mask = cut(&mask, &crop, Rgba([0, 0, 0, 255]));
     let keypoints = move_keypoints(&keypoints, &crop);

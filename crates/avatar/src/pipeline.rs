@@ -276,6 +276,8 @@ struct Body {
     model: Model,
     params: Params,
     posed: Output,
+    /// Mean reprojection error (pixels) and keypoints used, when fitted.
+    fitted: Option<(f64, usize)>,
 }
 
 /// The front stage's result.
@@ -341,7 +343,7 @@ impl AvatarBuilder {
         } else {
             KeypointParts::ALL
         };
-        let (body, fit) = stages.run(Stage::Body, || {
+        let body = stages.run(Stage::Body, || {
             body(
                 self.model.clone(),
                 front_image.as_ref(),
@@ -352,7 +354,7 @@ impl AvatarBuilder {
         let (front, mask_iou) = stages.run(Stage::Front, || {
             front_view(&body, front_image, mask, keypoints.as_ref())
         })?;
-        let fit = fit.map(|(reprojection_px_mean, used)| FitReport {
+        let fit = body.fitted.map(|(reprojection_px_mean, used)| FitReport {
             reprojection_px_mean,
             mask_iou,
             keypoints: used,
@@ -479,7 +481,7 @@ fn body(
     front: Option<&RgbaImage>,
     keypoints: Option<(&Person, KeypointParts)>,
     params: Option<&Params>,
-) -> Result<((Body, Option<(f64, usize)>), String)> {
+) -> Result<(Body, String)> {
     let model = match model {
         Some(m) => m,
         None => builtin::model(&LoadOptions::default())?,
@@ -523,14 +525,12 @@ fn body(
         model.num_joints()
     );
     Ok((
-        (
-            Body {
-                model,
-                params,
-                posed,
-            },
-            report,
-        ),
+        Body {
+            model,
+            params,
+            posed,
+            fitted: report,
+        },
         how,
     ))
 }

@@ -1,0 +1,137 @@
+//! The pipeline from a photo alone: the photo front end finds the person, the body is fitted to what it
+//! found. On a **synthetic** render of the built-in body (exact ground truth: joints and silhouette) and on a
+//! real photo (`crates/vision/tests/photos/`), plus the errors users meet.
+
+use manikin::avatar::Error;
+use manikin::io::RgbaImage;
+use manikin::pipeline::{AvatarBuilder, Motion};
+use manikin::smplx::{builtin, LoadOptions};
+use manikin::texgan::render::View;
+
+fn real_photo(name: &str) -> RgbaImage {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("crates/vision/tests/photos")
+        .join(name);
+    manikin::io::image::read_rgba8(path).unwrap()
+}
+
+fn quick(front: RgbaImage) -> AvatarBuilder {
+    AvatarBuilder {
+        front: Some(front),
+        motion: Motion::Still,
+        hands: None,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
+    // A synthetic body of the data set, rendered at 512² and put on a grey backdrop: no mask, no keypoints.
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let params = manikin::avatar::demo::body_params(&model, 3);
+    let truth = model.forward(&params).unwrap();
+    let pair = manikin::avatar::demo::synthetic_pair(&model, 3, 512)
+        .unwrap()
+        .pair;
+    let mut photo = RgbaImage::from_pixel(640, 512, image::Rgba([128, 128, 128, 255]));
+    image::imageops::overlay(&mut photo, &pair.front, 64, 0);
+    let avatar = quick(photo)
+        .build(|_| {})
+        .expect("the photo alone is enough");
+    let detected = avatar.detected.as_ref().expect("the front end ran");
+    assert_eq!((detected.people, detected.index), (1, 0));
+    // Detected keypoints against the true joints (SMPL-X joints projected in the render's frame).
+    let keypoints = avatar.keypoints.as_ref().unwrap();
+    let pairs = [
+        (2, 17),
+        (3, 19),
+        (4, 21),
+        (5, 16),
+        (6, 18),
+        (7, 20),
+        (10, 5),
+        (11, 8),
+        (13, 4),
+        (14, 7),
+    ];
+    let mut errors = Vec::new();
+    for (body25, joint) in pairs {
+        let k = keypoints.body[body25];
+        let p = detected.crop.unapply([k[0], k[1]]);
+        let t = pair.frame.project(truth.joints[joint], View::Front);
+        errors.push((p[0] - 64.0 - t.x).hypot(p[1] - t.y));
+    }
+    // BlazePose marks surface points (the shoulder's top, the ankle bones), SMPL-X's joints sit inside.
+    let mean = errors.iter().sum::<f32>() / errors.len() as f32;
+    let height =
+        512.0 * (truth.joints[15].y - truth.joints[7].y.min(truth.joints[8].y)) / pair.frame.span;
+    assert!(
+        mean < 0.04 * height,
+        "keypoints {mean:.1} px from the true joints (body {height:.0} px): {errors:?}"
+    );
+    // The detected mask against the true silhouette, both on the front view.
+    let truth_mask = {
+        let mut m = RgbaImage::from_pixel(640, 512, image::Rgba([0, 0, 0, 255]));
+        image::imageops::overlay(&mut m, &pair.mask, 64, 0);
+        m
+    };
+    let (mut both, mut either) = (0u32, 0u32);
+    for (x, y, p) in avatar.mask.enumerate_pixels() {
+        let q = detected.crop.unapply([x as f32 + 0.5, y as f32 + 0.5]);
+        let t = (q[0] >= 0.0 && q[1] >= 0.0 && (q[0] as u32) < 640 && (q[1] as u32) < 512)
+            && truth_mask.get_pixel(q[0] as u32, q[1] as u32).0[0] > 127;
+        let d = p.0[0] > 127;
+        both += u32::from(t && d);
+        either += u32::from(t || d);
+    }
+    let iou = both as f64 / either as f64;
+    assert!(iou > 0.9, "detected mask vs true silhouette IoU {iou:.3}");
+    let fit = avatar.summary.fit.as_ref().expect("fitted");
+    assert!(
+        fit.reprojection_px_mean < 0.02 * avatar.front.width() as f64,
+        "{fit:?}"
+    );
+    // No silhouette term yet: the outline follows the joints only (0.72 on this body).
+    assert!(fit.mask_iou > 0.65, "{fit:?}");
+    println!("synthetic render: keypoints {mean:.2} px from the true joints (body {height:.0} px), mask IoU {iou:.3}, {fit:?}");
+    assert!(fit.keypoints >= 20);
+}
+
+#[test]
+fn a_real_photo_alone_makes_an_avatar() {
+    let avatar = quick(real_photo("basketball1.png"))
+        .build(|_| {})
+        .expect("the photo alone is enough");
+    let d = avatar.detected.as_ref().unwrap();
+    assert!(
+        d.missing.iter().all(|m| m.ends_with("foot_index")),
+        "{:?}",
+        d.missing
+    );
+    assert!(avatar.front.width() == avatar.front.height() && avatar.front.width() < 640);
+    let fit = avatar.summary.fit.as_ref().unwrap();
+    assert!(
+        fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.6,
+        "{fit:?}"
+    );
+    assert!(avatar.summary.texture_seen > 0.8);
+    println!("basketball1.png: {fit:?}");
+}
+
+#[test]
+fn a_photo_without_a_person_or_past_the_people_found_is_a_clear_error() {
+    match quick(real_photo("rocket.jpg")).build(|_| {}) {
+        Err(Error::Vision(manikin::vision::Error::NoPerson { .. })) => {}
+        Err(e) => panic!("expected NoPerson, got {e}"),
+        Ok(_) => panic!("expected NoPerson, got an avatar"),
+    }
+    let builder = AvatarBuilder {
+        person: 3,
+        ..quick(real_photo("basketball1.png"))
+    };
+    match builder.build(|_| {}) {
+        Err(Error::Vision(manikin::vision::Error::PersonIndex { index: 3, found: 1 })) => {}
+        Err(e) => panic!("expected PersonIndex, got {e}"),
+        Ok(_) => panic!("expected PersonIndex, got an avatar"),
+    }
+}
