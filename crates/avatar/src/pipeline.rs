@@ -36,7 +36,7 @@ use manikin_io::bvh::Bvh;
 use manikin_io::gltf::Document;
 use manikin_io::openpose::Person;
 use manikin_io::RgbaImage;
-use manikin_smplx::fit::{openpose_targets, Camera, FitOptions, KeypointParts};
+use manikin_smplx::fit::{openpose_targets, Camera, FitOptions, KeypointParts, FACE_WEIGHT_2D};
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake, Atlas, Projected};
 use manikin_texgan::dataset::{masked, mirrored};
@@ -335,7 +335,8 @@ impl AvatarBuilder {
             None => (self.front, self.mask, self.keypoints, None),
         };
         let parts = if detected.is_some() {
-            // Detected face points outweigh the body's at weight 1 and inflate the shape: body and hands only.
+            // Face Mesh's points mapped to OpenPose's 68 land 15–20 px from the model's landmarks even in a face
+            // stage of their own: not fitted yet (they are still written out); body and hands only.
             KeypointParts {
                 hands: true,
                 face: false,
@@ -500,7 +501,12 @@ fn body(
             }
             let (w, h) = front.dimensions();
             let camera = Camera::for_image(w, h, 1.2 * w.max(h) as f32);
-            let fit = model.fit_2d(&targets, &camera, &FitOptions::for_2d())?;
+            // The face in a stage of its own, so that its many points cannot inflate the shape.
+            let options = FitOptions {
+                face_weight: Some(FACE_WEIGHT_2D),
+                ..FitOptions::for_2d()
+            };
+            let fit = model.fit_2d(&targets, &camera, &options)?;
             let how = format!(
                 "fitted to {found} keypoints: {:.2} px mean reprojection error",
                 fit.mean_error

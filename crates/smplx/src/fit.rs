@@ -10,7 +10,7 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::{check_finite, value_error};
 use crate::joints::{
-    OPENPOSE_BODY25, OPENPOSE_BODY25_IGNORED, OPENPOSE_FACE_FIRST, OPENPOSE_LEFT_HAND,
+    NUM_JOINTS, OPENPOSE_BODY25, OPENPOSE_BODY25_IGNORED, OPENPOSE_FACE_FIRST, OPENPOSE_LEFT_HAND,
     OPENPOSE_RIGHT_HAND,
 };
 use crate::model::{Model, CONTOUR_POINTS};
@@ -96,6 +96,12 @@ pub struct Priors {
     pub bend: f64,
 }
 
+/// A weight for detected face keypoints in their own last stage of a 2-D fit ([`FitOptions::face_weight`]).
+pub const FACE_WEIGHT_2D: f32 = 0.1;
+
+/// Keypoints from this index on are the face's (the 51 landmarks, then the contour).
+const FIRST_FACE_KEYPOINT: usize = NUM_JOINTS + 21;
+
 /// Settings of a fit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FitOptions {
@@ -113,6 +119,11 @@ pub struct FitOptions {
     pub priors: Priors,
     /// Scale of the priors in the last stage (small values trust the data more).
     pub final_prior_scale: f64,
+    /// `Some(w)`: face keypoints (landmarks and contour) only in a last stage of their own, their weights
+    /// scaled by `w`, moving expression, jaw and pose but not the shape or the distance (SMPLify-X fits the face
+    /// last: dozens of face points in a small part of a photo otherwise outweigh the body and inflate the
+    /// shape); `None`: in every stage as given.
+    pub face_weight: Option<f32>,
 }
 
 impl FitOptions {
@@ -133,10 +144,13 @@ impl FitOptions {
                 bend: 1e-4,
             },
             final_prior_scale: 1e-3,
+            face_weight: None,
         }
     }
 
-    /// Defaults for 2-D targets (pixels): Geman–McClure with ρ = 100 px and SMPLify-like prior weights.
+    /// Defaults for 2-D targets (pixels): Geman–McClure with ρ = 100 px, SMPLify-like prior weights, the face
+    /// in every stage (right for keypoints that match the model's landmarks; set `face_weight` for detected
+    /// faces, [`FACE_WEIGHT_2D`] say).
     pub fn for_2d() -> Self {
         Self {
             iterations: 50,
@@ -153,6 +167,7 @@ impl FitOptions {
                 bend: 10.0,
             },
             final_prior_scale: 0.1,
+            face_weight: None,
         }
     }
 }
@@ -570,7 +585,52 @@ enum Data<'a> {
     Pixels(&'a [Target2], Camera),
 }
 
+/// Targets owned, for a stage that reweights them.
+enum Targets {
+    Points(Vec<Target3>),
+    Pixels(Vec<Target2>, Camera),
+}
+
+impl Targets {
+    fn data(&self) -> Data<'_> {
+        match self {
+            Targets::Points(t) => Data::Points(t),
+            Targets::Pixels(t, c) => Data::Pixels(t, *c),
+        }
+    }
+}
+
 impl Data<'_> {
+    /// The targets with the face keypoints' weights scaled by `scale`.
+    fn face_scaled(&self, scale: f32) -> Targets {
+        let w = |keypoint: usize, weight: f32| {
+            if keypoint >= FIRST_FACE_KEYPOINT {
+                weight * scale
+            } else {
+                weight
+            }
+        };
+        match self {
+            Data::Points(t) => Targets::Points(
+                t.iter()
+                    .map(|t| Target3 {
+                        weight: w(t.keypoint, t.weight),
+                        ..*t
+                    })
+                    .collect(),
+            ),
+            Data::Pixels(t, c) => Targets::Pixels(
+                t.iter()
+                    .map(|t| Target2 {
+                        weight: w(t.keypoint, t.weight),
+                        ..*t
+                    })
+                    .collect(),
+                *c,
+            ),
+        }
+    }
+
     fn keypoints(&self) -> Vec<usize> {
         match self {
             Data::Points(t) => t.iter().map(|t| t.keypoint).collect(),
@@ -1095,26 +1155,60 @@ impl Model {
         };
         let mut stages = Vec::new();
         mean_pose(lay, x);
-        let (it, cost) = stage(self, lay, x, data, &lay.free_mask(body), options, 1.0);
+        // With `face_weight`, the face waits for a stage of its own after the body and hands are fitted: it
+        // moves the expression, jaw and head pose only, so its points cannot pull the shape or the distance.
+        let face_last = options.face_weight.is_some() && all.face;
+        let without_face = data.face_scaled(if face_last { 0.0 } else { 1.0 });
+        let body_data = without_face.data();
+        let (it, cost) = stage(self, lay, x, &body_data, &lay.free_mask(body), options, 1.0);
         stages.push(Stage {
             name: "body",
             iterations: it,
             cost,
         });
+        let all = Free {
+            face: all.face && !face_last,
+            ..all
+        };
         let (it, cost) = stage(
             self,
             lay,
             x,
-            data,
+            &body_data,
             &lay.free_mask(all),
             options,
             options.final_prior_scale,
         );
         stages.push(Stage {
-            name: "hands and face",
+            name: if face_last { "hands" } else { "hands and face" },
             iterations: it,
             cost,
         });
+        if let (true, Some(w)) = (face_last, options.face_weight) {
+            let with_face = data.face_scaled(w);
+            let face = Free {
+                global: false,
+                body: true,
+                hands: false,
+                face: true,
+                shape: false,
+                transl: false,
+            };
+            let (it, cost) = stage(
+                self,
+                lay,
+                x,
+                &with_face.data(),
+                &lay.free_mask(face),
+                options,
+                options.final_prior_scale,
+            );
+            stages.push(Stage {
+                name: "face",
+                iterations: it,
+                cost,
+            });
+        }
         let (mean_error, max_error) = errors(self, lay, x, data);
         Ok(BodyFit {
             params: params_of(self, lay, x),

@@ -143,3 +143,73 @@ fn openpose_points_map_to_smplx_keypoints() {
     // Undetected points (confidence 0) are left out.
     assert!(!t.iter().any(|x| x.pixel == glam::Vec2::new(30.0, 2.0)));
 }
+
+#[test]
+fn a_face_of_its_own_stage_cannot_inflate_the_shape() {
+    // Body keypoints from a synthetic body; face points that do not fit it (the face blown up 1.6× about the
+    // nose, as a mismatched landmark table does): fitted in every stage they drag the shape and the distance,
+    // in a stage of their own (`face_weight`) they cannot.
+    let m = model();
+    let camera = Camera::for_image(1000, 1000, 1500.0);
+    let truth = m.forward(&builtin::sample_params(m, 4)).unwrap();
+    let at = glam::Vec3::new(0.0, 0.3, -3.2);
+    let nose = camera.project(truth.joints[55], at);
+    let targets: Vec<Target2> = truth
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(k, &p)| {
+            let px = camera.project(p, at);
+            let pixel = if k >= 76 {
+                nose + 1.6 * (px - nose)
+            } else {
+                px
+            };
+            Target2 {
+                keypoint: k,
+                pixel,
+                weight: 1.0,
+            }
+        })
+        .collect();
+    let body_only: Vec<Target2> = targets
+        .iter()
+        .copied()
+        .filter(|t| t.keypoint < 76)
+        .collect();
+    let max_beta = |p: &Params| p.betas.iter().fold(0.0f32, |a, b| a.max(b.abs()));
+    let reference = m
+        .fit_2d(&body_only, &camera, &FitOptions::for_2d())
+        .unwrap();
+    let every_stage = m.fit_2d(&targets, &camera, &FitOptions::for_2d()).unwrap();
+    let staged = m
+        .fit_2d(
+            &targets,
+            &camera,
+            &FitOptions {
+                face_weight: Some(1.0),
+                ..FitOptions::for_2d()
+            },
+        )
+        .unwrap();
+    assert_eq!(staged.stages.last().unwrap().name, "face");
+    let shift = |p: &Params| {
+        p.betas
+            .iter()
+            .zip(&reference.params.betas)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f32::max)
+    };
+    let (d_every, d_staged) = (shift(&every_stage.params), shift(&staged.params));
+    // The face stage moves neither shape nor distance; what is left of a difference comes from the hands stage
+    // running without the expression free.
+    println!(
+        "shape moved by the face: {d_every:.3} fitted everywhere, {d_staged:.3} in its own stage"
+    );
+    assert!(
+        d_staged < 0.05 && d_every > 10.0 * d_staged,
+        "{d_staged} vs {d_every}"
+    );
+    assert!((staged.params.transl[2] - reference.params.transl[2]).abs() < 0.01);
+    assert!(max_beta(&staged.params) <= max_beta(&reference.params) + 0.05);
+}
