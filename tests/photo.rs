@@ -91,8 +91,8 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
         fit.reprojection_px_mean < 0.02 * avatar.front.width() as f64,
         "{fit:?}"
     );
-    // No silhouette term yet: the outline follows the joints only (0.72 on this body).
-    assert!(fit.mask_iou > 0.65, "{fit:?}");
+    // The outline fitted to the detected mask (0.72 from the joints alone, 0.81 with the silhouette stage).
+    assert!(fit.mask_iou > 0.78, "{fit:?}");
     println!("synthetic render: keypoints {mean:.2} px from the true joints (body {height:.0} px), mask IoU {iou:.3}, {fit:?}");
     assert!(fit.keypoints >= 20);
 }
@@ -111,7 +111,7 @@ fn a_real_photo_alone_makes_an_avatar() {
     assert!(avatar.front.width() == avatar.front.height() && avatar.front.width() < 640);
     let fit = avatar.summary.fit.as_ref().unwrap();
     assert!(
-        fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.6,
+        fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.75,
         "{fit:?}"
     );
     assert!(avatar.summary.texture_seen > 0.8);

@@ -36,7 +36,10 @@ use manikin_io::bvh::Bvh;
 use manikin_io::gltf::Document;
 use manikin_io::openpose::Person;
 use manikin_io::RgbaImage;
-use manikin_smplx::fit::{openpose_targets, Camera, FitOptions, KeypointParts, FACE_WEIGHT_2D};
+use manikin_smplx::fit::{
+    openpose_targets, Camera, FitOptions, KeypointParts, Silhouette, SilhouetteOptions,
+    FACE_WEIGHT_2D,
+};
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake, Atlas, Projected};
 use manikin_texgan::dataset::{masked, mirrored};
@@ -348,6 +351,7 @@ impl AvatarBuilder {
             body(
                 self.model.clone(),
                 front_image.as_ref(),
+                mask.as_ref(),
                 keypoints.as_ref().map(|k| (k, parts)),
                 self.params.as_ref(),
             )
@@ -480,6 +484,7 @@ const MIN_FIT_KEYPOINTS: usize = 6;
 fn body(
     model: Option<Model>,
     front: Option<&RgbaImage>,
+    mask: Option<&RgbaImage>,
     keypoints: Option<(&Person, KeypointParts)>,
     params: Option<&Params>,
 ) -> Result<(Body, String)> {
@@ -507,10 +512,28 @@ fn body(
                 ..FitOptions::for_2d()
             };
             let fit = model.fit_2d(&targets, &camera, &options)?;
-            let how = format!(
+            let mut how = format!(
                 "fitted to {found} keypoints: {:.2} px mean reprojection error",
                 fit.mean_error
             );
+            let fit = match mask.map(silhouette_of) {
+                Some(mask) if mask.width == w && mask.height == h => {
+                    // The outline follows the person mask: shape and pose refined against it.
+                    let s = model.fit_silhouette(
+                        &fit.params,
+                        &targets,
+                        &camera,
+                        &mask,
+                        &SilhouetteOptions::default(),
+                    )?;
+                    how = format!(
+                        "{how}; outline fitted to the mask: silhouette IoU {:.3} → {:.3}, {:.2} px",
+                        s.iou_before, s.iou_after, s.fit.mean_error
+                    );
+                    s.fit
+                }
+                _ => fit,
+            };
             report = Some((fit.mean_error, found));
             (fit.params, how)
         }
@@ -539,6 +562,15 @@ fn body(
         },
         how,
     ))
+}
+
+/// A mask image (white = person) as the fitter's silhouette.
+fn silhouette_of(mask: &RgbaImage) -> Silhouette {
+    Silhouette {
+        width: mask.width(),
+        height: mask.height(),
+        inside: mask.pixels().map(|p| p.0[0] > 127).collect(),
+    }
 }
 
 /// 2. The front view: the user's image with its mask (or alpha) and the body's frame in it, or the demo front.

@@ -17,6 +17,9 @@ use crate::model::{Model, CONTOUR_POINTS};
 use crate::rotation::{axis_angle, rodrigues_with_jacobian, similarity};
 use crate::{Error, Params, Result};
 
+mod silhouette;
+pub use silhouette::{Silhouette, SilhouetteFit, SilhouetteOptions};
+
 /// A 3-D keypoint target: output keypoint index (see [`crate::joints::keypoint_name`]), position, weight.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Target3 {
@@ -31,7 +34,7 @@ pub struct Target3 {
 /// A 2-D keypoint target in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Target2 {
-    /// Output keypoint index.
+    /// Output keypoint index; from [`Model::num_keypoints`] on, mesh vertex `keypoint − num_keypoints()`.
     pub keypoint: usize,
     /// Target pixel (x right, y down).
     pub pixel: Vec2,
@@ -508,8 +511,16 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
     let n_vj = model.vertex_joint_ids.len();
     let mut points = Vec::with_capacity(needed.len());
     let mut jac = Vec::with_capacity(if with_jac { needed.len() } else { 0 });
+    let nk = model.num_keypoints();
     for &kp in needed {
-        if kp < nj {
+        if kp >= nk {
+            // Past the keypoints: a mesh vertex ([`vertex_target`]).
+            let (p, j) = vertex((kp - nk) as u32);
+            points.push(p);
+            if with_jac {
+                jac.push(j);
+            }
+        } else if kp < nj {
             points.push(world[kp].1 + transl);
             if with_jac {
                 let mut jcol = vec![[0.0; 3]; lay.len];
@@ -602,9 +613,9 @@ impl Targets {
 
 impl Data<'_> {
     /// The targets with the face keypoints' weights scaled by `scale`.
-    fn face_scaled(&self, scale: f32) -> Targets {
+    fn face_scaled(&self, scale: f32, num_keypoints: usize) -> Targets {
         let w = |keypoint: usize, weight: f32| {
-            if keypoint >= FIRST_FACE_KEYPOINT {
+            if (FIRST_FACE_KEYPOINT..num_keypoints).contains(&keypoint) {
                 weight * scale
             } else {
                 weight
@@ -918,13 +929,15 @@ fn check_targets(
     model: &Model,
     keypoints: impl Iterator<Item = (usize, f32, [f32; 3])>,
 ) -> Result<()> {
-    let nk = model.num_keypoints();
+    let nk = model.num_keypoints() + model.num_vertices();
     let mut any = false;
     for (i, (kp, w, v)) in keypoints.enumerate() {
         if kp >= nk {
             return Err(value_error(
                 "targets",
-                format!("target {i}: keypoint {kp} is past the model's {nk}"),
+                format!(
+                    "target {i}: keypoint {kp} is past the model's {nk} keypoints and vertices"
+                ),
             ));
         }
         check_finite("targets", v.into_iter().chain([w]))?;
@@ -1158,7 +1171,8 @@ impl Model {
         // With `face_weight`, the face waits for a stage of its own after the body and hands are fitted: it
         // moves the expression, jaw and head pose only, so its points cannot pull the shape or the distance.
         let face_last = options.face_weight.is_some() && all.face;
-        let without_face = data.face_scaled(if face_last { 0.0 } else { 1.0 });
+        let without_face =
+            data.face_scaled(if face_last { 0.0 } else { 1.0 }, self.num_keypoints());
         let body_data = without_face.data();
         let (it, cost) = stage(self, lay, x, &body_data, &lay.free_mask(body), options, 1.0);
         stages.push(Stage {
@@ -1185,7 +1199,7 @@ impl Model {
             cost,
         });
         if let (true, Some(w)) = (face_last, options.face_weight) {
-            let with_face = data.face_scaled(w);
+            let with_face = data.face_scaled(w, self.num_keypoints());
             let face = Free {
                 global: false,
                 body: true,

@@ -92,8 +92,9 @@ fn bad_targets_get_typed_errors() {
         m.fit_3d(&none, &FitOptions::for_3d()),
         Err(Error::Empty(_))
     ));
+    // Past the keypoints come the vertices; past those, nothing.
     let past = vec![Target3 {
-        keypoint: 500,
+        keypoint: m.num_keypoints() + m.num_vertices(),
         position: glam::Vec3::ZERO,
         weight: 1.0,
     }];
@@ -212,4 +213,59 @@ fn a_face_of_its_own_stage_cannot_inflate_the_shape() {
     );
     assert!((staged.params.transl[2] - reference.params.transl[2]).abs() < 0.01);
     assert!(max_beta(&staged.params) <= max_beta(&reference.params) + 0.05);
+}
+
+#[test]
+fn the_outline_follows_the_mask_after_a_silhouette_fit() {
+    // Synthetic: a body's silhouette and its 25 BODY_25-like joints (no hands, no face), fitted from the
+    // joints alone, then refined to the silhouette.
+    use manikin_smplx::fit::SilhouetteOptions;
+    let m = model();
+    let camera = Camera::for_image(512, 512, 600.0);
+    for seed in [5, 6] {
+        let truth_params = Params {
+            transl: [0.0, 0.2, -3.0],
+            ..builtin::sample_params(m, seed)
+        };
+        let truth = m.forward(&truth_params).unwrap();
+        let mask = m.silhouette(&truth_params, &camera, 512, 512).unwrap();
+        let joints = [
+            0usize, 1, 2, 4, 5, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21,
+        ];
+        let targets: Vec<Target2> = joints
+            .iter()
+            .map(|&k| Target2 {
+                keypoint: k,
+                pixel: camera.project(truth.joints[k], glam::Vec3::ZERO),
+                weight: 1.0,
+            })
+            .collect();
+        let fit = m.fit_2d(&targets, &camera, &FitOptions::for_2d()).unwrap();
+        let refined = m
+            .fit_silhouette(
+                &fit.params,
+                &targets,
+                &camera,
+                &mask,
+                &SilhouetteOptions::default(),
+            )
+            .unwrap();
+        println!(
+            "seed {seed}: IoU {:.3} → {:.3} ({} outline points), reprojection {:.2} → {:.2} px",
+            refined.iou_before,
+            refined.iou_after,
+            refined.matched,
+            fit.mean_error,
+            refined.fit.mean_error
+        );
+        // 0.900 → 0.965 and 0.945 → 0.965 when written.
+        assert!(
+            refined.iou_after > refined.iou_before + 0.015 && refined.iou_after > 0.95,
+            "seed {seed}"
+        );
+        assert!(
+            refined.fit.mean_error < fit.mean_error + 1.0,
+            "the keypoints still hold"
+        );
+    }
 }
