@@ -127,6 +127,9 @@ pub struct FitOptions {
     /// last: dozens of face points in a small part of a photo otherwise outweigh the body and inflate the
     /// shape); `None`: in every stage as given.
     pub face_weight: Option<f32>,
+    /// A starting pose for a 2-D fit (global orientation, body and hand pose; e.g. from a 3-D fit to a
+    /// detector's world landmarks) instead of the mean pose facing or turned away from the camera.
+    pub init: Option<Params>,
 }
 
 impl FitOptions {
@@ -148,6 +151,7 @@ impl FitOptions {
             },
             final_prior_scale: 1e-3,
             face_weight: None,
+            init: None,
         }
     }
 
@@ -171,6 +175,7 @@ impl FitOptions {
             },
             final_prior_scale: 0.1,
             face_weight: None,
+            init: None,
         }
     }
 }
@@ -1116,9 +1121,23 @@ impl Model {
             transl: true,
         };
         let mut best: Option<(f64, Vec<f64>, usize)> = None;
-        for turn in [0.0, std::f64::consts::PI] {
-            let mut trial = x.clone();
-            trial[1] = turn;
+        let starts: Vec<Vec<f64>> = match &options.init {
+            // The given pose (its orientation included) is the one start.
+            Some(init) => {
+                let mut start = silhouette::x_of(&lay, init);
+                start[lay.betas..lay.transl].fill(0.0);
+                start[lay.transl..].copy_from_slice(&x[lay.transl..]);
+                vec![start]
+            }
+            None => [0.0, std::f64::consts::PI]
+                .map(|turn| {
+                    let mut trial = x.clone();
+                    trial[1] = turn;
+                    trial
+                })
+                .to_vec(),
+        };
+        for mut trial in starts {
             let (it, cost) = stage(
                 self,
                 &lay,
@@ -1167,7 +1186,9 @@ impl Model {
             ..body
         };
         let mut stages = Vec::new();
-        mean_pose(lay, x);
+        if options.init.is_none() {
+            mean_pose(lay, x);
+        }
         // With `face_weight`, the face waits for a stage of its own after the body and hands are fitted: it
         // moves the expression, jaw and head pose only, so its points cannot pull the shape or the distance.
         let face_last = options.face_weight.is_some() && all.face;

@@ -269,3 +269,51 @@ fn the_outline_follows_the_mask_after_a_silhouette_fit() {
         );
     }
 }
+
+#[test]
+fn a_given_start_pose_is_where_a_2d_fit_begins() {
+    // A body turned 90° to the side, fitted from a start with that orientation (and the rest pose): the fit
+    // begins there, keeps the orientation and reprojects as well as from the default starts (mean pose facing
+    // the camera or turned away).
+    let m = model();
+    let camera = Camera::for_image(1000, 1000, 1500.0);
+    let truth_params = Params {
+        global_orient: [0.0, std::f32::consts::FRAC_PI_2, 0.0],
+        ..builtin::sample_params(m, 2)
+    };
+    let truth = m.forward(&truth_params).unwrap();
+    let at = glam::Vec3::new(0.0, 0.3, -3.2);
+    let targets: Vec<Target2> = (0..22)
+        .map(|k| Target2 {
+            keypoint: k,
+            pixel: camera.project(truth.joints[k], at),
+            weight: 1.0,
+        })
+        .collect();
+    let start = Params {
+        global_orient: truth_params.global_orient,
+        ..Params::default()
+    };
+    let from_start = m
+        .fit_2d(
+            &targets,
+            &camera,
+            &FitOptions {
+                init: Some(start),
+                ..FitOptions::for_2d()
+            },
+        )
+        .unwrap();
+    let turned = |p: &Params| p.global_orient[1];
+    assert!(
+        (turned(&from_start.params) - std::f32::consts::FRAC_PI_2).abs() < 0.2,
+        "{:?}",
+        from_start.params.global_orient
+    );
+    let default = m.fit_2d(&targets, &camera, &FitOptions::for_2d()).unwrap();
+    println!(
+        "turned body: from the given start {:.2} px, from the default starts {:.2} px",
+        from_start.mean_error, default.mean_error
+    );
+    assert!(from_start.mean_error <= default.mean_error + 0.05);
+}

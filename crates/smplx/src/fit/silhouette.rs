@@ -319,7 +319,7 @@ fn vertex_normals(vertices: &[Vec3], faces: &[[u32; 3]]) -> Vec<Vec3> {
 }
 
 /// The optimisation vector of `params` (inverse of `params_of`).
-fn x_of(lay: &Layout, p: &Params) -> Vec<f64> {
+pub(super) fn x_of(lay: &Layout, p: &Params) -> Vec<f64> {
     let mut x = vec![0.0; lay.len];
     let mut put = |at: usize, v: &[f32], max: usize| {
         for (i, &val) in v.iter().take(max).enumerate() {
