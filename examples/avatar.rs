@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! cargo run --release --example avatar            # synthetic demo → out/avatar.glb, out/avatar_preview.png
-//! cargo run --release --example avatar -- me.png  # your photo (square, transparent around the person)
+//! cargo run --release --example avatar -- me.jpg  # your photo, any size: the person is found in it
 //! ```
 //! The `manikin avatar` command (`crates/cli`) does the same with every option, pictures and a summary.
 
@@ -11,7 +11,8 @@ use manikin::prelude::*;
 fn main() -> manikin::Result<()> {
     let mut builder = AvatarBuilder::default(); // built-in body, shipped GAN weights, built-in walk
     if let Some(photo) = std::env::args().nth(1) {
-        // The mask is the image's alpha channel; `builder.mask` and `builder.keypoints` take more.
+        // The person, their mask and keypoints are found in the photo; `builder.mask` and
+        // `builder.keypoints` override them, `builder.person` picks another person.
         builder.front = Some(manikin::io::image::read_rgba8(photo)?);
     }
     let avatar = builder.build(|stage| {
