@@ -114,7 +114,11 @@ fn a_real_photo_alone_makes_an_avatar() {
         fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.75,
         "{fit:?}"
     );
-    assert!(avatar.summary.texture_seen > 0.75, "{}", avatar.summary.texture_seen); // 0.80 when written
+    assert!(
+        avatar.summary.texture_seen > 0.75,
+        "{}",
+        avatar.summary.texture_seen
+    ); // 0.80 when written
     println!("basketball1.png: {fit:?}");
 }
 
