@@ -1,15 +1,18 @@
 //! Criterion benchmarks of manikin-smplx (BENCHMARKS.md): the forward pass at batch 1 and 64 on a real-size
 //! random model (V = 10,475, 400 shape and 486 pose directions, sparse weights and regressor like the official
-//! file) and on the built-in body, next to the floor for batch 1: streaming `posedirs` once from memory.
+//! file) and on the built-in body, next to the floor for batch 1: streaming `posedirs` once from memory; and
+//! the real-size model on one thread with every instruction set this CPU runs (`LoadOptions::simd`), side by
+//! side.
 //!
 //! `cargo bench --bench smplx`
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use manikin::io::npz::{Array, Data, Npz};
-use manikin::smplx::{builtin, joints::PARENTS, LoadOptions, Model, Params};
+use manikin::smplx::{builtin, joints::PARENTS, LoadOptions, Model, Params, Simd};
 
-/// A random model with the official file's sizes and sparsity (synthetic; timing only).
-fn real_size_model() -> Model {
+/// A random model with the official file's sizes and sparsity (synthetic; timing only), its products run with
+/// `simd`.
+fn real_size_model(simd: Simd) -> Model {
     let (v, f, j) = (10_475usize, 20_908usize, 55usize);
     let mut rng = manikin::rng::SplitMix64::new(0x1234_5678_9abc_def0);
     let mut rnd = move || rng.next_f64();
@@ -70,7 +73,14 @@ fn real_size_model() -> Model {
         "lmk_bary_coords",
         Array::f32(&[51, 3], vec![1.0 / 3.0; 153]).unwrap(),
     );
-    Model::from_npz(&npz, &LoadOptions::axis_angle_hands()).unwrap()
+    Model::from_npz(
+        &npz,
+        &LoadOptions {
+            simd,
+            ..LoadOptions::axis_angle_hands()
+        },
+    )
+    .unwrap()
 }
 
 fn random_params(n: usize) -> Vec<Params> {
@@ -96,7 +106,7 @@ fn forward(c: &mut Criterion) {
         .build()
         .unwrap();
     for (name, model) in [
-        ("real_size_random", real_size_model()),
+        ("real_size_random", real_size_model(Simd::Auto)),
         (
             "builtin",
             builtin::model(&LoadOptions::axis_angle_hands()).unwrap(),
@@ -122,6 +132,22 @@ fn forward(c: &mut Criterion) {
         });
         g.finish();
     }
+    // Every instruction set side by side, one thread.
+    let mut g = c.benchmark_group("smplx_forward/real_size_random_by_simd");
+    g.sample_size(20);
+    let (p1, p64) = (random_params(1), random_params(64));
+    for simd in Simd::available() {
+        let model = real_size_model(simd);
+        g.throughput(Throughput::Elements(1));
+        g.bench_function(format!("{simd}/batch1_1thread"), |b| {
+            b.iter(|| one_thread.install(|| model.forward(black_box(&p1[0])).unwrap()))
+        });
+        g.throughput(Throughput::Elements(64));
+        g.bench_function(format!("{simd}/batch64_1thread"), |b| {
+            b.iter(|| one_thread.install(|| model.forward_batch(black_box(&p64)).unwrap()))
+        });
+    }
+    g.finish();
     // The floor for batch 1: read 10,475 × 3 × 486 f32 (61 MB) once, from 4 KiB pages and from 2 MiB pages
     // (as the model stores its directions).
     let n = 10_475 * 3 * 486;

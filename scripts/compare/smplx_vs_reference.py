@@ -11,7 +11,8 @@ clock starts), with 1 thread (torch.set_num_threads(1), RAYON_NUM_THREADS=1) and
 on a shared machine fall on both; printed: the median of the rounds' medians and the best call of all (the
 figure least disturbed). Outputs are compared as a sanity check.
 
-Usage: python3 scripts/compare/smplx_vs_reference.py [--runs 20] [--rounds 3]   (needs numpy, torch, smplx, cargo)
+Usage: python3 scripts/compare/smplx_vs_reference.py [--runs 20] [--rounds 3] [--simd plain,avx2]
+(needs numpy, torch, smplx, cargo; `--simd` names our instruction sets to time, a row each, default auto)
 """
 import argparse
 import os
@@ -82,10 +83,11 @@ def reference(model_path, p, runs, threads):
     return (float(np.median(times)), float(np.min(times))), out.vertices.numpy()
 
 
-def ours(model_path, params_path, out_path, runs, threads):
+def ours(model_path, params_path, out_path, runs, threads, simd):
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
     cmd = ["cargo", "run", "--quiet", "--release", "-p", "manikin-cli", "--", "smplx", "--model", str(model_path),
-           "--params", str(params_path), "--out", str(out_path), "--no-pca", "--repeat", str(runs)]
+           "--params", str(params_path), "--out", str(out_path), "--no-pca", "--repeat", str(runs),
+           "--simd", simd]
     text = subprocess.run(cmd, cwd=ROOT, env=env, check=True, capture_output=True, text=True).stdout
     m = re.search(r"in ([0-9.]+) ms \(median of \d+, best ([0-9.]+) ms", text)
     return (float(m.group(1)), float(m.group(2))), np.load(out_path)["vertices"]
@@ -95,7 +97,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=20)
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--simd", default="auto",
+                    help="our instruction sets, comma-separated (auto, plain, avx2, avx512, neon): a row each")
     args = ap.parse_args()
+    paths = args.simd.split(",")
     rng = np.random.default_rng(0)
     subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "manikin-cli"], cwd=ROOT, check=True)
     with tempfile.TemporaryDirectory() as tmp:
@@ -103,24 +108,29 @@ def main():
         model = tmp / "SMPLX_NEUTRAL.npz"
         np.savez(model, **real_size_model(rng))
         print(f"median of {args.rounds} rounds' medians / best call, ms; ratio = smplx / ours")
-        print(f"{'batch':>5} | {'smplx 1 thread':>15} | {'ours 1 thread':>15} | {'ratio':>11} | "
+        print(f"{'batch':>5} | {'ours':>6} | {'smplx 1 thread':>15} | {'ours 1 thread':>15} | {'ratio':>11} | "
               f"{'smplx 2 threads':>15} | {'ours 2 threads':>15} | {'ratio':>11} | max |Δv| (m)")
         for b in (1, 64):
             p = params(rng, b)
             np.savez(tmp / "p.npz", **{k: v.astype(np.float32) for k, v in p.items()})
-            rounds = {(side, t): [] for side in ("ref", "ours") for t in (1, 2)}
+            rounds = {(side, t): [] for side in ["ref"] + paths for t in (1, 2)}
+            diff = {}
             for _ in range(args.rounds):
                 for t in (1, 2):
                     r, ref_v = reference(model, p, args.runs, t)
-                    o, our_v = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, t)
                     rounds["ref", t].append(r)
-                    rounds["ours", t].append(o)
+                    for simd in paths:
+                        o, our_v = ours(model, tmp / "p.npz", tmp / "o.npz", args.runs, t, simd)
+                        rounds[simd, t].append(o)
+                        diff[simd] = np.abs(ref_v - our_v).max()
             summary = lambda k: (float(np.median([m for m, _ in rounds[k]])), min(b for _, b in rounds[k]))
-            r1, r2, o1, o2 = (summary(k) for k in [("ref", 1), ("ref", 2), ("ours", 1), ("ours", 2)])
             pair = lambda t: f"{t[0]:>6.2f} / {t[1]:>6.2f}"
             ratio = lambda r, o: f"{r[0] / o[0]:>4.1f}× / {r[1] / o[1]:>3.1f}×"
-            print(f"{b:>5} | {pair(r1)} | {pair(o1)} | {ratio(r1, o1)} | {pair(r2)} | {pair(o2)} | "
-                  f"{ratio(r2, o2)} | {np.abs(ref_v - our_v).max():.1e}")
+            r1, r2 = summary(("ref", 1)), summary(("ref", 2))
+            for simd in paths:
+                o1, o2 = summary((simd, 1)), summary((simd, 2))
+                print(f"{b:>5} | {simd:>6} | {pair(r1)} | {pair(o1)} | {ratio(r1, o1)} | {pair(r2)} | {pair(o2)} | "
+                      f"{ratio(r2, o2)} | {diff[simd]:.1e}")
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{anyhow, bail, Result};
 use manikin::io::npz::{Array, Npz};
-use manikin::smplx::{builtin, LoadOptions, Model, Params};
+use manikin::smplx::{builtin, LoadOptions, Model, Params, Simd};
 
 /// Pose SMPL-X bodies from a parameter file (`.npz`, the reference package's names).
 ///
@@ -43,6 +43,10 @@ pub struct Args {
     /// Time this many forward passes of the whole batch; print the median and the best.
     #[arg(long, default_value_t = 1)]
     repeat: usize,
+    /// The instruction set of the blends and skinning: auto (the widest this CPU runs), plain, avx2, avx512
+    /// or neon.
+    #[arg(long, default_value_t = Simd::Auto)]
+    simd: Simd,
 }
 
 /// Rows of a batch-first parameter array, or `None` when the key is absent.
@@ -72,6 +76,7 @@ pub fn run(args: Args) -> Result<()> {
         num_pca_comps: args.pca.unwrap_or(LoadOptions::default().num_pca_comps),
         flat_hand_mean: args.flat_hand_mean,
         use_face_contour: args.face_contour,
+        simd: args.simd,
         ..LoadOptions::default()
     };
     let repeat = args.repeat.max(1);
@@ -168,10 +173,11 @@ pub fn run(args: Args) -> Result<()> {
     crate::output::create_parent(&args.out)?;
     o.write(&args.out)?;
     println!(
-        "{batch} bodies posed in {:.3} ms (median of {}, best {:.3} ms), wrote {}",
+        "{batch} bodies posed in {:.3} ms (median of {}, best {:.3} ms, {}), wrote {}",
         times[times.len() / 2],
         times.len(),
         times[0],
+        model.simd(),
         args.out.display()
     );
     Ok(())

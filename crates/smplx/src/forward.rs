@@ -392,7 +392,7 @@ impl Model {
                 m
             })
             .collect();
-        crate::linalg::skin(&mut vertices, &self.skin_weights, &skin);
+        crate::linalg::skin(&mut vertices, &self.skin_weights, &skin, self.dirs.kernel());
 
         let transl = Vec3::from(p.transl);
         let mut joints: Vec<Vec3> = Vec::with_capacity(self.num_keypoints());

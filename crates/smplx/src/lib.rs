@@ -4,7 +4,7 @@
 //!
 //! | task | entry points |
 //! |---|---|
-//! | load a model | [`Model::read`], [`Model::from_npz`], [`LoadOptions`] (betas, expressions, hand PCA, flat hand mean, face contour) |
+//! | load a model | [`Model::read`], [`Model::from_npz`], [`LoadOptions`] (betas, expressions, hand PCA, flat hand mean, face contour, [`Simd`] path) |
 //! | pose bodies | [`Model::forward`], [`Model::forward_batch`], [`Model::forward_rotations`], [`Params`], [`Output`] |
 //! | the built-in body | [`builtin::model`], [`builtin::npz`] (synthetic, deterministic, in the SMPL-X file layout) |
 //! | fit to keypoints | [`Model::fit_3d`], [`Model::fit_2d`], [`fit::openpose_targets`], [`fit::Camera`] |
@@ -42,6 +42,7 @@ mod sparse;
 
 pub use error::{Error, Result};
 pub use forward::{Output, Params, RotationParams};
+pub use linalg::Simd;
 pub use model::{
     Hands, Landmarks, LoadOptions, Model, ModelKind, TopWeights, UvLayout, CONTOUR_POINTS,
     CONTOUR_ROWS, EXPRESSION_SPACE_DIM, SHAPE_SPACE_DIM,

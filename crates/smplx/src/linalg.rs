@@ -5,7 +5,7 @@
 use std::mem::MaybeUninit;
 
 use crate::sparse::Chunked;
-#[cfg(target_arch = "x86_64")]
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
 use crate::sparse::CHUNK;
 
 /// Rows per panel: one 512-bit register of f32.
@@ -15,7 +15,6 @@ const TILE_PANELS: usize = 3;
 /// Bodies per register tile of the many-body kernel.
 const TILE_BODIES: usize = 8;
 /// Columns per block of the many-body kernel: 3 panels × 128 columns × 64 bytes = 24 KiB stay in L1.
-#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 const TILE_COLUMNS: usize = 128;
 /// Panels per parallel task of the one-body kernel (2 MiB of a 506-column matrix).
 const GEMV_TASK_PANELS: usize = 64;
@@ -33,7 +32,7 @@ const TASK_PANELS: usize = 30;
 pub(crate) struct Panels {
     rows: usize,
     cols: usize,
-    /// The instruction set the products use, detected when the matrix is packed.
+    /// The instruction set the products use, chosen when the matrix is packed.
     kernel: Kernel,
     /// Whole panel columns, cache-line aligned so that no load straddles two lines.
     data: Lines,
@@ -146,8 +145,8 @@ impl std::fmt::Debug for Lines {
 
 impl Panels {
     /// Packs row-major blocks side by side: `parts[i]` is `rows × cols_i`, its columns follow those of the
-    /// blocks before it.
-    pub(crate) fn side_by_side(rows: usize, parts: &[(&[f32], usize)]) -> Self {
+    /// blocks before it; the products will run with `kernel`.
+    pub(crate) fn side_by_side(rows: usize, parts: &[(&[f32], usize)], kernel: Kernel) -> Self {
         let cols: usize = parts.iter().map(|p| p.1).sum();
         let mut data = Lines::zeroed(rows.div_ceil(PANEL) * cols);
         let mut c0 = 0;
@@ -164,9 +163,14 @@ impl Panels {
         Self {
             rows,
             cols,
-            kernel: Kernel::detect(),
+            kernel,
             data,
         }
+    }
+
+    /// The instruction set the products run with.
+    pub(crate) fn kernel(&self) -> Kernel {
+        self.kernel
     }
 
     /// Entry `(r, k)`.
@@ -191,8 +195,8 @@ impl Panels {
     /// in one pass (each output written once: every row of every output is initialised on return, none read).
     /// Columns whose coefficient is zero for every body are skipped.
     ///
-    /// AVX-512 kernels where the CPU has it (checked at run time), else the same loops left to the compiler's
-    /// vectoriser (AVX2/FMA where available). Several bodies run in parallel over row ranges with `rayon`.
+    /// The matrix's [`Kernel`]: intrinsics tiles for AVX-512, AVX2/FMA or NEON, else plain loops left to the
+    /// compiler's vectoriser. Row ranges run in parallel with `rayon`.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn blend(
         &self,
@@ -359,26 +363,160 @@ impl Runs {
 /// A register tile's results: panel `q`, body `j` at `[q·TILE_BODIES + j]`.
 type Tile = [[f32; PANEL]; TILE_PANELS * TILE_BODIES];
 
-/// Which instruction set the kernels use.
+/// A group's sums between the column blocks of the intrinsics tiles: `[panel][body][row]`.
+type Partial = [[[f32; PANEL]; TILE_BODIES]; TILE_PANELS];
+
+/// An intrinsics tile ([`tile_avx512`], [`tile_avx2`], [`tile_neon`]) for one panel count.
+///
+/// # Safety
+/// The CPU runs the kernel's instruction set, and the slices are as [`tile_avx512`] asserts.
+type TileFn = unsafe fn(
+    &[f32],
+    usize,
+    &[f32],
+    std::ops::Range<usize>,
+    &Runs,
+    usize,
+    usize,
+    &mut Partial,
+    &[f32],
+    usize,
+    &mut [&mut [MaybeUninit<f32>]],
+    &mut [&mut [MaybeUninit<f32>]],
+);
+
+/// The instruction set of the forward pass's dense products (blend shapes, pose correctives) and skinning,
+/// chosen when a model is loaded ([`LoadOptions::simd`](crate::LoadOptions::simd)).
+///
+/// [`Simd::Auto`] (the default) takes the widest the CPU runs. Naming one forces it, so that tests and
+/// benchmarks can run every path a CPU has ([`Simd::available`]); every path computes the same sums to float
+/// rounding.
+///
+/// # Example
+/// ```
+/// use manikin_smplx::{builtin, LoadOptions, Simd};
+/// for simd in Simd::available() {
+///     let model = builtin::model(&LoadOptions { simd, ..Default::default() })?;
+///     assert_eq!(model.simd(), simd);
+/// }
+/// # Ok::<(), manikin_smplx::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Simd {
+    /// The widest path this CPU runs: AVX-512, else AVX2 with FMA (x86-64); NEON (AArch64); else plain loops.
+    #[default]
+    Auto,
+    /// Plain loops, vectorised by the compiler for the build's baseline target features.
+    Plain,
+    /// AVX2 and FMA intrinsics (x86-64, checked at run time).
+    Avx2,
+    /// AVX-512F intrinsics (x86-64, checked at run time).
+    Avx512,
+    /// NEON intrinsics (AArch64, where NEON is always present).
+    Neon,
+}
+
+impl Simd {
+    /// Every path this CPU runs, narrowest first ([`Simd::Plain`] always; never [`Simd::Auto`]).
+    pub fn available() -> Vec<Self> {
+        [Self::Plain, Self::Avx2, Self::Avx512, Self::Neon]
+            .into_iter()
+            .filter(|s| s.kernel().is_some())
+            .collect()
+    }
+
+    /// Whether this CPU runs the path ([`Simd::Auto`] always).
+    pub fn is_available(self) -> bool {
+        self.kernel().is_some()
+    }
+
+    /// The lower-case name (`auto`, `plain`, `avx2`, `avx512`, `neon`), as [`FromStr`](std::str::FromStr) reads it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::Plain => "plain",
+            Self::Avx2 => "avx2",
+            Self::Avx512 => "avx512",
+            Self::Neon => "neon",
+        }
+    }
+
+    /// The kernel this names on this CPU, `None` when the CPU cannot run it.
+    pub(crate) fn kernel(self) -> Option<Kernel> {
+        match self {
+            Self::Auto => Some(Kernel::detect()),
+            Self::Plain => Some(Kernel::Plain),
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2 if Kernel::has_avx2() => Some(Kernel::Avx2),
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx512 if std::arch::is_x86_feature_detected!("avx512f") => Some(Kernel::Avx512),
+            #[cfg(target_arch = "aarch64")]
+            Self::Neon => Some(Kernel::Neon),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for Simd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Simd {
+    type Err = crate::Error;
+
+    /// One of the names [`Simd::name`] gives, in any case.
+    fn from_str(s: &str) -> crate::Result<Self> {
+        [
+            Self::Auto,
+            Self::Plain,
+            Self::Avx2,
+            Self::Avx512,
+            Self::Neon,
+        ]
+        .into_iter()
+        .find(|k| k.name().eq_ignore_ascii_case(s))
+        .ok_or_else(|| crate::Error::Unknown {
+            what: "SIMD path (auto, plain, avx2, avx512, neon)",
+            name: s.to_string(),
+        })
+    }
+}
+
+/// The instruction set a matrix's products and the skinning loop run with (a [`Simd`] resolved on this CPU).
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Kernel {
+pub(crate) enum Kernel {
     /// Plain loops (the compiler's baseline vectorisation).
     Plain,
-    /// Plain loops compiled for AVX2 and FMA.
+    /// AVX2/FMA: the one-body stream as plain loops compiled for AVX2, the tiles and skinning in intrinsics.
     #[cfg(target_arch = "x86_64")]
     Avx2,
     /// AVX-512 intrinsics.
     #[cfg(target_arch = "x86_64")]
     Avx512,
+    /// NEON intrinsics for the tiles and skinning; the one-body stream as plain loops (NEON is the baseline).
+    #[cfg(target_arch = "aarch64")]
+    Neon,
 }
 
 impl Kernel {
-    /// Whether this is the AVX-512 kernel (never, off x86-64).
-    fn is_avx512(self) -> bool {
-        #[cfg(target_arch = "x86_64")]
-        return self == Self::Avx512;
-        #[cfg(not(target_arch = "x86_64"))]
-        false
+    /// The [`Simd`] this kernel is.
+    pub(crate) fn simd(self) -> Simd {
+        match self {
+            Self::Plain => Simd::Plain,
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2 => Simd::Avx2,
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx512 => Simd::Avx512,
+            #[cfg(target_arch = "aarch64")]
+            Self::Neon => Simd::Neon,
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    fn has_avx2() -> bool {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
     }
 
     fn detect() -> Self {
@@ -387,12 +525,13 @@ impl Kernel {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 return Self::Avx512;
             }
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
+            if Self::has_avx2() {
                 return Self::Avx2;
             }
         }
+        #[cfg(target_arch = "aarch64")]
+        return Self::Neon;
+        #[allow(unreachable_code)]
         Self::Plain
     }
 
@@ -416,18 +555,40 @@ impl Kernel {
             Self::Avx2 => unsafe { gemv_avx2(panels, cols, x, runs, base, first, all) },
             #[cfg(target_arch = "x86_64")]
             Self::Avx512 => unsafe { gemv_avx512(panels, cols, x, runs, base, first, all) },
+            // NEON is AArch64's baseline: the compiler already vectorises the plain stream with it.
+            #[cfg(target_arch = "aarch64")]
+            Self::Neon => gemv_plain(panels, cols, x, runs, base, first, all),
+        }
+    }
+
+    /// The intrinsics tile for `np` panels ([`TileFn`]), `None` for the plain loops.
+    fn tile(self, np: usize) -> Option<TileFn> {
+        match self {
+            Self::Plain => None,
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2 => Some(match np {
+                3 => tile_avx2::<3> as TileFn,
+                2 => tile_avx2::<2>,
+                _ => tile_avx2::<1>,
+            }),
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx512 => Some(match np {
+                3 => tile_avx512::<3> as TileFn,
+                2 => tile_avx512::<2>,
+                _ => tile_avx512::<1>,
+            }),
+            #[cfg(target_arch = "aarch64")]
+            Self::Neon => Some(match np {
+                3 => tile_neon::<3> as TileFn,
+                2 => tile_neon::<2>,
+                _ => tile_neon::<1>,
+            }),
         }
     }
 
     /// [`Panels::blend`] for the panels from `p0` on that `task` covers; `packed` holds the bodies'
     /// coefficients in groups.
     #[allow(clippy::too_many_arguments)]
-    // Off x86-64 the AVX-512 branch below is compiled out: its state (split column, column blocks, partial
-    // sums) is then unused.
-    #[cfg_attr(
-        not(target_arch = "x86_64"),
-        allow(unused_variables, unused_mut, dead_code)
-    )]
     fn gemm(
         self,
         m: &Panels,
@@ -450,53 +611,45 @@ impl Kernel {
             [[0.0f32; PANEL]; TILE_PANELS * TILE_BODIES],
         );
         let groups = task.all.len().div_ceil(TILE_BODIES);
-        let mut partial = vec![[[[0.0f32; PANEL]; TILE_BODIES]; TILE_PANELS]; groups];
+        let mut partial: Vec<Partial> = vec![[[[0.0; PANEL]; TILE_BODIES]; TILE_PANELS]; groups];
         let mut p = 0;
         while p < panels {
             let np = (panels - p).min(TILE_PANELS);
             let d = &m.values()[(p0 + p) * stride..];
             let start = PANEL * p;
             let base = &task.base[start..];
-            if self.is_avx512() {
+            if let Some(tile) = self.tile(np) {
                 // Columns in blocks whose panels stay in L1 while every group of bodies passes over them.
                 for k0 in (0..kc).step_by(TILE_COLUMNS) {
                     let ks = k0..(k0 + TILE_COLUMNS).min(kc);
                     for (g, a, fs, os) in task.groups(packed, kc) {
-                        let acc = &mut partial[g];
-                        // SAFETY (all three): detect() found AVX-512F; `d` holds np panels of `stride` values
-                        // (asserted above: p0 + p + np ≤ p0 + panels), `a` kc × TILE_BODIES values, and every
-                        // output and `base` hold the np panels' rows from `start` on.
-                        #[cfg(target_arch = "x86_64")]
+                        // SAFETY: the kernel's CPU features were found when it was chosen (`Simd::kernel`);
+                        // `d` holds np panels of `stride` values (asserted above: p0 + p + np ≤ p0 + panels),
+                        // `a` kc × TILE_BODIES values, and every output and `base` hold the np panels' rows
+                        // from `start` on.
                         unsafe {
-                            let ks = ks.clone();
-                            match np {
-                                3 => tile_avx512::<3>(
-                                    d, stride, a, ks, runs, split, kc, acc, base, start, fs, os,
-                                ),
-                                2 => tile_avx512::<2>(
-                                    d, stride, a, ks, runs, split, kc, acc, base, start, fs, os,
-                                ),
-                                _ => tile_avx512::<1>(
-                                    d, stride, a, ks, runs, split, kc, acc, base, start, fs, os,
-                                ),
-                            }
+                            tile(
+                                d,
+                                stride,
+                                a,
+                                ks.clone(),
+                                runs,
+                                split,
+                                kc,
+                                &mut partial[g],
+                                base,
+                                start,
+                                fs,
+                                os,
+                            )
                         }
-                        #[cfg(not(target_arch = "x86_64"))]
-                        let _ = (a, acc, fs, os);
                     }
                 }
                 p += np;
                 continue;
             }
             for (_, a, fs, os) in task.groups(packed, kc) {
-                match self {
-                    #[cfg(target_arch = "x86_64")]
-                    // SAFETY: detect() found AVX2 and FMA.
-                    Self::Avx2 => unsafe {
-                        tile_avx2(d, stride, np, a, runs, &mut first, &mut all)
-                    },
-                    _ => tile_plain(d, stride, np, a, runs, &mut first, &mut all),
-                }
+                tile_plain(d, stride, np, a, runs, &mut first, &mut all);
                 for q in 0..np {
                     let rows = PANEL * q..(PANEL * (q + 1)).min(base.len());
                     for (j, (f, o)) in fs.iter_mut().zip(os.iter_mut()).enumerate() {
@@ -684,8 +837,6 @@ fn tile_plain(
     }
 }
 
-avx2_version!(tile_avx2 = tile_plain(d: &[f32], stride: usize, np: usize, a: &[f32], runs: &Runs, first: &mut Tile, all: &mut Tile));
-
 /// [`tile_plain`] for `NP` panels and the columns `ks` with intrinsics, writing `base + sum` straight into the
 /// outputs once the sums are complete (`first` at column `split`, `all` at `kc`) and keeping them in `partial`
 /// between column blocks: NP × 8 accumulators; per column, NP panel loads and 8 broadcast coefficients feed
@@ -701,7 +852,7 @@ unsafe fn tile_avx512<const NP: usize>(
     runs: &Runs,
     split: usize,
     kc: usize,
-    partial: &mut [[[f32; PANEL]; TILE_BODIES]; TILE_PANELS],
+    partial: &mut Partial,
     base: &[f32],
     start: usize,
     first: &mut [&mut [MaybeUninit<f32>]],
@@ -821,19 +972,228 @@ unsafe fn tile_avx512<const NP: usize>(
     }
 }
 
-/// Linear blend skinning in place: `x ← (Σ_j w_j A_j) · [x, 1]` over each vertex's joints in `weights`, every
-/// `A_j` given as four columns of four f32 (rotation columns, then the offset; the fourth lanes unused).
-pub(crate) fn skin(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
-    assert!(weights.rows() == vertices.len() && weights.cols <= mats.len());
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU has AVX-512F; every column indexes `mats` (asserted above).
-            unsafe { skin_avx512(vertices, weights, mats) };
-            return;
+/// Bodies per half of a group in [`tile_by_halves`].
+const HALF: usize = TILE_BODIES / 2;
+
+/// Sums of 16 rows (one panel) for [`HALF`] bodies: `[body][row]`.
+type Quarter = [[f32; PANEL]; HALF];
+
+/// The many-body tile for instruction sets with sixteen 256-bit or thirty-two 128-bit registers (AVX2, NEON),
+/// where a whole group's sums (3 panels × 8 bodies × 16 rows) do not fit: each panel is taken with half the
+/// group's bodies at a time, 16 rows × 4 bodies of sums in registers while `columns` adds the block's columns
+/// (the panel's block, 8 KiB, stays in L1 for the second half). Same contract and results as [`tile_avx512`].
+///
+/// `columns(panel, a, sums, from, to)` adds, for every column `k` in `from..to`, `panel[16k + i] · a[8k + j]`
+/// to `sums[j][i]` (`a` starts at the half's first body).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn tile_by_halves<const NP: usize>(
+    d: &[f32],
+    stride: usize,
+    a: &[f32],
+    ks: std::ops::Range<usize>,
+    runs: &Runs,
+    split: usize,
+    kc: usize,
+    partial: &mut Partial,
+    base: &[f32],
+    start: usize,
+    first: &mut [&mut [MaybeUninit<f32>]],
+    all: &mut [&mut [MaybeUninit<f32>]],
+    columns: impl Fn(&[f32], &[f32], &mut Quarter, usize, usize),
+) {
+    assert!(
+        NP <= TILE_PANELS
+            && (NP - 1) * stride + kc * PANEL <= d.len()
+            && a.len() >= kc * TILE_BODIES
+            && ks.end <= kc
+            && split <= kc
+            && runs.end() <= kc
+            && base.len() > PANEL * (NP - 1)
+            && first.len() <= TILE_BODIES
+            && first.len() == all.len()
+    );
+    if ks.start == 0 {
+        *partial = [[[0.0; PANEL]; TILE_BODIES]; TILE_PANELS];
+    }
+    let sweep = |partial: &mut Partial, runs: &[std::ops::Range<usize>]| {
+        for (q, sums) in partial.iter_mut().take(NP).enumerate() {
+            let panel = &d[q * stride..q * stride + kc * PANEL];
+            for (h, sums) in sums.chunks_exact_mut(HALF).enumerate() {
+                let sums: &mut Quarter = sums.try_into().expect("half a group");
+                for r in runs {
+                    let (from, to) = (r.start.max(ks.start), r.end.min(ks.end));
+                    if from < to {
+                        columns(panel, &a[HALF * h..], sums, from, to);
+                    }
+                }
+            }
+        }
+    };
+    // `out[j][start + 16q + i] = base[16q + i] + sums[q][j][i]` for the rows `base` has.
+    let write = |partial: &Partial, outs: &mut [&mut [MaybeUninit<f32>]]| {
+        for (q, sums) in partial.iter().take(NP).enumerate() {
+            let rows = PANEL * q..(PANEL * (q + 1)).min(base.len());
+            for (sums, out) in sums.iter().zip(outs.iter_mut()) {
+                let out = &mut out[start + rows.start..start + rows.end];
+                for ((o, &b), &s) in out.iter_mut().zip(&base[rows.clone()]).zip(sums) {
+                    o.write(b + s);
+                }
+            }
+        }
+    };
+    sweep(partial, &runs.head);
+    // This block writes `first` if the split column ends in it (a split at 0 belongs to the first block).
+    if (ks.start < split && split <= ks.end) || (split == 0 && ks.start == 0) {
+        write(partial, first);
+    }
+    sweep(partial, &runs.tail);
+    if ks.end == kc {
+        write(partial, all);
+    }
+}
+
+/// [`tile_by_halves`] with AVX2/FMA: per column two 8-lane panel loads and four broadcast coefficients feed
+/// eight multiply-adds into 8 accumulators (16 rows × 4 bodies).
+///
+/// # Safety
+/// The CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn tile_avx2<const NP: usize>(
+    d: &[f32],
+    stride: usize,
+    a: &[f32],
+    ks: std::ops::Range<usize>,
+    runs: &Runs,
+    split: usize,
+    kc: usize,
+    partial: &mut Partial,
+    base: &[f32],
+    start: usize,
+    first: &mut [&mut [MaybeUninit<f32>]],
+    all: &mut [&mut [MaybeUninit<f32>]],
+) {
+    /// # Safety
+    /// AVX2 and FMA are enabled where this is inlined.
+    #[inline(always)]
+    unsafe fn columns(panel: &[f32], a: &[f32], sums: &mut Quarter, from: usize, to: usize) {
+        use std::arch::x86_64::*;
+        assert!(from < to && to * PANEL <= panel.len() && to * TILE_BODIES - HALF <= a.len());
+        let (p, c, s) = (panel.as_ptr(), a.as_ptr(), sums.as_mut_ptr().cast::<f32>());
+        // SAFETY: panel column k is p[16k..16k + 16] and body j's coefficient c[8k + j] (j < 4) for k < to
+        // (asserted); the sums are 4 × 16 floats.
+        unsafe {
+            let mut v = [_mm256_setzero_ps(); 2 * HALF];
+            for (i, v) in v.iter_mut().enumerate() {
+                *v = _mm256_loadu_ps(s.add(8 * i));
+            }
+            for k in from..to {
+                let lo = _mm256_loadu_ps(p.add(k * PANEL));
+                let hi = _mm256_loadu_ps(p.add(k * PANEL + 8));
+                for j in 0..HALF {
+                    let x = _mm256_broadcast_ss(&*c.add(k * TILE_BODIES + j));
+                    v[2 * j] = _mm256_fmadd_ps(lo, x, v[2 * j]);
+                    v[2 * j + 1] = _mm256_fmadd_ps(hi, x, v[2 * j + 1]);
+                }
+            }
+            for (i, v) in v.iter().enumerate() {
+                _mm256_storeu_ps(s.add(8 * i), *v);
+            }
         }
     }
-    skin_plain(vertices, weights, mats);
+    tile_by_halves::<NP>(
+        d,
+        stride,
+        a,
+        ks,
+        runs,
+        split,
+        kc,
+        partial,
+        base,
+        start,
+        first,
+        all,
+        // SAFETY: this function runs with AVX2 and FMA (its caller's promise).
+        |panel, a, sums, from, to| unsafe { columns(panel, a, sums, from, to) },
+    )
+}
+
+/// [`tile_by_halves`] with NEON: per column four 4-lane panel loads and one load of four coefficients feed
+/// sixteen multiply-adds by lane into 16 accumulators (16 rows × 4 bodies).
+///
+/// # Safety
+/// None beyond [`TileFn`]'s (NEON is always present on AArch64).
+#[cfg(target_arch = "aarch64")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn tile_neon<const NP: usize>(
+    d: &[f32],
+    stride: usize,
+    a: &[f32],
+    ks: std::ops::Range<usize>,
+    runs: &Runs,
+    split: usize,
+    kc: usize,
+    partial: &mut Partial,
+    base: &[f32],
+    start: usize,
+    first: &mut [&mut [MaybeUninit<f32>]],
+    all: &mut [&mut [MaybeUninit<f32>]],
+) {
+    #[inline(always)]
+    fn columns(panel: &[f32], a: &[f32], sums: &mut Quarter, from: usize, to: usize) {
+        use std::arch::aarch64::*;
+        assert!(from < to && to * PANEL <= panel.len() && to * TILE_BODIES - HALF <= a.len());
+        let (p, c, s) = (panel.as_ptr(), a.as_ptr(), sums.as_mut_ptr().cast::<f32>());
+        // SAFETY: panel column k is p[16k..16k + 16] and the half's coefficients c[8k..8k + 4] for k < to
+        // (asserted); the sums are 4 × 16 floats.
+        unsafe {
+            let mut v = [vdupq_n_f32(0.0); 4 * HALF];
+            for (i, v) in v.iter_mut().enumerate() {
+                *v = vld1q_f32(s.add(4 * i));
+            }
+            for k in from..to {
+                let x = vld1q_f32(c.add(k * TILE_BODIES));
+                for e in 0..4 {
+                    let col = vld1q_f32(p.add(k * PANEL + 4 * e));
+                    v[e] = vfmaq_laneq_f32::<0>(v[e], col, x);
+                    v[4 + e] = vfmaq_laneq_f32::<1>(v[4 + e], col, x);
+                    v[8 + e] = vfmaq_laneq_f32::<2>(v[8 + e], col, x);
+                    v[12 + e] = vfmaq_laneq_f32::<3>(v[12 + e], col, x);
+                }
+            }
+            for (i, v) in v.iter().enumerate() {
+                vst1q_f32(s.add(4 * i), *v);
+            }
+        }
+    }
+    tile_by_halves::<NP>(
+        d, stride, a, ks, runs, split, kc, partial, base, start, first, all, columns,
+    )
+}
+
+/// Linear blend skinning in place: `x ← (Σ_j w_j A_j) · [x, 1]` over each vertex's joints in `weights`, every
+/// `A_j` given as four columns of four f32 (rotation columns, then the offset; the fourth lanes unused).
+pub(crate) fn skin(
+    vertices: &mut [glam::Vec3],
+    weights: &Chunked,
+    mats: &[[f32; 16]],
+    kernel: Kernel,
+) {
+    assert!(weights.rows() == vertices.len() && weights.cols <= mats.len());
+    match kernel {
+        Kernel::Plain => skin_plain(vertices, weights, mats),
+        // SAFETY (all three): the kernel's CPU features were found when it was chosen; every column indexes
+        // `mats` (asserted above).
+        #[cfg(target_arch = "x86_64")]
+        Kernel::Avx2 => unsafe { skin_avx2(vertices, weights, mats) },
+        #[cfg(target_arch = "x86_64")]
+        Kernel::Avx512 => unsafe { skin_avx512(vertices, weights, mats) },
+        #[cfg(target_arch = "aarch64")]
+        Kernel::Neon => unsafe { skin_neon(vertices, weights, mats) },
+    }
 }
 
 fn skin_plain(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
@@ -926,10 +1286,104 @@ unsafe fn skin_avx512(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f
     }
 }
 
+/// [`skin_plain`] with the 3 × 4 blend in two 256-bit registers (columns 0–1 and 2–3): two multiply-adds per
+/// joint, then `[x x x x y y y y] ⊙ low + [z z z z 1 1 1 1] ⊙ high` summed over its halves.
+///
+/// # Safety
+/// The CPU has AVX2 and FMA, and every column of `weights` indexes `mats`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn skin_avx2(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
+    use std::arch::x86_64::*;
+    for (v, x) in vertices.iter_mut().enumerate() {
+        let (joints, w) = weights.row(v);
+        // SAFETY: joints index `mats` (the caller's promise), each matrix 16 floats.
+        unsafe {
+            let (mut low, mut high) = (_mm256_setzero_ps(), _mm256_setzero_ps());
+            for (joints, w) in joints.iter().zip(w) {
+                for i in 0..CHUNK {
+                    let m = mats.get_unchecked(joints[i] as usize).as_ptr();
+                    let w = _mm256_set1_ps(w[i]);
+                    low = _mm256_fmadd_ps(w, _mm256_loadu_ps(m), low);
+                    high = _mm256_fmadd_ps(w, _mm256_loadu_ps(m.add(8)), high);
+                }
+            }
+            let xy = _mm256_setr_ps(x.x, x.x, x.x, x.x, x.y, x.y, x.y, x.y);
+            let z1 = _mm256_setr_ps(x.z, x.z, x.z, x.z, 1.0, 1.0, 1.0, 1.0);
+            let p = _mm256_fmadd_ps(low, xy, _mm256_mul_ps(high, z1));
+            let r = _mm_add_ps(_mm256_castps256_ps128(p), _mm256_extractf128_ps::<1>(p));
+            let mut out = [0.0f32; 4];
+            _mm_storeu_ps(out.as_mut_ptr(), r);
+            *x = glam::Vec3::new(out[0], out[1], out[2]);
+        }
+    }
+}
+
+/// [`skin_plain`] with NEON: the blend's four columns in four 128-bit registers, one multiply-add by scalar
+/// each per joint.
+///
+/// # Safety
+/// Every column of `weights` indexes `mats`.
+#[cfg(target_arch = "aarch64")]
+unsafe fn skin_neon(vertices: &mut [glam::Vec3], weights: &Chunked, mats: &[[f32; 16]]) {
+    use std::arch::aarch64::*;
+    for (v, x) in vertices.iter_mut().enumerate() {
+        let (joints, w) = weights.row(v);
+        // SAFETY: joints index `mats` (the caller's promise), each matrix 16 floats.
+        unsafe {
+            let mut m = [vdupq_n_f32(0.0); 4];
+            for (joints, w) in joints.iter().zip(w) {
+                for i in 0..CHUNK {
+                    let a = mats.get_unchecked(joints[i] as usize).as_ptr();
+                    for (c, m) in m.iter_mut().enumerate() {
+                        *m = vfmaq_n_f32(*m, vld1q_f32(a.add(4 * c)), w[i]);
+                    }
+                }
+            }
+            let p = vfmaq_n_f32(
+                vfmaq_n_f32(vfmaq_n_f32(m[3], m[0], x.x), m[1], x.y),
+                m[2],
+                x.z,
+            );
+            let mut out = [0.0f32; 4];
+            vst1q_f32(out.as_mut_ptr(), p);
+            *x = glam::Vec3::new(out[0], out[1], out[2]);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sparse::Csr;
+
+    /// Every kernel this CPU runs.
+    fn kernels() -> Vec<Kernel> {
+        Simd::available()
+            .into_iter()
+            .filter_map(Simd::kernel)
+            .collect()
+    }
+
+    #[test]
+    fn simd_names_round_trip_and_auto_is_the_widest() {
+        for simd in [
+            Simd::Auto,
+            Simd::Plain,
+            Simd::Avx2,
+            Simd::Avx512,
+            Simd::Neon,
+        ] {
+            assert_eq!(simd.name().to_uppercase().parse::<Simd>().unwrap(), simd);
+        }
+        assert!("sse9".parse::<Simd>().is_err());
+        let available = Simd::available();
+        assert_eq!(available[0], Simd::Plain);
+        assert_eq!(
+            Simd::Auto.kernel().map(Kernel::simd),
+            available.last().copied()
+        );
+    }
 
     #[test]
     fn skinning_kernels_agree_with_the_matrices() {
@@ -958,15 +1412,15 @@ mod tests {
         // Every length from one vertex (read and written alone) to four (16-byte accesses but the last).
         for n in 1..=4 {
             let weights = Chunked::new(&Csr::from_dense(&dense[..6 * n], n, 6));
-            let mut plain = vec![x; n];
-            skin_plain(&mut plain, &weights, &mats);
-            let mut fast = vec![x; n];
-            skin(&mut fast, &weights, &mats);
-            for ((p, f), w) in plain.iter().zip(&fast).zip(&want) {
-                assert!(
-                    (*p - *w).length() < 1e-6 && (*f - *w).length() < 1e-6,
-                    "{n} vertices: {p} {f} {w}"
-                );
+            for kernel in kernels() {
+                let mut got = vec![x; n];
+                skin(&mut got, &weights, &mats, kernel);
+                for (g, w) in got.iter().zip(&want) {
+                    assert!(
+                        (*g - *w).length() < 1e-6,
+                        "{kernel:?}, {n} vertices: {g} {w}"
+                    );
+                }
             }
         }
     }
@@ -988,7 +1442,7 @@ mod tests {
                 .collect()
         };
         let (left, right) = (block(4, 0), block(wide, 5));
-        let m = Panels::side_by_side(rows, &[(&left, 4), (&right, wide)]);
+        let m = Panels::side_by_side(rows, &[(&left, 4), (&right, wide)], Kernel::Plain);
         let entry = |r: usize, k: usize| {
             if k < 4 {
                 left[r * 4 + k]
@@ -999,17 +1453,6 @@ mod tests {
         assert_eq!(m.get(rows - 1, 7), entry(rows - 1, 7));
         let ldc = wide;
         let base: Vec<f32> = (0..rows).map(|r| r as f32 * 0.5).collect();
-        let mut kernels = vec![Kernel::Plain];
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") && has!("fma") {
-                kernels.push(Kernel::Avx2);
-            }
-            if has!("avx512f") {
-                kernels.push(Kernel::Avx512);
-            }
-        }
         for (bodies, with_zeros) in bodies.iter().flat_map(|&b| [(b, false), (b, true)]) {
             let mut coeffs: Vec<f32> = (0..bodies * ldc + 1)
                 .map(|i| (i as f32 * 0.37).sin())
@@ -1028,7 +1471,7 @@ mod tests {
                 let size = base[r].abs() + terms.clone().map(f32::abs).sum::<f32>();
                 (base[r] + terms.sum::<f32>(), 1e-5 * size + 1e-4)
             };
-            for &kernel in &kernels {
+            for kernel in kernels() {
                 let m = Panels {
                     kernel,
                     ..m.clone()

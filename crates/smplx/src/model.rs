@@ -7,7 +7,7 @@ use manikin_io::npz::{Array, Npz};
 
 use crate::error::{check_finite, shape_error, value_error};
 use crate::joints::{SMPLH_VERTEX_JOINT_IDS, SMPLX_VERTEX_JOINT_IDS};
-use crate::linalg::Panels;
+use crate::linalg::{Panels, Simd};
 use crate::sparse::{Chunked, Csr};
 use crate::{Error, Result};
 
@@ -86,6 +86,9 @@ pub struct LoadOptions {
     pub use_face_contour: bool,
     /// Vertices the 21 extra keypoints are picked from; `None` uses the official ids (SMPL-X, or SMPL/SMPL+H).
     pub vertex_joint_ids: Option<Vec<u32>>,
+    /// The instruction set of the blends and skinning (default [`Simd::Auto`], the widest the CPU runs); a path
+    /// the CPU cannot run is an error at load time.
+    pub simd: Simd,
 }
 
 impl Default for LoadOptions {
@@ -98,6 +101,7 @@ impl Default for LoadOptions {
             flat_hand_mean: false,
             use_face_contour: false,
             vertex_joint_ids: None,
+            simd: Simd::Auto,
         }
     }
 }
@@ -240,6 +244,17 @@ impl Model {
     /// value, an index out of range, a parent after its child, a joint count other than 24, 52 or 55, or
     /// `vertex_joint_ids` past the mesh.
     pub fn from_npz(npz: &Npz, options: &LoadOptions) -> Result<Self> {
+        let kernel = options.simd.kernel().ok_or_else(|| {
+            let available: Vec<&str> = Simd::available().iter().map(|s| s.name()).collect();
+            value_error(
+                "simd",
+                format!(
+                    "this CPU does not run {}; it runs {}",
+                    options.simd,
+                    available.join(", ")
+                ),
+            )
+        })?;
         let vt = get(npz, "v_template")?;
         if vt.shape.len() != 2 || vt.shape[1] != 3 || vt.shape[0] == 0 {
             return Err(shape_error(
@@ -335,8 +350,11 @@ impl Model {
         let np = 9 * (nj - 1);
         let pd = get(npz, "posedirs")?;
         expect_shape("posedirs", pd, &[nv, 3, np])?;
-        let dirs =
-            Panels::side_by_side(3 * nv, &[(&shape_dirs, k), (&floats("posedirs", pd)?, np)]);
+        let dirs = Panels::side_by_side(
+            3 * nv,
+            &[(&shape_dirs, k), (&floats("posedirs", pd)?, np)],
+            kernel,
+        );
         drop(shape_dirs);
 
         let jr = get(npz, "J_regressor")?;
@@ -453,6 +471,7 @@ impl Model {
                 } else {
                     45
                 },
+                simd: kernel.simd(),
                 ..options.clone()
             },
             v_template,
@@ -514,9 +533,14 @@ impl Model {
         self.kind
     }
 
-    /// The effective load options (after the reference package's clamps).
+    /// The effective load options (after the reference package's clamps, [`LoadOptions::simd`] resolved).
     pub fn options(&self) -> &LoadOptions {
         &self.options
+    }
+
+    /// The instruction set the blends and skinning run with ([`Simd::Auto`] resolved on this CPU).
+    pub fn simd(&self) -> Simd {
+        self.dirs.kernel().simd()
     }
 
     /// Number of mesh vertices.

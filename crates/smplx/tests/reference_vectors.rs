@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use manikin_io::npz::Npz;
-use manikin_smplx::{LoadOptions, Model, Params};
+use manikin_smplx::{LoadOptions, Model, Params, Simd};
 
 /// The accuracy the forward pass promises against the reference, in metres (f32 computation).
 const TOLERANCE: f64 = 1e-5;
@@ -21,8 +21,8 @@ fn flag(npz: &Npz, key: &str, default: i64) -> i64 {
     npz.get(key).map_or(default, |a| a.to_i64().unwrap()[0])
 }
 
-/// Runs one vector file; returns the largest vertex and joint differences.
-fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
+/// Runs one vector file with one SIMD path; returns the largest vertex and joint differences.
+fn check(model_path: &Path, vectors: &Path, simd: Simd) -> (f64, f64) {
     let v = Npz::read(vectors).unwrap();
     // The SMPL and SMPL+H cases use their own models.
     let name = vectors.file_name().unwrap().to_string_lossy().to_string();
@@ -56,6 +56,7 @@ fn check(model_path: &Path, vectors: &Path) -> (f64, f64) {
                 .map(|&i| i as u32)
                 .collect(),
         ),
+        simd,
     };
     let model = Model::read(model_path, &options).unwrap();
     let f32s = |key: &str| -> Vec<f32> { array(&v, key).iter().map(|&x| x as f32).collect() };
@@ -160,17 +161,20 @@ fn run_dir(dir: &Path, model: &str, prefix: &str) -> usize {
         .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with(prefix))
         .collect();
     cases.sort();
-    for case in &cases {
-        let (dv, dj) = check(&dir.join(model), case);
-        println!(
-            "{}: max |Δ| vertices {dv:.2e}, joints {dj:.2e}",
-            case.file_name().unwrap().to_string_lossy()
-        );
-        assert!(
-            dv <= TOLERANCE && dj <= TOLERANCE,
-            "{}: {dv:e} {dj:e}",
-            case.display()
-        );
+    // Every instruction set this CPU runs computes the same bodies.
+    for simd in Simd::available() {
+        for case in &cases {
+            let (dv, dj) = check(&dir.join(model), case, simd);
+            println!(
+                "{} ({simd}): max |Δ| vertices {dv:.2e}, joints {dj:.2e}",
+                case.file_name().unwrap().to_string_lossy()
+            );
+            assert!(
+                dv <= TOLERANCE && dj <= TOLERANCE,
+                "{} ({simd}): {dv:e} {dj:e}",
+                case.display()
+            );
+        }
     }
     cases.len()
 }
