@@ -712,19 +712,85 @@ fn gemv_plain(
     }
 }
 
-/// `$name`: `$plain` compiled for AVX2 and FMA (the compiler vectorises the same loops eight lanes wide).
-macro_rules! avx2_version {
-    ($name:ident = $plain:ident($($arg:ident: $ty:ty),*)) => {
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = "avx2,fma")]
-        #[allow(clippy::too_many_arguments)]
-        unsafe fn $name($($arg: $ty),*) {
-            $plain($($arg),*)
+/// [`gemv_plain`] with AVX2/FMA intrinsics: two 256-bit registers per panel and column, four columns at a time
+/// into independent sums.
+///
+/// # Safety
+/// The CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn gemv_avx2(
+    panels: &[f32],
+    cols: usize,
+    x: &[f32],
+    runs: &Runs,
+    base: &[f32],
+    first: &mut [MaybeUninit<f32>],
+    all: &mut [MaybeUninit<f32>],
+) {
+    use std::arch::x86_64::*;
+    let (kc, n) = (x.len(), base.len());
+    assert!(
+        runs.end() <= kc
+            && kc <= cols
+            && panels.len() >= n.div_ceil(PANEL) * cols * PANEL
+            && first.len() == n
+            && all.len() == n
+    );
+    for (pi, panel) in panels
+        .chunks_exact(cols * PANEL)
+        .take(n.div_ceil(PANEL))
+        .enumerate()
+    {
+        let p = panel.as_ptr();
+        // Σ over the columns of `runs` of this panel (rows 0–7, 8–15): four independent pairs of sums.
+        // SAFETY: the panel holds cols ≥ kc ≥ runs.end() columns of 16 values.
+        let sum = |runs: &[std::ops::Range<usize>]| unsafe {
+            let mut s = [_mm256_setzero_ps(); 8];
+            for r in runs {
+                let (mut k, to) = (r.start, r.end);
+                while k + 4 <= to {
+                    for u in 0..4 {
+                        let c = p.add((k + u) * PANEL);
+                        let w = _mm256_set1_ps(x[k + u]);
+                        s[2 * u] = _mm256_fmadd_ps(_mm256_loadu_ps(c), w, s[2 * u]);
+                        s[2 * u + 1] = _mm256_fmadd_ps(_mm256_loadu_ps(c.add(8)), w, s[2 * u + 1]);
+                    }
+                    k += 4;
+                }
+                while k < to {
+                    let c = p.add(k * PANEL);
+                    let w = _mm256_set1_ps(x[k]);
+                    s[0] = _mm256_fmadd_ps(_mm256_loadu_ps(c), w, s[0]);
+                    s[1] = _mm256_fmadd_ps(_mm256_loadu_ps(c.add(8)), w, s[1]);
+                    k += 1;
+                }
+            }
+            let half = |h: usize| {
+                _mm256_add_ps(
+                    _mm256_add_ps(s[h], s[2 + h]),
+                    _mm256_add_ps(s[4 + h], s[6 + h]),
+                )
+            };
+            let mut out = [0.0f32; PANEL];
+            _mm256_storeu_ps(out.as_mut_ptr(), half(0));
+            _mm256_storeu_ps(out.as_mut_ptr().add(8), half(1));
+            out
+        };
+        let (a, b) = (sum(&runs.head), sum(&runs.tail));
+        let r = pi * PANEL;
+        let rows = r..(r + PANEL).min(n);
+        for (i, ((f, o), &v)) in first[rows.clone()]
+            .iter_mut()
+            .zip(&mut all[rows.clone()])
+            .zip(&base[rows])
+            .enumerate()
+        {
+            f.write(v + a[i]);
+            o.write(v + (a[i] + b[i]));
         }
-    };
+    }
 }
-
-avx2_version!(gemv_avx2 = gemv_plain(panels: &[f32], cols: usize, x: &[f32], runs: &Runs, base: &[f32], first: &mut [MaybeUninit<f32>], all: &mut [MaybeUninit<f32>]));
 
 /// [`gemv_plain`] with intrinsics: one 512-bit register per panel and column.
 #[cfg(target_arch = "x86_64")]
