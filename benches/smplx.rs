@@ -148,6 +148,51 @@ fn forward(c: &mut Criterion) {
         });
     }
     g.finish();
+    // The same product (64 bodies' 506 coefficients by the 31,425 × 506 directions, 2 GFLOP) with the `gemm`
+    // crate (run-time dispatch to AVX2/AVX-512/NEON), column-major as its kernel prefers; our forward pass does
+    // this product and everything else (skinning, joints).
+    let (m, k, n) = (31_425usize, 506usize, 64usize);
+    let lhs: Vec<f32> = (0..m * k).map(|i| (i % 97) as f32 * 1e-3).collect();
+    let rhs: Vec<f32> = (0..k * n).map(|i| (i % 89) as f32 * 1e-2).collect();
+    let mut dst = vec![0.0f32; m * n];
+    let mut g = c.benchmark_group("smplx_forward/gemm_crate");
+    g.sample_size(20);
+    g.throughput(Throughput::Elements(64));
+    for (name, par) in [
+        ("product_only_batch64_1thread", gemm::Parallelism::None),
+        ("product_only_batch64", gemm::Parallelism::Rayon(2)),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                // SAFETY: the three buffers are m × n, m × k and k × n, column-major, and do not overlap.
+                unsafe {
+                    gemm::gemm(
+                        m,
+                        n,
+                        k,
+                        dst.as_mut_ptr(),
+                        m as isize,
+                        1,
+                        false,
+                        lhs.as_ptr(),
+                        m as isize,
+                        1,
+                        rhs.as_ptr(),
+                        k as isize,
+                        1,
+                        0.0,
+                        1.0,
+                        false,
+                        false,
+                        false,
+                        par,
+                    )
+                };
+                black_box(&dst);
+            })
+        });
+    }
+    g.finish();
     // The floor for batch 1: read 10,475 × 3 × 486 f32 (61 MB) once, from 4 KiB pages and from 2 MiB pages
     // (as the model stores its directions).
     let n = 10_475 * 3 * 486;
