@@ -158,40 +158,36 @@ fn forward(c: &mut Criterion) {
     let mut g = c.benchmark_group("smplx_forward/gemm_crate");
     g.sample_size(20);
     g.throughput(Throughput::Elements(64));
-    for (name, par) in [
-        ("product_only_batch64_1thread", gemm::Parallelism::None),
-        ("product_only_batch64", gemm::Parallelism::Rayon(2)),
-    ] {
-        g.bench_function(name, |b| {
-            b.iter(|| {
-                // SAFETY: the three buffers are m × n, m × k and k × n, column-major, and do not overlap.
-                unsafe {
-                    gemm::gemm(
-                        m,
-                        n,
-                        k,
-                        dst.as_mut_ptr(),
-                        m as isize,
-                        1,
-                        false,
-                        lhs.as_ptr(),
-                        m as isize,
-                        1,
-                        rhs.as_ptr(),
-                        k as isize,
-                        1,
-                        0.0,
-                        1.0,
-                        false,
-                        false,
-                        false,
-                        par,
-                    )
-                };
-                black_box(&dst);
-            })
-        });
-    }
+    // One thread, beside `real_size_random/batch64_1thread` (our whole pass).
+    g.bench_function("product_only_batch64_1thread", |b| {
+        b.iter(|| {
+            // SAFETY: the three buffers are m × n, m × k and k × n, column-major, and do not overlap.
+            unsafe {
+                gemm::gemm(
+                    m,
+                    n,
+                    k,
+                    dst.as_mut_ptr(),
+                    m as isize,
+                    1,
+                    false,
+                    lhs.as_ptr(),
+                    m as isize,
+                    1,
+                    rhs.as_ptr(),
+                    k as isize,
+                    1,
+                    0.0,
+                    1.0,
+                    false,
+                    false,
+                    false,
+                    gemm::Parallelism::None,
+                )
+            };
+            black_box(&dst);
+        })
+    });
     g.finish();
     // The floor for batch 1: read 10,475 × 3 × 486 f32 (61 MB) once, from 4 KiB pages and from 2 MiB pages
     // (as the model stores its directions).

@@ -859,8 +859,10 @@ impl Retarget {
     }
 
     /// How faithful a retargeted clip is: on every frame, the angle between the target segment that ends at each
-    /// mapped joint and the source bone from that joint's nearest mapped ancestor, and how far the feet come
-    /// below the target's floor.
+    /// mapped joint and the source bone from that joint's nearest mapped ancestor (all bones, and the limbs
+    /// alone); the spine's angle (pelvis to
+    /// the highest mapped of neck, head, spine3) against the source's; and how far the feet come below the
+    /// target's floor. Source directions are taken through the retarget's axes only: no clip-wide realignment.
     pub fn quality(&self, source: &Skeleton, source_clip: &Clip, target_clip: &Clip) -> Quality {
         let bones = self.bones();
         let feet: Vec<usize> = ["left_ankle", "right_ankle", "left_foot", "right_foot"]
@@ -868,26 +870,55 @@ impl Retarget {
             .filter_map(|n| self.target.index(n))
             .filter(|t| self.map.pairs.contains_key(t))
             .collect();
-        let (mut max, mut sum, mut count, mut lowest) = (0.0f64, 0.0f64, 0usize, f64::INFINITY);
+        let mapped = |n: &str| {
+            self.target
+                .index(n)
+                .filter(|t| self.map.pairs.contains_key(t))
+        };
+        let spine = mapped("pelvis").zip(["neck", "head", "spine3"].iter().find_map(|n| mapped(n)));
+        let angle = |a: DVec3, b: DVec3| {
+            (a.length() > 1e-9 && b.length() > 1e-9).then(|| {
+                a.normalize()
+                    .dot(b.normalize())
+                    .clamp(-1.0, 1.0)
+                    .acos()
+                    .to_degrees()
+            })
+        };
+        // The limbs: the bones ending at the knees, ankles, feet, elbows and wrists (the hip and collar links
+        // and the spine's are shaped by each skeleton's own proportions, not by the motion).
+        let limb_ends: Vec<usize> = ["knee", "ankle", "foot", "elbow", "wrist"]
+            .iter()
+            .flat_map(|n| ["left_", "right_"].map(|side| format!("{side}{n}")))
+            .filter_map(|n| self.target.index(&n))
+            .collect();
+        let mut errors: Vec<f64> = Vec::new();
+        let mut limb_errors: Vec<f64> = Vec::new();
+        let mut per_bone = vec![(0.0f64, 0usize); bones.len()];
+        let (mut spine_sum, mut spine_max, mut spine_count) = (0.0f64, 0.0f64, 0usize);
+        let mut lowest = f64::INFINITY;
         for f in 0..source_clip.frames().min(target_clip.frames()) {
             let ps = source_clip.positions(source, f);
             let pt = target_clip.positions(&self.target, f);
-            for &(d, t) in &bones {
+            let source_dir = |to: usize, from: usize| {
+                self.axes * (ps[self.map.pairs[&to]] - ps[self.map.pairs[&from]])
+            };
+            for (&(d, t), acc) in bones.iter().zip(&mut per_bone) {
                 let last = self.target.parents[d].expect("has a mapped ancestor");
-                let (a, b) = (
-                    pt[d] - pt[last],
-                    self.axes * (ps[self.map.pairs[&d]] - ps[self.map.pairs[&t]]),
-                );
-                if a.length() > 1e-9 && b.length() > 1e-9 {
-                    let e = a
-                        .normalize()
-                        .dot(b.normalize())
-                        .clamp(-1.0, 1.0)
-                        .acos()
-                        .to_degrees();
-                    max = max.max(e);
-                    sum += e;
-                    count += 1;
+                if let Some(e) = angle(pt[d] - pt[last], source_dir(d, t)) {
+                    errors.push(e);
+                    if limb_ends.contains(&d) {
+                        limb_errors.push(e);
+                    }
+                    acc.0 += e;
+                    acc.1 += 1;
+                }
+            }
+            if let Some((pelvis, top)) = spine {
+                if let Some(e) = angle(pt[top] - pt[pelvis], source_dir(top, pelvis)) {
+                    spine_sum += e;
+                    spine_max = spine_max.max(e);
+                    spine_count += 1;
                 }
             }
             for &j in &feet {
@@ -898,9 +929,31 @@ impl Retarget {
         let source_lowest = source_lowest
             .iter()
             .fold(f64::INFINITY, |m, &h| m.min((h - floor) * self.scale));
+        let mean = |e: &[f64]| e.iter().sum::<f64>() / e.len().max(1) as f64;
+        let p95 = |e: &mut Vec<f64>| {
+            e.sort_by(f64::total_cmp);
+            e.get((e.len() as f64 * 0.95) as usize)
+                .or(e.last())
+                .copied()
+                .unwrap_or(0.0)
+        };
+        let (mean_bone, mean_limb) = (mean(&errors), mean(&limb_errors));
+        let (p95_bone, p95_limb) = (p95(&mut errors), p95(&mut limb_errors));
+        let worst_bone = bones
+            .iter()
+            .zip(&per_bone)
+            .filter(|(_, (_, n))| *n > 0)
+            .max_by(|a, b| (a.1 .0 / a.1 .1 as f64).total_cmp(&(b.1 .0 / b.1 .1 as f64)))
+            .map(|(&(d, _), &(sum, n))| (self.target.names[d].clone(), sum / n as f64));
         Quality {
-            max_bone_deg: max,
-            mean_bone_deg: sum / count.max(1) as f64,
+            max_bone_deg: errors.last().copied().unwrap_or(0.0),
+            mean_bone_deg: mean_bone,
+            p95_bone_deg: p95_bone,
+            mean_limb_deg: mean_limb,
+            p95_limb_deg: p95_limb,
+            worst_bone,
+            mean_spine_deg: spine_sum / spine_count.max(1) as f64,
+            max_spine_deg: spine_max,
             lowest_foot_m: lowest,
             source_lowest_foot_m: source_lowest,
         }
@@ -908,12 +961,26 @@ impl Retarget {
 }
 
 /// See [`Retarget::quality`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Quality {
     /// Largest angle between a retargeted bone and its source bone (degrees).
     pub max_bone_deg: f64,
     /// Mean of those angles.
     pub mean_bone_deg: f64,
+    /// Their 95th percentile.
+    pub p95_bone_deg: f64,
+    /// Mean angle of the limbs alone: the bones ending at the knees, ankles, feet, elbows and wrists (hip and
+    /// collar links follow each skeleton's own proportions; 0 when none is mapped).
+    pub mean_limb_deg: f64,
+    /// Their 95th percentile.
+    pub p95_limb_deg: f64,
+    /// The target joint whose bone is furthest from its source on average, with that mean (degrees).
+    pub worst_bone: Option<(String, f64)>,
+    /// Mean angle between the body's spine (pelvis to the highest mapped of neck, head, spine3) and the
+    /// source's (degrees; 0 when neither end is mapped).
+    pub mean_spine_deg: f64,
+    /// Largest of those angles.
+    pub max_spine_deg: f64,
     /// Lowest height of a target foot joint above the target's floor, over all frames (metres).
     pub lowest_foot_m: f64,
     /// The same for the source (its floor taken from its motion: the 5th percentile of its lowest foot), scaled

@@ -141,12 +141,20 @@ pub fn run(args: Args) -> Result<()> {
     let moved = retarget.apply(&skeleton, &clip)?;
     let q = retarget.quality(&skeleton, &clip, &moved);
     say!(
-        "retargeted {} frames at {:.1} fps ({:.2} s): bones within {:.2}° of the source (mean {:.2}°), lowest foot {:+.3} m",
+        "retargeted {} frames at {:.1} fps ({:.2} s): limbs within {:.2}° of the source on average ({:.2}° at the 95th percentile), all bones within {:.2}° (mean {:.2}°, 95th percentile {:.2}°{}), spine {:.2}° (max {:.2}°), lowest foot {:+.3} m",
         moved.frames(),
         moved.fps,
         moved.duration(),
+        q.mean_limb_deg,
+        q.p95_limb_deg,
         q.max_bone_deg,
         q.mean_bone_deg,
+        q.p95_bone_deg,
+        q.worst_bone
+            .as_ref()
+            .map_or(String::new(), |(n, d)| format!("; furthest: {n}, {d:.2}° on average")),
+        q.mean_spine_deg,
+        q.max_spine_deg,
         q.lowest_foot_m
     );
     let smoothed = if smooth_deg > 0.0 {
@@ -208,6 +216,12 @@ pub fn run(args: Args) -> Result<()> {
             "duration_s": final_clip.duration(),
             "max_bone_deg": q.max_bone_deg,
             "mean_bone_deg": q.mean_bone_deg,
+            "p95_bone_deg": q.p95_bone_deg,
+            "mean_limb_deg": q.mean_limb_deg,
+            "p95_limb_deg": q.p95_limb_deg,
+            "worst_bone": q.worst_bone.as_ref().map(|(n, d)| serde_json::json!({"joint": n, "mean_deg": d})),
+            "mean_spine_deg": q.mean_spine_deg,
+            "max_spine_deg": q.max_spine_deg,
             "lowest_foot_m": q.lowest_foot_m,
             "glb": out,
             "glb_bytes": bytes.len(),
