@@ -860,21 +860,19 @@ impl Retarget {
 
     /// How faithful a retargeted clip is: on every frame, the angle between the target segment that ends at each
     /// mapped joint and the source bone from that joint's nearest mapped ancestor (all bones, and the limbs
-    /// alone); the spine's angle (pelvis to
-    /// the highest mapped of neck, head, spine3) against the source's; and how far the feet come below the
-    /// target's floor. Source directions are taken through the retarget's axes only: no clip-wide realignment.
+    /// alone); the spine's angle (pelvis to the highest mapped of neck, head, spine3) against the source's; and
+    /// how far the feet come below the target's floor. Source directions are taken through the retarget's axes only: no clip-wide realignment.
     pub fn quality(&self, source: &Skeleton, source_clip: &Clip, target_clip: &Clip) -> Quality {
         let bones = self.bones();
-        let feet: Vec<usize> = ["left_ankle", "right_ankle", "left_foot", "right_foot"]
-            .iter()
-            .filter_map(|n| self.target.index(n))
-            .filter(|t| self.map.pairs.contains_key(t))
-            .collect();
         let mapped = |n: &str| {
             self.target
                 .index(n)
                 .filter(|t| self.map.pairs.contains_key(t))
         };
+        let feet: Vec<usize> = ["left_ankle", "right_ankle", "left_foot", "right_foot"]
+            .iter()
+            .filter_map(|n| mapped(n))
+            .collect();
         let spine = mapped("pelvis").zip(["neck", "head", "spine3"].iter().find_map(|n| mapped(n)));
         let angle = |a: DVec3, b: DVec3| {
             (a.length() > 1e-9 && b.length() > 1e-9).then(|| {
@@ -892,6 +890,7 @@ impl Retarget {
             .flat_map(|n| ["left_", "right_"].map(|side| format!("{side}{n}")))
             .filter_map(|n| self.target.index(&n))
             .collect();
+        let is_limb: Vec<bool> = bones.iter().map(|(d, _)| limb_ends.contains(d)).collect();
         let mut errors: Vec<f64> = Vec::new();
         let mut limb_errors: Vec<f64> = Vec::new();
         let mut per_bone = vec![(0.0f64, 0usize); bones.len()];
@@ -903,11 +902,11 @@ impl Retarget {
             let source_dir = |to: usize, from: usize| {
                 self.axes * (ps[self.map.pairs[&to]] - ps[self.map.pairs[&from]])
             };
-            for (&(d, t), acc) in bones.iter().zip(&mut per_bone) {
+            for ((&(d, t), acc), &limb) in bones.iter().zip(&mut per_bone).zip(&is_limb) {
                 let last = self.target.parents[d].expect("has a mapped ancestor");
                 if let Some(e) = angle(pt[d] - pt[last], source_dir(d, t)) {
                     errors.push(e);
-                    if limb_ends.contains(&d) {
+                    if limb {
                         limb_errors.push(e);
                     }
                     acc.0 += e;

@@ -417,10 +417,20 @@ pub enum Simd {
 }
 
 impl Simd {
+    /// Every variant, `Auto` first, then narrowest to widest.
+    const ALL: [Self; 5] = [
+        Self::Auto,
+        Self::Plain,
+        Self::Avx2,
+        Self::Avx512,
+        Self::Neon,
+    ];
+
     /// Every path this CPU runs, narrowest first ([`Simd::Plain`] always; never [`Simd::Auto`]).
     pub fn available() -> Vec<Self> {
-        [Self::Plain, Self::Avx2, Self::Avx512, Self::Neon]
-            .into_iter()
+        Self::ALL[1..]
+            .iter()
+            .copied()
             .filter(|s| s.kernel().is_some())
             .collect()
     }
@@ -449,7 +459,7 @@ impl Simd {
             #[cfg(target_arch = "x86_64")]
             Self::Avx2 if Kernel::has_avx2() => Some(Kernel::Avx2),
             #[cfg(target_arch = "x86_64")]
-            Self::Avx512 if std::arch::is_x86_feature_detected!("avx512f") => Some(Kernel::Avx512),
+            Self::Avx512 if Kernel::has_avx512() => Some(Kernel::Avx512),
             #[cfg(target_arch = "aarch64")]
             Self::Neon => Some(Kernel::Neon),
             _ => None,
@@ -468,19 +478,13 @@ impl std::str::FromStr for Simd {
 
     /// One of the names [`Simd::name`] gives, in any case.
     fn from_str(s: &str) -> crate::Result<Self> {
-        [
-            Self::Auto,
-            Self::Plain,
-            Self::Avx2,
-            Self::Avx512,
-            Self::Neon,
-        ]
-        .into_iter()
-        .find(|k| k.name().eq_ignore_ascii_case(s))
-        .ok_or_else(|| crate::Error::Unknown {
-            what: "SIMD path (auto, plain, avx2, avx512, neon)",
-            name: s.to_string(),
-        })
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| crate::Error::Unknown {
+                what: "SIMD path (auto, plain, avx2, avx512, neon)",
+                name: s.to_string(),
+            })
     }
 }
 
@@ -515,6 +519,11 @@ impl Kernel {
     }
 
     #[cfg(target_arch = "x86_64")]
+    fn has_avx512() -> bool {
+        std::arch::is_x86_feature_detected!("avx512f")
+    }
+
+    #[cfg(target_arch = "x86_64")]
     fn has_avx2() -> bool {
         std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
     }
@@ -522,7 +531,7 @@ impl Kernel {
     fn detect() -> Self {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx512f") {
+            if Self::has_avx512() {
                 return Self::Avx512;
             }
             if Self::has_avx2() {
