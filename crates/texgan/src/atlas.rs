@@ -1,7 +1,29 @@
 //! Texture completion on the mesh: the front image and the (predicted) back image are projected onto the
-//! surface, each texel of the UV atlas taking the views that see its surface point (z-buffer visibility),
-//! blended by how squarely each view faces the surface so the silhouette leaves no seam; texels no view sees
-//! are filled from their neighbours.
+//! surface, each texel of the UV atlas taking only the views in which its surface point is the visible surface
+//! (z-buffer visibility), away from depth and mask edges, blended by how squarely each view faces it so the
+//! silhouette leaves no seam. Surface no view sees is filled over the mesh, not across the atlas: a harmonic
+//! (smooth) continuation of the seen colours along the surface, from the mirrored twin where one was seen, and
+//! within regions (the back of the head, a hand, a foot) when the caller marks them.
+//!
+//! ```
+//! use glam::Vec3;
+//! use manikin_io::{Rgba, RgbaImage};
+//! use manikin_texgan::atlas::{bake, Projected};
+//! use manikin_texgan::render::{Frame, View};
+//! // A unit square facing the front camera, its UVs covering the atlas, and a red front view.
+//! let positions = [Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(1.0, 1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0)];
+//! let triangles = [[0, 1, 2], [0, 2, 3]];
+//! let vt = [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
+//! let front = RgbaImage::from_pixel(64, 64, Rgba([200, 30, 30, 255]));
+//! let frame = Frame { x0: -1.5, y0: 1.5, span: 3.0, size: 64 };
+//! let views = [Projected { view: View::Front, image: &front, frame }];
+//! let atlas = bake(&positions, &triangles, &vt, &triangles, &views, 32, 32)?;
+//! assert_eq!(atlas.image.get_pixel(16, 16).0, [200, 30, 30, 255]);
+//! assert!(atlas.seen > 0.9);
+//! # Ok::<(), manikin_texgan::Error>(())
+//! ```
+
+use std::collections::VecDeque;
 
 use glam::{Vec2, Vec3};
 use manikin_io::{Rgba, RgbaImage};
@@ -19,29 +41,108 @@ pub struct Projected<'a> {
     pub frame: Frame,
 }
 
+/// How texels no view sees get their colour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fill {
+    /// A smooth continuation of the seen colours over the mesh surface (harmonic in the mesh's edge graph),
+    /// respecting [`BakeOptions::regions`] and [`BakeOptions::mirror`]; texels take it by their barycentrics,
+    /// so UV islands never leak into each other and nothing is stretched across the atlas.
+    Surface,
+    /// Ring by ring across the atlas from the nearest seen texels, at most 64 rings (fast, but leaves streaks
+    /// over large unseen areas and ignores the surface).
+    Rings,
+}
+
+/// What a bake trusts and how it fills the rest. The per-vertex hints (`exclude`, `mirror`, `regions`) are
+/// empty by default; the body assembly knows which vertices are heads, hands and limbs and sets them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BakeOptions {
+    /// Width of the band along depth edges (silhouettes, an arm in front of the torso) and mask edges in which
+    /// a view's pixels are trusted less, as a fraction of the view's side: a fitted body never meets the photo
+    /// exactly there, and a sample across such an edge takes the other surface's or the background's colour.
+    /// The trust rises linearly from 0 at the edge to 1 at this distance; 0 turns the band off.
+    pub edge_margin: f32,
+    /// Views that face a surface point less squarely than this (cosine of the angle to the view direction)
+    /// give it nothing: a grazing view smears one pixel over a long strip of surface.
+    pub min_facing: f32,
+    /// How unseen texels are filled.
+    pub fill: Fill,
+    /// Per view (in the order of the views), the vertices that view must not colour; an empty list or an empty
+    /// entry excludes nothing.
+    pub exclude: Vec<Vec<bool>>,
+    /// Per vertex, its mirror twin (left ↔ right) whose seen colour it takes when no view sees it itself;
+    /// empty for none.
+    pub mirror: Vec<Option<u32>>,
+    /// Per vertex, the region it belongs to: the fill reaches a vertex only from seen vertices of its own
+    /// region (a region no view sees is filled from everything around it). Empty: one region.
+    pub regions: Vec<u16>,
+}
+
+impl Default for BakeOptions {
+    fn default() -> Self {
+        Self {
+            edge_margin: 0.005,
+            min_facing: 0.15,
+            fill: Fill::Surface,
+            exclude: Vec::new(),
+            mirror: Vec::new(),
+            regions: Vec::new(),
+        }
+    }
+}
+
+impl BakeOptions {
+    /// Projection with visibility and facing weights only: no edge band, no grazing cut-off, ring fill.
+    pub fn plain() -> Self {
+        Self {
+            edge_margin: 0.0,
+            min_facing: 0.0,
+            fill: Fill::Rings,
+            ..Self::default()
+        }
+    }
+}
+
 /// The baked atlas and how it was covered.
 #[derive(Clone, Debug)]
 pub struct Atlas {
     /// The texture.
     pub image: RgbaImage,
-    /// Fraction of the mesh's texels that some view saw (the rest were filled from neighbours).
+    /// Fraction of the mesh's texels that some view saw (the rest were filled).
     pub seen: f64,
+    /// Share of the mesh's texel colour that comes from the fill: the mean of `1 − confidence`.
+    pub fill_share: f64,
+    /// Per texel (row-major), how much of its colour comes from the views (1) rather than from the fill (0);
+    /// `None` outside the mesh's layout.
+    pub confidence: Vec<Option<f32>>,
 }
 
-fn sample(img: &RgbaImage, p: Vec2) -> Option<Vec3> {
-    let (w, h) = (img.width() as i64, img.height() as i64);
+/// A view facing a surface point this squarely (cosine squared: 60° from its normal) is trusted alone; less
+/// squarely, its colour is blended with the fill in proportion.
+const FULL_WEIGHT: f32 = 0.25;
+/// Unseen atlas texels around the layout get colour this many rings out, so filtering and mipmaps at UV
+/// island borders show no dark seams.
+const BORDER_RINGS: usize = 8;
+
+/// The 2 × 2 pixels a bilinear sample at `p` reads, with their weights.
+fn footprint(p: Vec2) -> [(i64, i64, f32); 4] {
     let (x, y) = (p.x - 0.5, p.y - 0.5);
     let (x0, y0) = (x.floor() as i64, y.floor() as i64);
     let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+    [
+        (x0, y0, (1.0 - fx) * (1.0 - fy)),
+        (x0 + 1, y0, fx * (1.0 - fy)),
+        (x0, y0 + 1, (1.0 - fx) * fy),
+        (x0 + 1, y0 + 1, fx * fy),
+    ]
+}
+
+/// The bilinear colour at `p` from the pixels with information (alpha > 0).
+fn sample(img: &RgbaImage, p: Vec2) -> Option<Vec3> {
+    let (w, h) = (img.width() as i64, img.height() as i64);
     let mut acc = Vec3::ZERO;
     let mut wsum = 0.0;
-    for (dx, dy, w8) in [
-        (0, 0, (1.0 - fx) * (1.0 - fy)),
-        (1, 0, fx * (1.0 - fy)),
-        (0, 1, (1.0 - fx) * fy),
-        (1, 1, fx * fy),
-    ] {
-        let (xi, yi) = (x0 + dx, y0 + dy);
+    for (xi, yi, w8) in footprint(p) {
         if xi < 0 || yi < 0 || xi >= w || yi >= h {
             continue;
         }
@@ -55,10 +156,127 @@ fn sample(img: &RgbaImage, p: Vec2) -> Option<Vec3> {
     (wsum > 1e-6).then(|| acc / wsum)
 }
 
-/// Bakes `views` into a `width × height` atlas of the mesh's UV layout (`vt`, per-corner `ft`, UV origin top-left).
+/// One view's depth buffer and, per pixel, how far it is from an edge: trust 0 on the background, on a mask
+/// hole and on both sides of a depth jump, rising to 1 at `margin` pixels.
+struct ViewBuffers {
+    depth: Vec<f32>,
+    trust: Vec<f32>,
+}
+
+fn view_buffers(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    v: &Projected,
+    edge_margin: f32,
+) -> ViewBuffers {
+    let depth = render(
+        positions,
+        triangles,
+        &v.frame,
+        v.view,
+        Shading::Flat,
+        &|_, _| Vec3::ONE,
+    )
+    .depth;
+    let n = v.frame.size as usize;
+    let margin = edge_margin * n as f32;
+    if margin < 0.5 {
+        return ViewBuffers {
+            depth,
+            trust: vec![1.0; n * n],
+        };
+    }
+    // A jump of more than a few pixels' depth between neighbours is an occlusion edge, not a slope.
+    let jump = 4.0 * v.frame.span / n as f32;
+    let hole = |x: usize, y: usize| {
+        let i = y * n + x;
+        depth[i] == f32::NEG_INFINITY
+            || (x as u32) >= v.image.width()
+            || (y as u32) >= v.image.height()
+            || v.image.get_pixel(x as u32, y as u32).0[3] == 0
+    };
+    let mut dist = vec![f32::INFINITY; n * n];
+    for y in 0..n {
+        for x in 0..n {
+            let i = y * n + x;
+            let edge = hole(x, y)
+                || [(1usize, 0usize), (0, 1)].iter().any(|&(dx, dy)| {
+                    let (xx, yy) = (x + dx, y + dy);
+                    xx < n && yy < n && (depth[yy * n + xx] - depth[i]).abs() > jump
+                })
+                || (x > 0 && (depth[i - 1] - depth[i]).abs() > jump)
+                || (y > 0 && (depth[i - n] - depth[i]).abs() > jump);
+            if edge {
+                dist[i] = 0.0;
+            }
+        }
+    }
+    chamfer(&mut dist, n);
+    let trust = dist.iter().map(|d| (d / margin).min(1.0)).collect();
+    ViewBuffers { depth, trust }
+}
+
+/// Two-pass chamfer distance (1, √2) from the zero pixels of an `n × n` grid, in pixels.
+fn chamfer(d: &mut [f32], n: usize) {
+    const D: f32 = std::f32::consts::SQRT_2;
+    for y in 0..n {
+        for x in 0..n {
+            let i = y * n + x;
+            let mut v = d[i];
+            if x > 0 {
+                v = v.min(d[i - 1] + 1.0);
+            }
+            if y > 0 {
+                v = v.min(d[i - n] + 1.0);
+                if x > 0 {
+                    v = v.min(d[i - n - 1] + D);
+                }
+                if x + 1 < n {
+                    v = v.min(d[i - n + 1] + D);
+                }
+            }
+            d[i] = v;
+        }
+    }
+    for y in (0..n).rev() {
+        for x in (0..n).rev() {
+            let i = y * n + x;
+            let mut v = d[i];
+            if x + 1 < n {
+                v = v.min(d[i + 1] + 1.0);
+            }
+            if y + 1 < n {
+                v = v.min(d[i + n] + 1.0);
+                if x + 1 < n {
+                    v = v.min(d[i + n + 1] + D);
+                }
+                if x > 0 {
+                    v = v.min(d[i + n - 1] + D);
+                }
+            }
+            d[i] = v;
+        }
+    }
+}
+
+/// Area-weighted vertex normals.
+fn vertex_normals(positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec<Vec3> {
+    let mut n = vec![Vec3::ZERO; positions.len()];
+    for t in triangles {
+        let p = t.map(|i| positions[i as usize]);
+        let f = (p[1] - p[0]).cross(p[2] - p[0]);
+        for &i in t {
+            n[i as usize] += f;
+        }
+    }
+    n.iter().map(|v| v.normalize_or_zero()).collect()
+}
+
+/// Bakes `views` into a `width × height` atlas of the mesh's UV layout (`vt`, per-corner `ft`, UV origin
+/// top-left) with the default [`BakeOptions`].
 ///
 /// # Errors
-/// [`Error::MeshShape`] when `ft` and `triangles` differ in length or an index is past `positions` or `vt`.
+/// As [`bake_with`].
 pub fn bake(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
@@ -68,118 +286,192 @@ pub fn bake(
     width: u32,
     height: u32,
 ) -> Result<Atlas> {
+    bake_with(
+        positions,
+        triangles,
+        vt,
+        ft,
+        views,
+        width,
+        height,
+        &BakeOptions::default(),
+    )
+}
+
+/// Bakes `views` into a `width × height` atlas of the mesh's UV layout (`vt`, per-corner `ft`, UV origin
+/// top-left) as `options` say.
+///
+/// # Errors
+/// [`Error::MeshShape`] when `ft` and `triangles` differ in length, an index is past `positions` or `vt`, or a
+/// per-vertex hint in `options` has another length than `positions` (or a twin past it);
+/// [`Error::ImageSize`] for an empty atlas.
+#[allow(clippy::too_many_arguments)]
+pub fn bake_with(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    vt: &[[f32; 2]],
+    ft: &[[u32; 3]],
+    views: &[Projected],
+    width: u32,
+    height: u32,
+    options: &BakeOptions,
+) -> Result<Atlas> {
+    let nv = positions.len();
     if ft.len() != triangles.len()
-        || triangles
-            .iter()
-            .flatten()
-            .any(|&i| i as usize >= positions.len())
+        || triangles.iter().flatten().any(|&i| i as usize >= nv)
         || ft.iter().flatten().any(|&i| i as usize >= vt.len())
     {
         return Err(Error::MeshShape("atlas triangles, UV triangles and UVs"));
     }
-    // Visibility: each view's depth buffer of the mesh itself.
-    let depth: Vec<Vec<f32>> = views
+    let per_vertex = |len: usize| len == 0 || len == nv;
+    if options.exclude.len() > views.len()
+        || options.exclude.iter().any(|e| !per_vertex(e.len()))
+        || !per_vertex(options.mirror.len())
+        || options.mirror.iter().flatten().any(|&t| t as usize >= nv)
+        || !per_vertex(options.regions.len())
+    {
+        return Err(Error::MeshShape(
+            "bake hints (exclude, mirror, regions) and positions",
+        ));
+    }
+    if width == 0 || height == 0 {
+        return Err(Error::ImageSize {
+            what: "atlas".into(),
+            expected: "at least 1 × 1".into(),
+            got: format!("{width} × {height}"),
+        });
+    }
+    let buffers: Vec<ViewBuffers> = views
         .iter()
-        .map(|v| {
-            render(
-                positions,
-                triangles,
-                &v.frame,
-                v.view,
-                Shading::Flat,
-                &|_, _| Vec3::ONE,
-            )
-            .depth
-        })
+        .map(|v| view_buffers(positions, triangles, v, options.edge_margin))
         .collect();
+    let normals = vertex_normals(positions, triangles);
     let (w, h) = (width as usize, height as usize);
+
+    // Each texel of the layout belongs to the triangle it lies deepest inside (texels a little outside a
+    // triangle count too, so UV-island borders get colour).
+    let mut owner = vec![(u32::MAX, [0.0f32; 3], f32::NEG_INFINITY); w * h];
+    for (t, uvt) in ft.iter().enumerate() {
+        let q = uvt.map(|i| Vec2::new(vt[i as usize][0] * w as f32, vt[i as usize][1] * h as f32));
+        raster(q, w, h, 0.05, |x, y, b| {
+            let inside = b[0].min(b[1]).min(b[2]);
+            let o = &mut owner[y * w + x];
+            if inside > o.2 {
+                *o = (t as u32, b, inside);
+            }
+        });
+    }
+
+    // What the views see of each texel: a colour and how much to trust it.
     let mut colour = vec![Vec3::ZERO; w * h];
-    let mut state = vec![0u8; w * h]; // 0 outside the layout, 1 inside but unseen, 2 seen
-    for (tri, uvt) in triangles.iter().zip(ft) {
-        let p = tri.map(|i| positions[i as usize]);
-        let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
-        let q = uvt.map(|i| {
-            Vec2::new(
-                vt[i as usize][0] * width as f32,
-                vt[i as usize][1] * height as f32,
-            )
+    let mut confidence: Vec<Option<f32>> = vec![None; w * h];
+    for (i, &(t, b, _)) in owner.iter().enumerate() {
+        if t == u32::MAX {
+            continue;
+        }
+        let tri = triangles[t as usize];
+        let at = tri
+            .iter()
+            .zip(b)
+            .map(|(&v, bk)| positions[v as usize] * bk)
+            .sum::<Vec3>();
+        let normal = tri
+            .iter()
+            .zip(b)
+            .map(|(&v, bk)| normals[v as usize] * bk)
+            .sum::<Vec3>()
+            .normalize_or_zero();
+        let (mut acc, mut wsum, mut trusted) = (Vec3::ZERO, 0.0f32, 0.0f32);
+        for (k, (v, buf)) in views.iter().zip(&buffers).enumerate() {
+            let facing = match v.view {
+                View::Front => normal.z,
+                View::Back => -normal.z,
+            };
+            if facing <= options.min_facing.max(0.0) {
+                continue;
+            }
+            if let Some(ex) = options.exclude.get(k).filter(|e| !e.is_empty()) {
+                let share: f32 = tri
+                    .iter()
+                    .zip(b)
+                    .filter(|(&v, _)| ex[v as usize])
+                    .map(|(_, bk)| bk)
+                    .sum();
+                if share > 0.5 {
+                    continue;
+                }
+            }
+            let px = v.frame.project(at, v.view);
+            let size = v.frame.size as i64;
+            let (ix, iy) = (px.x.floor() as i64, px.y.floor() as i64);
+            if ix < 0 || iy < 0 || ix >= size || iy >= size {
+                continue;
+            }
+            let tolerance = 2.0 * v.frame.span / v.frame.size as f32;
+            if Frame::depth(at, v.view) < buf.depth[(iy * size + ix) as usize] - tolerance {
+                continue; // hidden behind a nearer surface
+            }
+            // The least trusted pixel the sample reads: a bilinear sample beside an edge mixes across it.
+            let trust = footprint(px)
+                .iter()
+                .map(|&(x, y, _)| {
+                    let (x, y) = (x.clamp(0, size - 1), y.clamp(0, size - 1));
+                    buf.trust[(y * size + x) as usize]
+                })
+                .fold(1.0f32, f32::min);
+            if trust <= 0.0 {
+                continue;
+            }
+            if let Some(c) = sample(v.image, px) {
+                let weight = facing * facing * trust;
+                acc += c * weight;
+                wsum += weight;
+                trusted += (facing * facing / FULL_WEIGHT).min(1.0) * trust;
+            }
+        }
+        if wsum > 0.0 {
+            colour[i] = acc / wsum;
+        }
+        confidence[i] = Some(match options.fill {
+            Fill::Surface => trusted.min(1.0),
+            Fill::Rings => f32::from(u8::from(wsum > 0.0)),
         });
-        // Texels a little outside the triangle too, so UV-island borders get colour (no dark seams).
-        raster(q, w, h, 0.05, |x, y, [b0, b1, b2]| {
-            let at = p[0] * b0 + p[1] * b1 + p[2] * b2;
-            let (mut acc, mut wsum) = (Vec3::ZERO, 0.0f32);
-            for (v, d) in views.iter().zip(&depth) {
-                let facing = match v.view {
-                    View::Front => n.z,
-                    View::Back => -n.z,
+    }
+
+    let inside = confidence.iter().flatten().count();
+    let seen = confidence.iter().flatten().filter(|&&c| c > 0.0).count();
+    let fill_share = confidence
+        .iter()
+        .flatten()
+        .map(|&c| 1.0 - f64::from(c))
+        .sum::<f64>();
+    match options.fill {
+        Fill::Surface => {
+            let filled = surface_fill(nv, triangles, &owner, &colour, &confidence, options);
+            for (i, &(t, b, _)) in owner.iter().enumerate() {
+                let Some(c) = confidence[i].filter(|&c| c < 1.0) else {
+                    continue;
                 };
-                if facing <= 0.0 {
-                    continue;
-                }
-                let px = v.frame.project(at, v.view);
-                let (ix, iy) = (px.x.floor() as i64, px.y.floor() as i64);
-                let size = v.frame.size as i64;
-                if ix < 0 || iy < 0 || ix >= size || iy >= size {
-                    continue;
-                }
-                let nearest = d[(iy * size + ix) as usize];
-                let tolerance = 2.0 * v.frame.span / v.frame.size as f32;
-                if Frame::depth(at, v.view) < nearest - tolerance {
-                    continue; // hidden behind a nearer surface
-                }
-                if let Some(c) = sample(v.image, px) {
-                    let weight = facing * facing;
-                    acc += c * weight;
-                    wsum += weight;
-                }
+                let fill = triangles[t as usize]
+                    .iter()
+                    .zip(b)
+                    .map(|(&v, bk)| filled[v as usize] * bk.clamp(0.0, 1.0))
+                    .sum::<Vec3>()
+                    / b.iter().map(|bk| bk.clamp(0.0, 1.0)).sum::<f32>().max(1e-6);
+                colour[i] = colour[i] * c + fill * (1.0 - c);
             }
-            let i = y * w + x;
-            if wsum > 0.0 {
-                if state[i] < 2 {
-                    colour[i] = acc / wsum;
-                    state[i] = 2;
-                }
-            } else if state[i] == 0 {
-                state[i] = 1;
-            }
-        });
-    }
-    let inside = state.iter().filter(|&&s| s > 0).count();
-    let seen = state.iter().filter(|&&s| s == 2).count();
-    // Fill unseen texels (and a border around the layout) from seen neighbours, ring by ring.
-    for _ in 0..64 {
-        let mut changed = false;
-        let snapshot = state.clone();
-        for y in 0..h {
-            for x in 0..w {
-                let i = y * w + x;
-                if snapshot[i] == 2 {
-                    continue;
-                }
-                let (mut acc, mut n) = (Vec3::ZERO, 0.0);
-                for (dx, dy) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
-                    let (xx, yy) = (x as i64 + dx, y as i64 + dy);
-                    if xx >= 0
-                        && yy >= 0
-                        && (xx as usize) < w
-                        && (yy as usize) < h
-                        && snapshot[yy as usize * w + xx as usize] == 2
-                    {
-                        acc += colour[yy as usize * w + xx as usize];
-                        n += 1.0;
-                    }
-                }
-                if n > 0.0 {
-                    colour[i] = acc / n;
-                    state[i] = 2;
-                    changed = true;
-                }
-            }
+            let mut known: Vec<bool> = confidence.iter().map(Option::is_some).collect();
+            grow_rings(&mut colour, &mut known, w, h, BORDER_RINGS);
         }
-        if !changed {
-            break;
+        Fill::Rings => {
+            let mut known: Vec<bool> = confidence
+                .iter()
+                .map(|c| c.is_some_and(|c| c > 0.0))
+                .collect();
+            grow_rings(&mut colour, &mut known, w, h, 64);
         }
     }
+
     let mut image = RgbaImage::new(width, height);
     for (i, c) in colour.iter().enumerate() {
         let c = c.clamp(Vec3::ZERO, Vec3::splat(255.0));
@@ -192,5 +484,358 @@ pub fn bake(
     Ok(Atlas {
         image,
         seen: seen as f64 / inside.max(1) as f64,
+        fill_share: fill_share / inside.max(1) as f64,
+        confidence,
     })
+}
+
+/// Colours every texel that is not `known` from its known 4-neighbours, ring by ring, at most `rings` times.
+fn grow_rings(colour: &mut [Vec3], known: &mut [bool], w: usize, h: usize, rings: usize) {
+    for _ in 0..rings {
+        let snapshot = known.to_vec();
+        let mut changed = false;
+        for y in 0..h {
+            for x in 0..w {
+                let i = y * w + x;
+                if snapshot[i] {
+                    continue;
+                }
+                let (mut acc, mut n) = (Vec3::ZERO, 0.0);
+                for (dx, dy) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
+                    let (xx, yy) = (x as i64 + dx, y as i64 + dy);
+                    if xx >= 0 && yy >= 0 && (xx as usize) < w && (yy as usize) < h {
+                        let j = yy as usize * w + xx as usize;
+                        if snapshot[j] {
+                            acc += colour[j];
+                            n += 1.0;
+                        }
+                    }
+                }
+                if n > 0.0 {
+                    colour[i] = acc / n;
+                    known[i] = true;
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+}
+
+/// The fill over the mesh: per-vertex colours where the views saw enough of a vertex's texels, the mirror
+/// twin's colour where that one was seen, then a smooth (harmonic) continuation along the mesh edges within
+/// each region, and across regions for a region nothing in it was seen.
+fn surface_fill(
+    nv: usize,
+    triangles: &[[u32; 3]],
+    owner: &[(u32, [f32; 3], f32)],
+    colour: &[Vec3],
+    confidence: &[Option<f32>],
+    options: &BakeOptions,
+) -> Vec<Vec3> {
+    // Seen colour per vertex from the texels around it.
+    let mut acc = vec![Vec3::ZERO; nv];
+    let mut weight = vec![0.0f32; nv];
+    for (i, &(t, b, _)) in owner.iter().enumerate() {
+        let Some(c) = confidence[i].filter(|&c| c > 0.0) else {
+            continue;
+        };
+        for (&v, bk) in triangles[t as usize].iter().zip(b) {
+            let wk = c * bk.max(0.0);
+            acc[v as usize] += colour[i] * wk;
+            weight[v as usize] += wk;
+        }
+    }
+    // A vertex is seen when about one fully trusted texel's worth of views lies on it.
+    let seen: Vec<bool> = weight.iter().map(|&wv| wv >= 0.5).collect();
+    let mut value: Vec<Vec3> = acc
+        .iter()
+        .zip(&weight)
+        .map(|(a, &wv)| if wv > 0.0 { *a / wv } else { Vec3::ZERO })
+        .collect();
+    let mut fixed = seen.clone();
+    for (v, twin) in options.mirror.iter().enumerate() {
+        if let Some(t) = *twin {
+            if !fixed[v] && seen[t as usize] {
+                value[v] = value[t as usize];
+                fixed[v] = true;
+            }
+        }
+    }
+    // The mesh's edge graph (compressed rows).
+    let mut degree = vec![0usize; nv + 1];
+    for t in triangles {
+        for k in 0..3 {
+            degree[t[k] as usize + 1] += 2;
+        }
+    }
+    for v in 0..nv {
+        degree[v + 1] += degree[v];
+    }
+    let mut next = degree.clone();
+    let mut neighbours = vec![0u32; degree[nv]];
+    for t in triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            neighbours[next[a as usize]] = b;
+            next[a as usize] += 1;
+            neighbours[next[b as usize]] = a;
+            next[b as usize] += 1;
+        }
+    }
+    let around = |v: usize| &neighbours[degree[v]..degree[v + 1]];
+    let region = |v: usize| options.regions.get(v).copied().unwrap_or(0);
+
+    // Start values: the nearest fixed vertex by edges, within the region first, then across regions.
+    let mut assigned = fixed.clone();
+    for within in [true, false] {
+        let mut queue: VecDeque<usize> = (0..nv).filter(|&v| assigned[v]).collect();
+        while let Some(v) = queue.pop_front() {
+            for &u in around(v) {
+                let u = u as usize;
+                if !assigned[u] && (!within || region(u) == region(v)) {
+                    value[u] = value[v];
+                    assigned[u] = true;
+                    queue.push_back(u);
+                }
+            }
+        }
+    }
+    // Then relax to the harmonic continuation (Gauss–Seidel on the free vertices, within their regions where a
+    // region has anything fixed in it).
+    let mut region_fixed = std::collections::HashSet::new();
+    for v in (0..nv).filter(|&v| fixed[v]) {
+        region_fixed.insert(region(v));
+    }
+    let free: Vec<usize> = (0..nv).filter(|&v| !fixed[v] && assigned[v]).collect();
+    for _ in 0..300 {
+        let mut change = 0.0f32;
+        for &v in &free {
+            let own = region(v);
+            let keep_within = region_fixed.contains(&own);
+            let (mut sum, mut n) = (Vec3::ZERO, 0.0f32);
+            for &u in around(v) {
+                let u = u as usize;
+                if assigned[u] && (!keep_within || region(u) == own) {
+                    sum += value[u];
+                    n += 1.0;
+                }
+            }
+            if n > 0.0 {
+                let new = sum / n;
+                change = change.max((new - value[v]).abs().max_element());
+                value[v] = new;
+            }
+        }
+        if change < 0.05 {
+            break;
+        }
+    }
+    value
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A strip of quads along x at z = 0 facing the front, with UVs spread over the atlas.
+    fn strip(n: usize) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<[f32; 2]>) {
+        let mut p = Vec::new();
+        let mut uv = Vec::new();
+        for i in 0..=n {
+            for j in 0..=1 {
+                let x = -1.0 + 2.0 * i as f32 / n as f32;
+                p.push(Vec3::new(x, j as f32 * 0.5 - 0.25, 0.0));
+                uv.push([i as f32 / n as f32, 1.0 - j as f32]);
+            }
+        }
+        let mut t = Vec::new();
+        for i in 0..n as u32 {
+            let (a, b, c, d) = (2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1);
+            t.push([a, b, c]);
+            t.push([a, c, d]);
+        }
+        (p, t, uv)
+    }
+
+    #[test]
+    fn unseen_surface_is_filled_smoothly_between_what_was_seen() {
+        // Left end red, right end blue, the middle third of the strip hidden (alpha 0) in the view.
+        let (p, t, uv) = strip(30);
+        let frame = Frame {
+            x0: -1.2,
+            y0: 1.2,
+            span: 2.4,
+            size: 120,
+        };
+        let img = RgbaImage::from_fn(120, 120, |x, _| {
+            if x < 43 {
+                Rgba([255, 0, 0, 255])
+            } else if x > 77 {
+                Rgba([0, 0, 255, 255])
+            } else {
+                Rgba([0, 0, 0, 0])
+            }
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &img,
+            frame,
+        }];
+        let atlas = bake(&p, &t, &uv, &t, &views, 60, 8).unwrap();
+        let red = |x: u32| f32::from(atlas.image.get_pixel(x, 4).0[0]);
+        let blue = |x: u32| f32::from(atlas.image.get_pixel(x, 4).0[2]);
+        // Seen ends keep their colours; the hidden middle runs from red to blue without a jump.
+        assert!(red(3) > 250.0 && blue(56) > 250.0);
+        let steps: Vec<f32> = (15..45).map(|x| (red(x + 1) - red(x)).abs()).collect();
+        assert!(
+            steps.iter().all(|&s| s < 40.0),
+            "a jump in the fill: {steps:?}"
+        );
+        assert!(
+            red(20) > red(30) && red(30) > red(40),
+            "the fill runs red to blue"
+        );
+        assert!(atlas.seen < 0.8 && atlas.fill_share > 0.2);
+    }
+
+    #[test]
+    fn regions_and_mirror_twins_choose_where_the_fill_comes_from() {
+        let (p, t, uv) = strip(20);
+        let frame = Frame {
+            x0: -1.2,
+            y0: 1.2,
+            span: 2.4,
+            size: 120,
+        };
+        // Only the leftmost quarter is seen, green.
+        let img = RgbaImage::from_fn(120, 120, |x, _| {
+            if x < 40 {
+                Rgba([0, 255, 0, 255])
+            } else {
+                Rgba([0, 0, 0, 0])
+            }
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &img,
+            frame,
+        }];
+        let nv = p.len();
+        // The right half is its own region, with no seen vertex in it except through its twins.
+        let regions: Vec<u16> = p.iter().map(|q| u16::from(q.x > 0.0)).collect();
+        let mirror: Vec<Option<u32>> = (0..nv)
+            .map(|v| {
+                let i = v / 2;
+                Some((2 * (20 - i) + v % 2) as u32)
+            })
+            .collect();
+        let opts = BakeOptions {
+            regions,
+            ..BakeOptions::default()
+        };
+        let atlas = bake_with(&p, &t, &uv, &t, &views, 40, 8, &opts).unwrap();
+        // A region with nothing seen still takes the colour around it.
+        assert!(atlas.image.get_pixel(36, 4).0[1] > 200);
+        let blank = RgbaImage::from_pixel(120, 120, Rgba([0, 0, 0, 0]));
+        fn both(img: &RgbaImage, frame: Frame) -> Vec<Projected<'_>> {
+            vec![Projected {
+                view: View::Front,
+                image: img,
+                frame,
+            }]
+        }
+        // Red seen on the right end: the left end's unseen vertices take their twins' red.
+        let right = RgbaImage::from_fn(120, 120, |x, _| {
+            if x > 100 {
+                Rgba([255, 0, 0, 255])
+            } else {
+                Rgba([0, 0, 0, 0])
+            }
+        });
+        let opts = BakeOptions {
+            mirror,
+            ..BakeOptions::default()
+        };
+        let atlas = bake_with(&p, &t, &uv, &t, &both(&right, frame), 40, 8, &opts).unwrap();
+        assert!(atlas.image.get_pixel(1, 4).0[0] > 200, "the twin's colour");
+        // Nothing seen at all: no panic, everything from the (black) fill.
+        let atlas = bake_with(&p, &t, &uv, &t, &both(&blank, frame), 40, 8, &opts).unwrap();
+        assert_eq!(atlas.seen, 0.0);
+        // Hints of the wrong length are refused.
+        let bad = BakeOptions {
+            regions: vec![0; 3],
+            ..BakeOptions::default()
+        };
+        assert!(matches!(
+            bake_with(&p, &t, &uv, &t, &both(&blank, frame), 40, 8, &bad),
+            Err(Error::MeshShape(_))
+        ));
+    }
+
+    #[test]
+    fn samples_near_a_depth_edge_are_not_trusted() {
+        // A front square at z = 0.5 half covering a back square at z = 0: the back square's texels just past
+        // the front square's edge must not take the front square's colour.
+        let sq = |x0: f32, x1: f32, z: f32| {
+            [
+                Vec3::new(x0, -1.0, z),
+                Vec3::new(x1, -1.0, z),
+                Vec3::new(x1, 1.0, z),
+                Vec3::new(x0, 1.0, z),
+            ]
+        };
+        let p: Vec<Vec3> = sq(-1.0, 1.0, 0.0)
+            .into_iter()
+            .chain(sq(-1.0, 0.0, 0.5))
+            .collect();
+        let t = vec![[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]];
+        // The back square fills the left half of the atlas, the front square the right half.
+        let vt = vec![
+            [0.0, 1.0],
+            [0.5, 1.0],
+            [0.5, 0.0],
+            [0.0, 0.0],
+            [0.5, 1.0],
+            [1.0, 1.0],
+            [1.0, 0.0],
+            [0.5, 0.0],
+        ];
+        let frame = Frame {
+            x0: -1.25,
+            y0: 1.25,
+            span: 2.5,
+            size: 400,
+        };
+        // The photo's front square reaches one pixel further right than the mesh's (a fit off by a pixel):
+        // the mesh's edge x = 0 lies at pixel 200.
+        let img = RgbaImage::from_fn(400, 400, |x, _| {
+            if x < 201 {
+                Rgba([255, 255, 255, 255])
+            } else {
+                Rgba([0, 0, 0, 255])
+            }
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &img,
+            frame,
+        }];
+        let plain = bake_with(&p, &t, &vt, &t, &views, 800, 50, &BakeOptions::plain()).unwrap();
+        let guarded = bake(&p, &t, &vt, &t, &views, 800, 50).unwrap();
+        // The back square from x = −0.3 (hidden) to x = 0.03 (seen): u 0.175 to 0.2575.
+        let white = |a: &Atlas| {
+            (140..206)
+                .map(|x| a.image.get_pixel(x, 25).0[0])
+                .max()
+                .unwrap()
+        };
+        assert!(
+            white(&plain) > 100,
+            "the plain bake takes the edge's colour"
+        );
+        assert!(white(&guarded) < 30, "{}", white(&guarded));
+    }
 }
