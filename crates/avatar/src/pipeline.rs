@@ -41,11 +41,12 @@ use manikin_smplx::fit::{
     FACE_WEIGHT_2D,
 };
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
-use manikin_texgan::atlas::{bake, Atlas, Projected};
+use manikin_texgan::atlas::{bake_with, lookup, Atlas, Projected};
 use manikin_texgan::dataset::{masked, mirrored};
 use manikin_texgan::gan::{predict_back, shipped, Backend, Generator};
 use manikin_texgan::render::{render, Frame, Shading, View};
 
+use crate::bake::{bake_options, BackSource};
 use crate::camera::frame_from_keypoints;
 use crate::hands::{replace_hands, HandOptions, StitchedBody};
 use crate::photo::{self, Detected, PreparedPhoto};
@@ -227,6 +228,22 @@ pub struct Summary {
     /// How well the body fits the photo, when it was fitted to keypoints.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fit: Option<FitReport>,
+    /// How well the textured body, drawn again from the front view's camera, reproduces the front image
+    /// inside its mask.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub front_reprojection: Option<Reprojection>,
+}
+
+/// The textured body drawn from the front view's camera (flat, in the pose of the photo) against the front
+/// image, over the pixels inside both the person mask and the drawn body.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Reprojection {
+    /// Peak signal-to-noise ratio over those pixels, dB.
+    pub psnr: f64,
+    /// Structural similarity over the mask's bounding box, the front image kept outside those pixels.
+    pub ssim: f64,
+    /// How many pixels were compared.
+    pub pixels: usize,
 }
 
 /// How well the fitted body matches the photo.
@@ -371,7 +388,7 @@ impl AvatarBuilder {
             back_view(&front, self.generator.clone(), self.backend)
         })?;
         let (vt, ft) = uv_layout(&hands.mesh);
-        let atlas = stages.run(Stage::Texture, || {
+        let (atlas, front_reprojection) = stages.run(Stage::Texture, || {
             texture(
                 &body,
                 &hands.mesh,
@@ -411,6 +428,7 @@ impl AvatarBuilder {
             morph_targets: m.layout.expressions,
             synthetic_input,
             fit,
+            front_reprojection,
             stages: stages.done,
         };
         Ok(Avatar {
@@ -715,7 +733,8 @@ fn back_view(
     ))
 }
 
-/// 5. The atlas: front and back projected onto the mesh posed as in the photo.
+/// 5. The atlas: front and back projected onto the mesh posed as in the photo, by the body's bake rules (the
+///    back is predicted), and how well the textured mesh redraws the front.
 fn texture(
     body: &Body,
     mesh: &BodyMesh,
@@ -723,11 +742,11 @@ fn texture(
     front: &FrontView,
     back: &RgbaImage,
     size: u32,
-) -> Result<(Atlas, String)> {
+) -> Result<((Atlas, Option<Reprojection>), String)> {
     let photo_pose = mesh.skin(&skinning_matrices(&body.posed), &body.params.expression);
     // Alpha 0 outside the mask: pixels the atlas must not use.
     let front_rgba = masked(&front.image, &front.mask);
-    let atlas = bake(
+    let atlas = bake_with(
         &photo_pose,
         &mesh.triangles,
         vt,
@@ -746,12 +765,88 @@ fn texture(
         ],
         size,
         size,
+        &bake_options(mesh, BackSource::Predicted),
     )?;
-    let how = format!(
-        "{size}² atlas, {:.1} % of the layout seen",
-        100.0 * atlas.seen
+    let again = render(
+        &photo_pose,
+        &mesh.triangles,
+        &front.frame,
+        View::Front,
+        Shading::Flat,
+        &|tri, bary| lookup(&atlas.image, vt, ft, tri, bary),
     );
-    Ok((atlas, how))
+    let reprojection = reprojection(&front.image, &front.mask, &again.image, &again.mask);
+    let how = format!(
+        "{size}² atlas, {:.1} % of the layout seen, {:.1} % of its colour filled{}",
+        100.0 * atlas.seen,
+        100.0 * atlas.fill_share,
+        reprojection.map_or(String::new(), |r| format!(
+            "; redrawn front {:.2} dB PSNR, SSIM {:.3}",
+            r.psnr, r.ssim
+        ))
+    );
+    Ok(((atlas, reprojection), how))
+}
+
+/// [`Reprojection`] of `drawn` (with its coverage `drawn_mask`) against `image` inside `mask`; `None` when they
+/// share no pixel or differ in size.
+pub fn reprojection(
+    image: &RgbaImage,
+    mask: &RgbaImage,
+    drawn: &RgbaImage,
+    drawn_mask: &RgbaImage,
+) -> Option<Reprojection> {
+    use manikin_texgan::metrics::{ssim, Planes};
+    let (w, h) = image.dimensions();
+    if mask.dimensions() != (w, h) || drawn.dimensions() != (w, h) || drawn_mask.dimensions() != (w, h)
+    {
+        return None;
+    }
+    let both = |x: u32, y: u32| mask.get_pixel(x, y).0[0] > 127 && drawn_mask.get_pixel(x, y).0[0] > 127;
+    let (mut sq, mut n) = (0.0f64, 0usize);
+    let (mut lo, mut hi) = ([w, h], [0u32, 0u32]);
+    for (x, y, p) in image.enumerate_pixels() {
+        if mask.get_pixel(x, y).0[0] > 127 {
+            lo = [lo[0].min(x), lo[1].min(y)];
+            hi = [hi[0].max(x + 1), hi[1].max(y + 1)];
+        }
+        if both(x, y) {
+            let q = drawn.get_pixel(x, y);
+            sq += (0..3)
+                .map(|c| (f64::from(p.0[c]) - f64::from(q.0[c])).powi(2))
+                .sum::<f64>();
+            n += 1;
+        }
+    }
+    if n == 0 {
+        return None;
+    }
+    let mse = sq / (3 * n) as f64;
+    let psnr = if mse == 0.0 {
+        f64::INFINITY
+    } else {
+        10.0 * (255.0f64 * 255.0 / mse).log10()
+    };
+    // SSIM on the mask's box, the image kept wherever the drawn body is not compared.
+    let (bw, bh) = ((hi[0] - lo[0]).max(11).min(w), (hi[1] - lo[1]).max(11).min(h));
+    let (x0, y0) = (lo[0].min(w - bw), lo[1].min(h - bh));
+    let crop = |f: &dyn Fn(u32, u32) -> manikin_io::Rgba<u8>| {
+        RgbaImage::from_fn(bw, bh, |x, y| f(x0 + x, y0 + y))
+    };
+    let reference = crop(&|x, y| *image.get_pixel(x, y));
+    let redrawn = crop(&|x, y| {
+        if both(x, y) {
+            *drawn.get_pixel(x, y)
+        } else {
+            *image.get_pixel(x, y)
+        }
+    });
+    let ssim = ssim(&Planes::rgb(&reference), &Planes::rgb(&redrawn))?;
+    Some(Reprojection {
+        psnr,
+        ssim,
+        pixels: n,
+    })
 }
 
 /// 6. The body's skeleton and the motion on it at `fps`.
@@ -912,30 +1007,13 @@ impl Avatar {
             .map(|&p| turn * (p - centre) + centre)
             .collect();
         let frame = Frame::fit(&positions, size, 0.05);
-        let (tw, th) = (self.texture.width() as f32, self.texture.height() as f32);
-        let texture = &self.texture;
-        let ft = &self.ft;
-        let vt = &self.vt;
         render(
             &positions,
             &self.body.mesh.triangles,
             &frame,
             View::Front,
             Shading::Lit,
-            &|tri, bary| {
-                let uv = ft[tri as usize]
-                    .iter()
-                    .zip(bary)
-                    .fold(glam::Vec2::ZERO, |acc, (&i, b)| {
-                        acc + glam::Vec2::from(vt[i as usize]) * b
-                    });
-                let (x, y) = (
-                    (uv.x * tw).clamp(0.0, tw - 1.0) as u32,
-                    (uv.y * th).clamp(0.0, th - 1.0) as u32,
-                );
-                let p = texture.get_pixel(x, y).0;
-                Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0
-            },
+            &|tri, bary| lookup(&self.texture, &self.vt, &self.ft, tri, bary),
         )
         .image
     }

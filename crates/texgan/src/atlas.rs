@@ -73,6 +73,10 @@ pub struct BakeOptions {
     /// Per vertex, its mirror twin (left ↔ right) whose seen colour it takes when no view sees it itself;
     /// empty for none.
     pub mirror: Vec<Option<u32>>,
+    /// Per vertex, the surface part it belongs to (for a body: its main joint). Where a view shows two parts
+    /// side by side that do not meet on the mesh (a forearm across the belly, even one that sinks into it),
+    /// that is an occlusion edge like a depth jump. Empty: depth and outlines alone find the edges.
+    pub parts: Vec<u16>,
     /// Per vertex, the region it belongs to: the fill reaches a vertex only from seen vertices of its own
     /// region (a region no view sees is filled from everything around it). Empty: one region.
     pub regions: Vec<u16>,
@@ -86,6 +90,7 @@ impl Default for BakeOptions {
             fill: Fill::Surface,
             exclude: Vec::new(),
             mirror: Vec::new(),
+            parts: Vec::new(),
             regions: Vec::new(),
         }
     }
@@ -117,9 +122,9 @@ pub struct Atlas {
     pub confidence: Vec<Option<f32>>,
 }
 
-/// A view facing a surface point this squarely (cosine squared: 60° from its normal) is trusted alone; less
+/// A view facing a surface point this squarely (cosine squared: 72.5° from its normal) is trusted alone; less
 /// squarely, its colour is blended with the fill in proportion.
-const FULL_WEIGHT: f32 = 0.25;
+const FULL_WEIGHT: f32 = 0.09;
 /// Unseen atlas texels around the layout get colour this many rings out, so filtering and mipmaps at UV
 /// island borders show no dark seams.
 const BORDER_RINGS: usize = 8;
@@ -160,7 +165,43 @@ fn sample(img: &RgbaImage, p: Vec2) -> Option<Vec3> {
 /// hole and on both sides of a depth jump, rising to 1 at `margin` pixels.
 struct ViewBuffers {
     depth: Vec<f32>,
+    /// The triangle seen at each pixel (`u32::MAX` for none).
+    hit: Vec<u32>,
     trust: Vec<f32>,
+}
+
+/// Which surface parts meet on the mesh (share an edge).
+struct Meeting<'a> {
+    parts: &'a [u16],
+    pairs: std::collections::HashSet<(u16, u16)>,
+}
+
+impl<'a> Meeting<'a> {
+    fn new(triangles: &[[u32; 3]], parts: &'a [u16]) -> Self {
+        let mut pairs = std::collections::HashSet::new();
+        if !parts.is_empty() {
+            for t in triangles {
+                for k in 0..3 {
+                    let (a, b) = (parts[t[k] as usize], parts[t[(k + 1) % 3] as usize]);
+                    pairs.insert((a.min(b), a.max(b)));
+                }
+            }
+        }
+        Self { parts, pairs }
+    }
+
+    /// The part a triangle belongs to (its first corner's).
+    fn part(&self, triangles: &[[u32; 3]], t: u32) -> Option<u16> {
+        (t != u32::MAX && !self.parts.is_empty()).then(|| self.parts[triangles[t as usize][0] as usize])
+    }
+
+    /// Whether two triangles seen side by side belong to parts that are not neighbours on the mesh.
+    fn apart(&self, triangles: &[[u32; 3]], t: u32, u: u32) -> bool {
+        match (self.part(triangles, t), self.part(triangles, u)) {
+            (Some(a), Some(b)) => a != b && !self.pairs.contains(&(a.min(b), a.max(b))),
+            _ => false,
+        }
+    }
 }
 
 fn view_buffers(
@@ -168,21 +209,23 @@ fn view_buffers(
     triangles: &[[u32; 3]],
     v: &Projected,
     edge_margin: f32,
+    meeting: &Meeting,
 ) -> ViewBuffers {
-    let depth = render(
+    let drawn = render(
         positions,
         triangles,
         &v.frame,
         v.view,
         Shading::Flat,
         &|_, _| Vec3::ONE,
-    )
-    .depth;
+    );
+    let (depth, hit): (Vec<f32>, Vec<u32>) = (drawn.depth, drawn.hits.iter().map(|h| h.0).collect());
     let n = v.frame.size as usize;
     let margin = edge_margin * n as f32;
     if margin < 0.5 {
         return ViewBuffers {
             depth,
+            hit,
             trust: vec![1.0; n * n],
         };
     }
@@ -202,10 +245,17 @@ fn view_buffers(
             let edge = hole(x, y)
                 || [(1usize, 0usize), (0, 1)].iter().any(|&(dx, dy)| {
                     let (xx, yy) = (x + dx, y + dy);
-                    xx < n && yy < n && (depth[yy * n + xx] - depth[i]).abs() > jump
+                    xx < n && yy < n && {
+                        let j = yy * n + xx;
+                        (depth[j] - depth[i]).abs() > jump || meeting.apart(triangles, hit[i], hit[j])
+                    }
                 })
-                || (x > 0 && (depth[i - 1] - depth[i]).abs() > jump)
-                || (y > 0 && (depth[i - n] - depth[i]).abs() > jump);
+                || (x > 0
+                    && ((depth[i - 1] - depth[i]).abs() > jump
+                        || meeting.apart(triangles, hit[i], hit[i - 1])))
+                || (y > 0
+                    && ((depth[i - n] - depth[i]).abs() > jump
+                        || meeting.apart(triangles, hit[i], hit[i - n])));
             if edge {
                 dist[i] = 0.0;
             }
@@ -213,7 +263,7 @@ fn view_buffers(
     }
     chamfer(&mut dist, n);
     let trust = dist.iter().map(|d| (d / margin).min(1.0)).collect();
-    ViewBuffers { depth, trust }
+    ViewBuffers { depth, hit, trust }
 }
 
 /// Two-pass chamfer distance (1, √2) from the zero pixels of an `n × n` grid, in pixels.
@@ -329,9 +379,10 @@ pub fn bake_with(
         || !per_vertex(options.mirror.len())
         || options.mirror.iter().flatten().any(|&t| t as usize >= nv)
         || !per_vertex(options.regions.len())
+        || !per_vertex(options.parts.len())
     {
         return Err(Error::MeshShape(
-            "bake hints (exclude, mirror, regions) and positions",
+            "bake hints (exclude, mirror, parts, regions) and positions",
         ));
     }
     if width == 0 || height == 0 {
@@ -341,9 +392,10 @@ pub fn bake_with(
             got: format!("{width} × {height}"),
         });
     }
+    let meeting = Meeting::new(triangles, &options.parts);
     let buffers: Vec<ViewBuffers> = views
         .iter()
-        .map(|v| view_buffers(positions, triangles, v, options.edge_margin))
+        .map(|v| view_buffers(positions, triangles, v, options.edge_margin, &meeting))
         .collect();
     let normals = vertex_normals(positions, triangles);
     let (w, h) = (width as usize, height as usize);
@@ -407,8 +459,19 @@ pub fn bake_with(
             if ix < 0 || iy < 0 || ix >= size || iy >= size {
                 continue;
             }
-            let tolerance = 2.0 * v.frame.span / v.frame.size as f32;
-            if Frame::depth(at, v.view) < buf.depth[(iy * size + ix) as usize] - tolerance {
+            // Visible: the pixel shows this triangle or one touching it, or a surface of a neighbouring part
+            // at about the same depth (an arm resting on the belly is a nearer surface).
+            let pixel = (iy * size + ix) as usize;
+            let shown = buf.hit[pixel];
+            let touching = shown != u32::MAX
+                && triangles[shown as usize]
+                    .iter()
+                    .any(|a| tri.contains(a));
+            let tolerance = 1.5 * v.frame.span / v.frame.size as f32;
+            if !touching
+                && (Frame::depth(at, v.view) < buf.depth[pixel] - tolerance
+                    || meeting.apart(triangles, shown, t))
+            {
                 continue; // hidden behind a nearer surface
             }
             // The least trusted pixel the sample reads: a bilinear sample beside an edge mixes across it.
@@ -487,6 +550,28 @@ pub fn bake_with(
         fill_share: fill_share / inside.max(1) as f64,
         confidence,
     })
+}
+
+/// The colour (RGB, 0–1) of `texture` at the point `bary` (barycentrics) of triangle `triangle` of a UV
+/// layout (`vt`, per-corner `ft`, origin top-left), from the nearest texel: for rendering a baked mesh.
+pub fn lookup(
+    texture: &RgbaImage,
+    vt: &[[f32; 2]],
+    ft: &[[u32; 3]],
+    triangle: u32,
+    bary: [f32; 3],
+) -> Vec3 {
+    let (tw, th) = (texture.width() as f32, texture.height() as f32);
+    let uv = ft[triangle as usize]
+        .iter()
+        .zip(bary)
+        .fold(Vec2::ZERO, |acc, (&i, b)| acc + Vec2::from(vt[i as usize]) * b);
+    let (x, y) = (
+        (uv.x * tw).clamp(0.0, tw - 1.0) as u32,
+        (uv.y * th).clamp(0.0, th - 1.0) as u32,
+    );
+    let p = texture.get_pixel(x, y).0;
+    Vec3::new(f32::from(p[0]), f32::from(p[1]), f32::from(p[2])) / 255.0
 }
 
 /// Colours every texel that is not `known` from its known 4-neighbours, ring by ring, at most `rings` times.

@@ -1,0 +1,250 @@
+//! The body's rules for baking a texture: which parts the fill keeps to themselves (the back of the head with
+//! the crown, each arm, hand, leg and foot), which limb vertex takes its mirror twin's colour when unseen, and that a
+//! predicted back view never paints the back of the head (it would carry the face there).
+
+use glam::Vec3;
+use manikin_texgan::atlas::BakeOptions;
+
+use crate::BodyMesh;
+
+/// Where the back view comes from, which decides how far the bake trusts it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BackSource {
+    /// A real view of the back (a render, a photo from behind): used everywhere it sees.
+    Seen,
+    /// Predicted from the front (the back-texture network, a mirrored front): kept off the back of the head,
+    /// which continues the colours of the crown seen from the front instead.
+    Predicted,
+}
+
+/// Fill regions of [`bake_options`].
+pub mod region {
+    /// Everything not below.
+    pub const BODY: u16 = 0;
+    /// The back of the head and the crown: filled from the top of the head only, never from the face.
+    pub const CROWN: u16 = 1;
+    /// The left hand (from the wrist).
+    pub const LEFT_HAND: u16 = 2;
+    /// The right hand.
+    pub const RIGHT_HAND: u16 = 3;
+    /// The left foot.
+    pub const LEFT_FOOT: u16 = 4;
+    /// The right foot.
+    pub const RIGHT_FOOT: u16 = 5;
+    /// The left arm, shoulder to wrist: its unseen underside never takes the torso's colours, nor the reverse.
+    pub const LEFT_ARM: u16 = 6;
+    /// The right arm.
+    pub const RIGHT_ARM: u16 = 7;
+    /// The left leg, hip to ankle.
+    pub const LEFT_LEG: u16 = 8;
+    /// The right leg.
+    pub const RIGHT_LEG: u16 = 9;
+}
+
+// SMPL-X joint numbers (the layout of every SMPL-X model, built-in or official).
+const L_HIP: usize = 1;
+const R_HIP: usize = 2;
+const L_KNEE: usize = 4;
+const R_KNEE: usize = 5;
+const L_ANKLE: usize = 7;
+const R_ANKLE: usize = 8;
+const L_FOOT: usize = 10;
+const R_FOOT: usize = 11;
+const HEAD: usize = 15;
+const L_SHOULDER: usize = 16;
+const R_SHOULDER: usize = 17;
+const L_ELBOW: usize = 18;
+const R_ELBOW: usize = 19;
+const L_WRIST: usize = 20;
+const R_WRIST: usize = 21;
+const JAW: usize = 22;
+const R_EYE: usize = 24;
+const L_HAND: std::ops::Range<usize> = 25..40;
+const R_HAND: std::ops::Range<usize> = 40..55;
+const SMPLX_JOINTS: usize = 55;
+
+/// The share of the head's height (chin to crown) above which the front view's head is hair or the top of
+/// the scalp: the colours the back of the head continues.
+const CROWN_FROM: f32 = 0.72;
+/// Heel and sole: ankle vertices this close to the floor belong to the foot.
+const SOLE_HEIGHT: f32 = 0.08;
+/// A mirror twin must lie this close to the mirrored position (metres, template frame).
+const TWIN_DISTANCE: f32 = 0.01;
+
+/// The [`BakeOptions`] for `mesh` baked from the views `[front, back]` in that order: the default trust and
+/// surface fill, with each vertex's main joint as its part (so a limb across the body is an occlusion edge),
+/// regions for the crown, hands and feet, mirror twins for the arms and legs, and (for a
+/// [`BackSource::Predicted`] back) the back view kept off the back of the head. A mesh whose skeleton is not
+/// SMPL-X's 55 joints gets the defaults alone.
+///
+/// ```
+/// use manikin_avatar::bake::{bake_options, region, BackSource};
+/// use manikin_avatar::BodyMesh;
+/// use manikin_smplx::{builtin, LoadOptions};
+/// let model = builtin::model(&LoadOptions::default())?;
+/// let mesh = BodyMesh::of_model(&model, &[], 0)?;
+/// let options = bake_options(&mesh, BackSource::Predicted);
+/// assert!(options.regions.contains(&region::CROWN) && options.regions.contains(&region::LEFT_HAND));
+/// assert!(options.exclude[1].iter().any(|&e| e), "the back view is kept off the back of the head");
+/// # Ok::<(), manikin_avatar::Error>(())
+/// ```
+pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
+    let nv = mesh.positions.len();
+    if mesh.layout.joints != SMPLX_JOINTS || nv == 0 {
+        return BakeOptions::default();
+    }
+    let template: Vec<Vec3> = (0..nv).map(|v| mesh.template(v)).collect();
+    let dominant: Vec<usize> = (0..nv)
+        .map(|v| {
+            let w = mesh.weights(v);
+            (0..w.len()).fold(0, |best, j| if w[j] > w[best] { j } else { best })
+        })
+        .collect();
+    let is_head = |j: usize| j == HEAD || (JAW..=R_EYE).contains(&j);
+    let head: Vec<usize> = (0..nv).filter(|&v| is_head(dominant[v])).collect();
+    let (chin, crown, centre_z) = if head.is_empty() {
+        (0.0, 0.0, 0.0)
+    } else {
+        let ys = head.iter().map(|&v| template[v].y);
+        let (lo, hi) = ys.fold((f32::MAX, f32::MIN), |(a, b), y| (a.min(y), b.max(y)));
+        let z = head.iter().map(|&v| template[v].z).sum::<f32>() / head.len() as f32;
+        (lo, hi, z)
+    };
+    let floor = template.iter().map(|p| p.y).fold(f32::MAX, f32::min);
+    let back_of_head = |v: usize| is_head(dominant[v]) && template[v].z < centre_z;
+    let regions = (0..nv)
+        .map(|v| {
+            let (j, p) = (dominant[v], template[v]);
+            let sole = p.y < floor + SOLE_HEIGHT;
+            if is_head(j) && (p.z < centre_z || p.y > chin + CROWN_FROM * (crown - chin)) {
+                region::CROWN
+            } else if j == L_WRIST || L_HAND.contains(&j) {
+                region::LEFT_HAND
+            } else if j == R_WRIST || R_HAND.contains(&j) {
+                region::RIGHT_HAND
+            } else if j == L_FOOT || (j == L_ANKLE && sole) {
+                region::LEFT_FOOT
+            } else if j == R_FOOT || (j == R_ANKLE && sole) {
+                region::RIGHT_FOOT
+            } else if j == L_SHOULDER || j == L_ELBOW {
+                region::LEFT_ARM
+            } else if j == R_SHOULDER || j == R_ELBOW {
+                region::RIGHT_ARM
+            } else if matches!(j, L_HIP | L_KNEE | L_ANKLE) {
+                region::LEFT_LEG
+            } else if matches!(j, R_HIP | R_KNEE | R_ANKLE) {
+                region::RIGHT_LEG
+            } else {
+                region::BODY
+            }
+        })
+        .collect();
+    let limb = |j: usize| {
+        matches!(
+            j,
+            L_HIP
+                | R_HIP
+                | L_KNEE
+                | R_KNEE
+                | L_ANKLE
+                | R_ANKLE
+                | L_FOOT
+                | R_FOOT
+                | L_SHOULDER
+                | R_SHOULDER
+                | L_ELBOW
+                | R_ELBOW
+                | L_WRIST
+                | R_WRIST
+        ) || L_HAND.contains(&j)
+            || R_HAND.contains(&j)
+    };
+    let twins = mirror_twins(&template);
+    let mirror = (0..nv)
+        .map(|v| twins[v].filter(|_| limb(dominant[v])))
+        .collect();
+    let exclude = match back {
+        BackSource::Seen => Vec::new(),
+        BackSource::Predicted => vec![Vec::new(), (0..nv).map(back_of_head).collect()],
+    };
+    BakeOptions {
+        exclude,
+        mirror,
+        parts: dominant.iter().map(|&j| j as u16).collect(),
+        regions,
+        ..BakeOptions::default()
+    }
+}
+
+/// For each vertex, the vertex nearest its mirror image across x = 0, if one lies within
+/// [`TWIN_DISTANCE`] (a grid of that cell size keeps it linear).
+fn mirror_twins(template: &[Vec3]) -> Vec<Option<u32>> {
+    use std::collections::HashMap;
+    let cell = |p: Vec3| (p / TWIN_DISTANCE).floor().as_ivec3();
+    let mut grid: HashMap<glam::IVec3, Vec<u32>> = HashMap::new();
+    for (v, &p) in template.iter().enumerate() {
+        grid.entry(cell(p)).or_default().push(v as u32);
+    }
+    template
+        .iter()
+        .map(|&p| {
+            let q = Vec3::new(-p.x, p.y, p.z);
+            let c = cell(q);
+            let mut best: Option<(f32, u32)> = None;
+            for dx in -1..=1 {
+                for dy in -1..=1 {
+                    for dz in -1..=1 {
+                        let Some(list) = grid.get(&(c + glam::IVec3::new(dx, dy, dz))) else {
+                            continue;
+                        };
+                        for &u in list {
+                            let d = template[u as usize].distance(q);
+                            if d <= TWIN_DISTANCE && best.is_none_or(|(bd, _)| d < bd) {
+                                best = Some((d, u));
+                            }
+                        }
+                    }
+                }
+            }
+            best.map(|(_, u)| u)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use manikin_smplx::{builtin, LoadOptions};
+
+    #[test]
+    fn twins_mirror_the_limbs_and_regions_split_the_head() {
+        let model = builtin::model(&LoadOptions::default()).unwrap();
+        let mesh = BodyMesh::of_model(&model, &[], 0).unwrap();
+        let o = bake_options(&mesh, BackSource::Seen);
+        assert!(o.exclude.is_empty());
+        let twinned = o.mirror.iter().flatten().count();
+        assert!(twinned > mesh.positions.len() / 4, "{twinned} limb twins");
+        for (v, t) in o.mirror.iter().enumerate() {
+            if let Some(t) = t {
+                let (a, b) = (mesh.template(v), mesh.template(*t as usize));
+                assert!((a.x + b.x).abs() < 0.011 && (a.y - b.y).abs() < 0.011, "{a} vs {b}");
+            }
+        }
+        // The crown region holds the top and back of the head, not the face.
+        let crown: Vec<Vec3> = (0..mesh.positions.len())
+            .filter(|&v| o.regions[v] == region::CROWN)
+            .map(|v| mesh.template(v))
+            .collect();
+        let top = crown.iter().map(|p| p.y).fold(f32::MIN, f32::max);
+        assert!(!crown.is_empty() && top > 0.4);
+        let front_low = crown.iter().filter(|p| p.z > 0.05 && p.y < top - 0.12).count();
+        assert_eq!(front_low, 0, "no face vertex in the crown region");
+        // Other skeletons: the defaults.
+        let mut other = mesh.clone();
+        other.layout.joints = 24;
+        assert_eq!(
+            bake_options(&other, BackSource::Predicted),
+            BakeOptions::default()
+        );
+    }
+}

@@ -1,0 +1,316 @@
+//! Baking on **synthetic** bodies with an arm across the torso, rendered front and back (flat, so the true
+//! texture is known exactly): the body's bake rules against the plain projection — texture error over the body,
+//! which part each torso texel took its colour from (label maps), how much is filled and how well, and whether a
+//! face reaches the back of the head.
+
+use glam::{Vec2, Vec3};
+use manikin::avatar::bake::{bake_options, BackSource};
+use manikin::avatar::{uv_layout, BodyMesh};
+use manikin::smplx::{builtin, LoadOptions, Model, Params};
+use manikin::texgan::atlas::{bake_with, Atlas, BakeOptions, Projected};
+use manikin::texgan::dataset::{mirrored, Outfit};
+use manikin::texgan::render::{render, Frame, Shading, View};
+use manikin::io::RgbaImage;
+
+const SIDE: u32 = 512;
+const ATLAS: u32 = 512;
+const R_ARM: [usize; 3] = [17, 19, 21];
+
+/// The right forearm across the belly, the left arm down; `variant` turns the elbow a little.
+fn arm_across(model: &Model, variant: u32) -> Params {
+    let mut p = builtin::sample_params(model, u64::from(variant));
+    let mut body_pose = vec![0.0f32; p.body_pose.len()];
+    let twist = 0.08 * variant as f32;
+    body_pose[(17 - 1) * 3..(17 - 1) * 3 + 3].copy_from_slice(&[0.1, 0.0, 1.3]);
+    body_pose[(19 - 1) * 3..(19 - 1) * 3 + 3].copy_from_slice(&[0.0, 0.63 + twist, 1.93]);
+    body_pose[(16 - 1) * 3 + 2] = -1.2;
+    p.body_pose = body_pose;
+    p.global_orient = [0.0; 3];
+    p
+}
+
+fn dominant(mesh: &BodyMesh, v: usize) -> usize {
+    let w = mesh.weights(v);
+    (0..w.len()).fold(0, |b, j| if w[j] > w[b] { j } else { b })
+}
+
+/// Per atlas texel (row-major) the rest point under it and the triangle, where the layout covers it.
+fn texel_points(mesh: &BodyMesh, vt: &[[f32; 2]], ft: &[[u32; 3]]) -> Vec<Option<(Vec3, u32)>> {
+    let n = ATLAS as usize;
+    let mut out = vec![None; n * n];
+    for (t, uv) in ft.iter().enumerate() {
+        let q = uv.map(|i| Vec2::from(vt[i as usize]) * n as f32);
+        let area = (q[1] - q[0]).perp_dot(q[2] - q[0]);
+        if area.abs() < 1e-12 {
+            continue;
+        }
+        let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
+        let hi = q[0].max(q[1]).max(q[2]).ceil().min(Vec2::splat(n as f32 - 1.0));
+        for y in lo.y as usize..=hi.y as usize {
+            for x in lo.x as usize..=hi.x as usize {
+                let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                let b0 = (q[1] - c).perp_dot(q[2] - c) / area;
+                let b1 = (q[2] - c).perp_dot(q[0] - c) / area;
+                let b2 = 1.0 - b0 - b1;
+                if b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0 {
+                    let tri = mesh.triangles[t];
+                    let at = mesh.template(tri[0] as usize) * b0
+                        + mesh.template(tri[1] as usize) * b1
+                        + mesh.template(tri[2] as usize) * b2;
+                    out[y * n + x] = Some((at, t as u32));
+                }
+            }
+        }
+    }
+    out
+}
+
+fn rgb(img: &RgbaImage, i: usize) -> Vec3 {
+    let p = img.get_pixel(i as u32 % ATLAS, i as u32 / ATLAS).0;
+    Vec3::new(f32::from(p[0]), f32::from(p[1]), f32::from(p[2]))
+}
+
+/// PSNR (dB, 0–255) over the texels `keep` selects.
+fn psnr_over(a: &RgbaImage, truth: &[Vec3], keep: impl Fn(usize) -> bool) -> (f64, usize) {
+    let (mut sq, mut n) = (0.0f64, 0usize);
+    for (i, t) in truth.iter().enumerate() {
+        if keep(i) {
+            sq += f64::from((rgb(a, i) - *t).length_squared());
+            n += 1;
+        }
+    }
+    let mse = sq / (3 * n.max(1)) as f64;
+    (10.0 * (255.0f64.powi(2) / mse.max(1e-9)).log10(), n)
+}
+
+struct Scene {
+    mesh: BodyMesh,
+    /// The body baked onto.
+    posed: Vec<Vec3>,
+    /// The body the views show.
+    drawn: Vec<Vec3>,
+    vt: Vec<[f32; 2]>,
+    ft: Vec<[u32; 3]>,
+    frame: Frame,
+}
+
+impl Scene {
+    fn new(model: &Model, params: &Params) -> Self {
+        let mesh = BodyMesh::of_model(model, &params.betas, 0).unwrap();
+        let posed = model.forward(params).unwrap().vertices;
+        let (vt, ft) = uv_layout(&mesh);
+        let frame = Frame::fit(&posed, SIDE, 0.03);
+        Self {
+            mesh,
+            drawn: posed.clone(),
+            posed,
+            vt,
+            ft,
+            frame,
+        }
+    }
+
+    /// The views drawn from the body in `params` instead, as a photo shows a person the fitted body only
+    /// approximates (the fit off by a few pixels and degrees).
+    fn drawn_from(mut self, model: &Model, params: &Params) -> Self {
+        self.drawn = model.forward(params).unwrap().vertices;
+        self
+    }
+
+    /// Front and back views of a per-vertex-of-rest colour rule, flat.
+    fn views(&self, paint: &dyn Fn(Vec3, u32) -> Vec3) -> (RgbaImage, RgbaImage) {
+        let colour = |t: u32, b: [f32; 3]| {
+            let tri = self.mesh.triangles[t as usize];
+            let at = (0..3).map(|k| self.mesh.template(tri[k] as usize) * b[k]).sum::<Vec3>();
+            paint(at, t)
+        };
+        let draw = |view| {
+            let r = render(
+                &self.drawn,
+                &self.mesh.triangles,
+                &self.frame,
+                view,
+                Shading::Flat,
+                &colour,
+            );
+            manikin::texgan::dataset::masked(&r.image, &r.mask)
+        };
+        (draw(View::Front), draw(View::Back))
+    }
+
+    fn bake(&self, front: &RgbaImage, back: &RgbaImage, options: &BakeOptions) -> Atlas {
+        let views = [
+            Projected {
+                view: View::Front,
+                image: front,
+                frame: self.frame,
+            },
+            Projected {
+                view: View::Back,
+                image: back,
+                frame: self.frame,
+            },
+        ];
+        bake_with(
+            &self.posed,
+            &self.mesh.triangles,
+            &self.vt,
+            &self.ft,
+            &views,
+            ATLAS,
+            ATLAS,
+            options,
+        )
+        .unwrap()
+    }
+}
+
+/// The same body as a fit would give it: limbs a couple of degrees off and the whole body shifted by about
+/// one and a half pixels.
+fn misfit(params: &Params) -> Params {
+    let mut p = params.clone();
+    for (k, j) in [16usize, 17, 18, 19, 1, 2, 4, 5].iter().enumerate() {
+        p.body_pose[(j - 1) * 3 + k % 3] += if k % 2 == 0 { 0.04 } else { -0.04 };
+    }
+    p.transl[0] += 0.006;
+    p
+}
+
+#[test]
+fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let mut gains = [Vec::new(), Vec::new()];
+    for variant in 0..4u32 {
+        for fit_error in [false, true] {
+            let params = arm_across(&model, variant);
+            let scene = Scene::new(&model, &params);
+            let scene = if fit_error {
+                scene.drawn_from(&model, &misfit(&params))
+            } else {
+                scene
+            };
+            let case = format!(
+                "body {variant} ({})",
+                if fit_error { "views of a misfit body" } else { "exact views" }
+            );
+            let outfit = Outfit::new(3 + 7 * variant, variant);
+            let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
+            let truth: Vec<Vec3> = points
+                .iter()
+                .map(|p| p.map_or(Vec3::ZERO, |(at, _)| outfit.paint(at) * 255.0))
+                .collect();
+            let (front, back) = scene.views(&|at, _| outfit.paint(at));
+            let rules = bake_options(&scene.mesh, BackSource::Seen);
+            let plain = scene.bake(&front, &back, &BakeOptions::plain());
+            let ruled = scene.bake(&front, &back, &rules);
+            let body = |i: usize| points[i].is_some();
+            let (db_plain, n) = psnr_over(&plain.image, &truth, body);
+            let (db_ruled, _) = psnr_over(&ruled.image, &truth, body);
+            let conf = |i: usize| ruled.confidence[i].unwrap_or(0.0);
+            let (db_seen, _) = psnr_over(&ruled.image, &truth, |i| body(i) && conf(i) >= 1.0);
+            let (db_fill, n_fill) = psnr_over(&ruled.image, &truth, |i| body(i) && conf(i) == 0.0);
+            println!(
+                "{case}: atlas PSNR over {n} body texels {db_plain:.2} dB plain, {db_ruled:.2} dB with the \
+                 body's rules ({:+.2}); seen {:.1} %, filled only {:.1} % at {db_fill:.2} dB vs fully seen \
+                 {db_seen:.2} dB; fill share {:.1} %",
+                db_ruled - db_plain,
+                100.0 * ruled.seen,
+                100.0 * n_fill as f64 / n as f64,
+                100.0 * ruled.fill_share
+            );
+            gains[usize::from(fit_error)].push(db_ruled - db_plain);
+            if let Ok(dir) = std::env::var("BAKE_PICTURES") {
+                let tag = format!("{variant}{}", if fit_error { "m" } else { "" });
+                plain.image.save(format!("{dir}/plain{tag}.png")).unwrap();
+                ruled.image.save(format!("{dir}/ruled{tag}.png")).unwrap();
+                front.save(format!("{dir}/front{tag}.png")).unwrap();
+            }
+
+            // Label maps: the right arm red, everything else green; which torso texels took the arm's colour?
+            let arm: Vec<bool> = (0..scene.mesh.triangles.len())
+                .map(|t| {
+                    scene.mesh.triangles[t]
+                        .iter()
+                        .any(|&v| R_ARM.contains(&dominant(&scene.mesh, v as usize)))
+                })
+                .collect();
+            let (lf, lb) = scene.views(&|_, t| if arm[t as usize] { Vec3::X } else { Vec3::Y });
+            let torso = |i: usize| {
+                points[i].is_some_and(|(at, t)| {
+                    !arm[t as usize] && at.x.abs() < 0.13 && at.y > -0.38 && at.y < 0.15
+                })
+            };
+            let stolen = |a: &Atlas| {
+                (0..truth.len())
+                    .filter(|&i| torso(i) && rgb(&a.image, i).x > 25.0)
+                    .count()
+            };
+            let (s_plain, s_ruled) = (
+                stolen(&scene.bake(&lf, &lb, &BakeOptions::plain())),
+                stolen(&scene.bake(&lf, &lb, &rules)),
+            );
+            println!("{case}: torso texels coloured by the arm: {s_plain} plain, {s_ruled} with the rules");
+            assert!(s_plain > 0, "{case}: the label check finds what the plain bake does");
+            if !fit_error {
+                assert_eq!(s_ruled, 0, "{case}: the arm's colour on the torso");
+            }
+        }
+    }
+    let mean = |g: &[f64]| g.iter().sum::<f64>() / g.len() as f64;
+    println!(
+        "mean gain of the rules: {:+.2} dB on exact views, {:+.2} dB on views of a misfit body",
+        mean(&gains[0]),
+        mean(&gains[1])
+    );
+}
+
+#[test]
+fn a_face_in_the_predicted_back_never_reaches_the_back_of_the_head() {
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let scene = Scene::new(&model, &arm_across(&model, 1));
+    let head = |v: usize| {
+        let j = dominant(&scene.mesh, v);
+        j == 15 || (22..=24).contains(&j)
+    };
+    let head_vertices: Vec<usize> = (0..scene.mesh.positions.len()).filter(|&v| head(v)).collect();
+    let centre_z = head_vertices.iter().map(|&v| scene.mesh.template(v).z).sum::<f32>()
+        / head_vertices.len() as f32;
+    let (chin, crown) = head_vertices
+        .iter()
+        .map(|&v| scene.mesh.template(v).y)
+        .fold((f32::MAX, f32::MIN), |(a, b), y| (a.min(y), b.max(y)));
+    // Face labels (blue) where eyes, nose and mouth are; the rest of the head white, the body grey.
+    let is_face = |at: Vec3| at.z > centre_z + 0.04 && at.y < chin + 0.62 * (crown - chin);
+    let on_head = |t: u32| scene.mesh.triangles[t as usize].iter().all(|&v| head(v as usize));
+    let (front, _) = scene.views(&|at, t| {
+        if !on_head(t) {
+            Vec3::splat(0.5)
+        } else if is_face(at) {
+            Vec3::Z
+        } else {
+            Vec3::ONE
+        }
+    });
+    // The weakest back predictor: the front mirrored, which carries the face to the back of the head.
+    let back = mirrored(&front);
+    let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
+    let back_of_head = |i: usize| points[i].is_some_and(|(at, t)| on_head(t) && at.z < centre_z - 0.01);
+    let faces = |a: &Atlas| {
+        (0..points.len())
+            .filter(|&i| {
+                let c = rgb(&a.image, i);
+                back_of_head(i) && c.z - c.x > 60.0
+            })
+            .count()
+    };
+    let plain = faces(&scene.bake(&front, &back, &BakeOptions::plain()));
+    let ruled = faces(&scene.bake(
+        &front,
+        &back,
+        &bake_options(&scene.mesh, BackSource::Predicted),
+    ));
+    let total = (0..points.len()).filter(|&i| back_of_head(i)).count();
+    println!("face texels on the back of the head ({total} texels): {plain} plain, {ruled} with the rules");
+    assert!(plain > total / 20, "the mirrored back does carry the face: {plain}");
+    assert_eq!(ruled, 0);
+}
