@@ -6,11 +6,11 @@
 use glam::{Vec2, Vec3};
 use manikin::avatar::bake::{bake_options, BackSource};
 use manikin::avatar::{uv_layout, BodyMesh};
+use manikin::io::RgbaImage;
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
 use manikin::texgan::atlas::{bake_with, Atlas, BakeOptions, Projected};
 use manikin::texgan::dataset::{mirrored, Outfit};
 use manikin::texgan::render::{render, Frame, Shading, View};
-use manikin::io::RgbaImage;
 
 const SIDE: u32 = 512;
 const ATLAS: u32 = 512;
@@ -45,7 +45,11 @@ fn texel_points(mesh: &BodyMesh, vt: &[[f32; 2]], ft: &[[u32; 3]]) -> Vec<Option
             continue;
         }
         let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
-        let hi = q[0].max(q[1]).max(q[2]).ceil().min(Vec2::splat(n as f32 - 1.0));
+        let hi = q[0]
+            .max(q[1])
+            .max(q[2])
+            .ceil()
+            .min(Vec2::splat(n as f32 - 1.0));
         for y in lo.y as usize..=hi.y as usize {
             for x in lo.x as usize..=hi.x as usize {
                 let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
@@ -121,7 +125,9 @@ impl Scene {
     fn views(&self, paint: &dyn Fn(Vec3, u32) -> Vec3) -> (RgbaImage, RgbaImage) {
         let colour = |t: u32, b: [f32; 3]| {
             let tri = self.mesh.triangles[t as usize];
-            let at = (0..3).map(|k| self.mesh.template(tri[k] as usize) * b[k]).sum::<Vec3>();
+            let at = (0..3)
+                .map(|k| self.mesh.template(tri[k] as usize) * b[k])
+                .sum::<Vec3>();
             paint(at, t)
         };
         let draw = |view| {
@@ -191,7 +197,11 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
             };
             let case = format!(
                 "body {variant} ({})",
-                if fit_error { "views of a misfit body" } else { "exact views" }
+                if fit_error {
+                    "views of a misfit body"
+                } else {
+                    "exact views"
+                }
             );
             let outfit = Outfit::new(3 + 7 * variant, variant);
             let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
@@ -250,7 +260,10 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
                 stolen(&scene.bake(&lf, &lb, &rules)),
             );
             println!("{case}: torso texels coloured by the arm: {s_plain} plain, {s_ruled} with the rules");
-            assert!(s_plain > 0, "{case}: the label check finds what the plain bake does");
+            assert!(
+                s_plain > 0,
+                "{case}: the label check finds what the plain bake does"
+            );
             if !fit_error {
                 assert_eq!(s_ruled, 0, "{case}: the arm's colour on the torso");
             }
@@ -272,8 +285,13 @@ fn a_face_in_the_predicted_back_never_reaches_the_back_of_the_head() {
         let j = dominant(&scene.mesh, v);
         j == 15 || (22..=24).contains(&j)
     };
-    let head_vertices: Vec<usize> = (0..scene.mesh.positions.len()).filter(|&v| head(v)).collect();
-    let centre_z = head_vertices.iter().map(|&v| scene.mesh.template(v).z).sum::<f32>()
+    let head_vertices: Vec<usize> = (0..scene.mesh.positions.len())
+        .filter(|&v| head(v))
+        .collect();
+    let centre_z = head_vertices
+        .iter()
+        .map(|&v| scene.mesh.template(v).z)
+        .sum::<f32>()
         / head_vertices.len() as f32;
     let (chin, crown) = head_vertices
         .iter()
@@ -281,7 +299,11 @@ fn a_face_in_the_predicted_back_never_reaches_the_back_of_the_head() {
         .fold((f32::MAX, f32::MIN), |(a, b), y| (a.min(y), b.max(y)));
     // Face labels (blue) where eyes, nose and mouth are; the rest of the head white, the body grey.
     let is_face = |at: Vec3| at.z > centre_z + 0.04 && at.y < chin + 0.62 * (crown - chin);
-    let on_head = |t: u32| scene.mesh.triangles[t as usize].iter().all(|&v| head(v as usize));
+    let on_head = |t: u32| {
+        scene.mesh.triangles[t as usize]
+            .iter()
+            .all(|&v| head(v as usize))
+    };
     let (front, _) = scene.views(&|at, t| {
         if !on_head(t) {
             Vec3::splat(0.5)
@@ -294,7 +316,8 @@ fn a_face_in_the_predicted_back_never_reaches_the_back_of_the_head() {
     // The weakest back predictor: the front mirrored, which carries the face to the back of the head.
     let back = mirrored(&front);
     let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
-    let back_of_head = |i: usize| points[i].is_some_and(|(at, t)| on_head(t) && at.z < centre_z - 0.01);
+    let back_of_head =
+        |i: usize| points[i].is_some_and(|(at, t)| on_head(t) && at.z < centre_z - 0.01);
     let faces = |a: &Atlas| {
         (0..points.len())
             .filter(|&i| {
@@ -311,6 +334,9 @@ fn a_face_in_the_predicted_back_never_reaches_the_back_of_the_head() {
     ));
     let total = (0..points.len()).filter(|&i| back_of_head(i)).count();
     println!("face texels on the back of the head ({total} texels): {plain} plain, {ruled} with the rules");
-    assert!(plain > total / 20, "the mirrored back does carry the face: {plain}");
+    assert!(
+        plain > total / 20,
+        "the mirrored back does carry the face: {plain}"
+    );
     assert_eq!(ruled, 0);
 }

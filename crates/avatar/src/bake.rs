@@ -227,7 +227,10 @@ mod tests {
         for (v, t) in o.mirror.iter().enumerate() {
             if let Some(t) = t {
                 let (a, b) = (mesh.template(v), mesh.template(*t as usize));
-                assert!((a.x + b.x).abs() < 0.011 && (a.y - b.y).abs() < 0.011, "{a} vs {b}");
+                assert!(
+                    (a.x + b.x).abs() < 0.011 && (a.y - b.y).abs() < 0.011,
+                    "{a} vs {b}"
+                );
             }
         }
         // The crown region holds the top and back of the head, not the face.
@@ -237,7 +240,10 @@ mod tests {
             .collect();
         let top = crown.iter().map(|p| p.y).fold(f32::MIN, f32::max);
         assert!(!crown.is_empty() && top > 0.4);
-        let front_low = crown.iter().filter(|p| p.z > 0.05 && p.y < top - 0.12).count();
+        let front_low = crown
+            .iter()
+            .filter(|p| p.z > 0.05 && p.y < top - 0.12)
+            .count();
         assert_eq!(front_low, 0, "no face vertex in the crown region");
         // Other skeletons: the defaults.
         let mut other = mesh.clone();

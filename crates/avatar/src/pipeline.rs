@@ -798,11 +798,14 @@ pub fn reprojection(
 ) -> Option<Reprojection> {
     use manikin_texgan::metrics::{ssim, Planes};
     let (w, h) = image.dimensions();
-    if mask.dimensions() != (w, h) || drawn.dimensions() != (w, h) || drawn_mask.dimensions() != (w, h)
+    if mask.dimensions() != (w, h)
+        || drawn.dimensions() != (w, h)
+        || drawn_mask.dimensions() != (w, h)
     {
         return None;
     }
-    let both = |x: u32, y: u32| mask.get_pixel(x, y).0[0] > 127 && drawn_mask.get_pixel(x, y).0[0] > 127;
+    let both =
+        |x: u32, y: u32| mask.get_pixel(x, y).0[0] > 127 && drawn_mask.get_pixel(x, y).0[0] > 127;
     let (mut sq, mut n) = (0.0f64, 0usize);
     let (mut lo, mut hi) = ([w, h], [0u32, 0u32]);
     for (x, y, p) in image.enumerate_pixels() {
@@ -828,7 +831,10 @@ pub fn reprojection(
         10.0 * (255.0f64 * 255.0 / mse).log10()
     };
     // SSIM on the mask's box, the image kept wherever the drawn body is not compared.
-    let (bw, bh) = ((hi[0] - lo[0]).max(11).min(w), (hi[1] - lo[1]).max(11).min(h));
+    let (bw, bh) = (
+        (hi[0] - lo[0]).max(11).min(w),
+        (hi[1] - lo[1]).max(11).min(h),
+    );
     let (x0, y0) = (lo[0].min(w - bw), lo[1].min(h - bh));
     let crop = |f: &dyn Fn(u32, u32) -> manikin_io::Rgba<u8>| {
         RgbaImage::from_fn(bw, bh, |x, y| f(x0 + x, y0 + y))

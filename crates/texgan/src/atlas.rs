@@ -192,7 +192,13 @@ impl<'a> Meeting<'a> {
 
     /// The part a triangle belongs to (its first corner's).
     fn part(&self, triangles: &[[u32; 3]], t: u32) -> Option<u16> {
-        (t != u32::MAX && !self.parts.is_empty()).then(|| self.parts[triangles[t as usize][0] as usize])
+        (t != u32::MAX && !self.parts.is_empty())
+            .then(|| self.parts[triangles[t as usize][0] as usize])
+    }
+
+    /// Whether two triangles belong to one part.
+    fn same(&self, triangles: &[[u32; 3]], t: u32, u: u32) -> bool {
+        matches!((self.part(triangles, t), self.part(triangles, u)), (Some(a), Some(b)) if a == b)
     }
 
     /// Whether two triangles seen side by side belong to parts that are not neighbours on the mesh.
@@ -219,7 +225,8 @@ fn view_buffers(
         Shading::Flat,
         &|_, _| Vec3::ONE,
     );
-    let (depth, hit): (Vec<f32>, Vec<u32>) = (drawn.depth, drawn.hits.iter().map(|h| h.0).collect());
+    let (depth, hit): (Vec<f32>, Vec<u32>) =
+        (drawn.depth, drawn.hits.iter().map(|h| h.0).collect());
     let n = v.frame.size as usize;
     let margin = edge_margin * n as f32;
     if margin < 0.5 {
@@ -232,30 +239,37 @@ fn view_buffers(
     // A jump of more than a few pixels' depth between neighbours is an occlusion edge, not a slope.
     let jump = 4.0 * v.frame.span / n as f32;
     let hole = |x: usize, y: usize| {
-        let i = y * n + x;
-        depth[i] == f32::NEG_INFINITY
+        depth[y * n + x] == f32::NEG_INFINITY
             || (x as u32) >= v.image.width()
             || (y as u32) >= v.image.height()
             || v.image.get_pixel(x as u32, y as u32).0[3] == 0
+    };
+    // Neighbouring pixels on one stretch of surface show touching triangles or (given parts) one part,
+    // however steep the slope; two surfaces meet at a jump in depth, or where parts that are no neighbours on
+    // the mesh lie side by side.
+    let touching = |a: u32, b: u32| {
+        a == b
+            || (a != u32::MAX
+                && b != u32::MAX
+                && triangles[a as usize]
+                    .iter()
+                    .any(|v| triangles[b as usize].contains(v)))
+    };
+    let split = |i: usize, j: usize| {
+        let (a, b) = (hit[i], hit[j]);
+        !touching(a, b)
+            && (meeting.apart(triangles, a, b)
+                || (!meeting.same(triangles, a, b) && (depth[i] - depth[j]).abs() > jump))
     };
     let mut dist = vec![f32::INFINITY; n * n];
     for y in 0..n {
         for x in 0..n {
             let i = y * n + x;
             let edge = hole(x, y)
-                || [(1usize, 0usize), (0, 1)].iter().any(|&(dx, dy)| {
-                    let (xx, yy) = (x + dx, y + dy);
-                    xx < n && yy < n && {
-                        let j = yy * n + xx;
-                        (depth[j] - depth[i]).abs() > jump || meeting.apart(triangles, hit[i], hit[j])
-                    }
-                })
-                || (x > 0
-                    && ((depth[i - 1] - depth[i]).abs() > jump
-                        || meeting.apart(triangles, hit[i], hit[i - 1])))
-                || (y > 0
-                    && ((depth[i - n] - depth[i]).abs() > jump
-                        || meeting.apart(triangles, hit[i], hit[i - n])));
+                || (x + 1 < n && split(i, i + 1))
+                || (y + 1 < n && split(i, i + n))
+                || (x > 0 && split(i, i - 1))
+                || (y > 0 && split(i, i - n));
             if edge {
                 dist[i] = 0.0;
             }
@@ -463,10 +477,8 @@ pub fn bake_with(
             // at about the same depth (an arm resting on the belly is a nearer surface).
             let pixel = (iy * size + ix) as usize;
             let shown = buf.hit[pixel];
-            let touching = shown != u32::MAX
-                && triangles[shown as usize]
-                    .iter()
-                    .any(|a| tri.contains(a));
+            let touching =
+                shown != u32::MAX && triangles[shown as usize].iter().any(|a| tri.contains(a));
             let tolerance = 1.5 * v.frame.span / v.frame.size as f32;
             if !touching
                 && (Frame::depth(at, v.view) < buf.depth[pixel] - tolerance
@@ -565,7 +577,9 @@ pub fn lookup(
     let uv = ft[triangle as usize]
         .iter()
         .zip(bary)
-        .fold(Vec2::ZERO, |acc, (&i, b)| acc + Vec2::from(vt[i as usize]) * b);
+        .fold(Vec2::ZERO, |acc, (&i, b)| {
+            acc + Vec2::from(vt[i as usize]) * b
+        });
     let (x, y) = (
         (uv.x * tw).clamp(0.0, tw - 1.0) as u32,
         (uv.y * th).clamp(0.0, th - 1.0) as u32,
