@@ -114,11 +114,18 @@ fn a_real_photo_alone_makes_an_avatar() {
         fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.75,
         "{fit:?}"
     );
+    // The bake keeps the predicted back off the back of the head and trusts no view at depth and mask edges:
+    // 0.67 of the layout seen (0.80 with the plain projection, `BakeOptions::plain`).
     assert!(
-        avatar.summary.texture_seen > 0.75,
+        avatar.summary.texture_seen > 0.6,
         "{}",
         avatar.summary.texture_seen
-    ); // 0.80 when written
+    );
+    let redrawn = avatar
+        .summary
+        .front_reprojection
+        .expect("a front to compare");
+    assert!(redrawn.psnr > 18.0 && redrawn.ssim > 0.8, "{redrawn:?}");
     println!("basketball1.png: {fit:?}");
 }
 

@@ -3,7 +3,7 @@
 
 use glam::{Vec2, Vec3};
 use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin::texgan::atlas::{bake, Projected};
+use manikin::texgan::atlas::{bake_with, BakeOptions, Projected};
 use manikin::texgan::dataset::{render_pair, Outfit};
 use manikin::texgan::metrics::{psnr, Planes};
 use manikin::texgan::render::{render, Shading, View};
@@ -39,21 +39,38 @@ fn the_baked_atlas_reproduces_both_views() {
             frame: pair.frame,
         },
     ];
-    let atlas = bake(
-        &body.vertices,
-        model.faces(),
-        &uv.vt,
-        &uv.ft,
-        &views,
-        512,
-        256,
-    )
-    .unwrap();
-    assert!(
-        atlas.seen > 0.85,
-        "only {:.1} % of the texels seen",
-        100.0 * atlas.seen
-    );
+    // The plain projection sees nearly all of the layout; the default trusts no view edge-on or at an edge.
+    for (options, least) in [(BakeOptions::plain(), 0.85), (BakeOptions::default(), 0.8)] {
+        let atlas = bake_with(
+            &body.vertices,
+            model.faces(),
+            &uv.vt,
+            &uv.ft,
+            &views,
+            512,
+            256,
+            &options,
+        )
+        .unwrap();
+        assert!(
+            atlas.seen > least,
+            "only {:.1} % of the texels seen",
+            100.0 * atlas.seen
+        );
+        redraw(&atlas, &pair);
+    }
+}
+
+fn redraw(atlas: &manikin::texgan::atlas::Atlas, pair: &manikin::texgan::dataset::Pair) {
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let uv = model.uv().unwrap();
+    let p = builtin::sample_params(&model, 7);
+    let body = model
+        .forward(&Params {
+            global_orient: [0.0; 3],
+            ..p
+        })
+        .unwrap();
     let texture = |t: u32, b: [f32; 3]| {
         let f = uv.ft[t as usize];
         let at = (0..3)
