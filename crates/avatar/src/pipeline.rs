@@ -767,19 +767,23 @@ fn texture(
         size,
         &bake_options(mesh, BackSource::Predicted),
     )?;
+    // From the camera the bake settled on (the keypoints' frame moved to the mask's outline).
     let again = render(
         &photo_pose,
         &mesh.triangles,
-        &front.frame,
+        &front.frame.moved(View::Front, atlas.shifts[0]),
         View::Front,
         Shading::Flat,
         &|tri, bary| lookup(&atlas.image, vt, ft, tri, bary),
     );
     let reprojection = reprojection(&front.image, &front.mask, &again.image, &again.mask);
     let how = format!(
-        "{size}² atlas, {:.1} % of the layout seen, {:.1} % of its colour filled{}",
+        "{size}² atlas, {:.1} % of the layout seen, {:.1} % of its colour filled, front moved by ({:.1}, {:.1}) px \
+         to the body's outline{}",
         100.0 * atlas.seen,
         100.0 * atlas.fill_share,
+        atlas.shifts[0][0],
+        atlas.shifts[0][1],
         reprojection.map_or(String::new(), |r| format!(
             "; redrawn front {:.2} dB PSNR, SSIM {:.3}",
             r.psnr, r.ssim

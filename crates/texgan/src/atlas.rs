@@ -57,11 +57,19 @@ pub enum Fill {
 /// empty by default; the body assembly knows which vertices are heads, hands and limbs and sets them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BakeOptions {
-    /// Width of the band along depth edges (silhouettes, an arm in front of the torso) and mask edges in which
-    /// a view's pixels are trusted less, as a fraction of the view's side: a fitted body never meets the photo
-    /// exactly there, and a sample across such an edge takes the other surface's or the background's colour.
-    /// The trust rises linearly from 0 at the edge to 1 at this distance; 0 turns the band off.
+    /// Width of the band along occlusion edges (an arm in front of the torso: a depth jump, or parts side by
+    /// side that do not meet on the mesh) in which a view's pixels are trusted less, as a fraction of the
+    /// view's side: a fitted body never meets the photo exactly there, and a sample across such an edge takes
+    /// the other surface's colour. The trust rises linearly from 0 at the edge to 1 at this distance; 0 turns
+    /// the band off.
     pub edge_margin: f32,
+    /// How far the view's mask and the body's outline are eroded, as a fraction of the view's side: pixels this
+    /// close to the background are not used (a mask edge holds some background). 0 turns it off.
+    pub mask_erosion: f32,
+    /// Each view is shifted by up to this (fraction of its side) to where the body's outline best meets the
+    /// view's mask (largest intersection over union, to a tenth of a pixel): a fitted body sits a pixel or two
+    /// off its photo, and every texel would take its neighbour's colour. 0 keeps the frames as given.
+    pub align: f32,
     /// Views that face a surface point less squarely than this (cosine of the angle to the view direction)
     /// give it nothing: a grazing view smears one pixel over a long strip of surface.
     pub min_facing: f32,
@@ -86,6 +94,8 @@ impl Default for BakeOptions {
     fn default() -> Self {
         Self {
             edge_margin: 0.005,
+            mask_erosion: 0.002,
+            align: 0.01,
             min_facing: 0.15,
             fill: Fill::Surface,
             exclude: Vec::new(),
@@ -97,10 +107,13 @@ impl Default for BakeOptions {
 }
 
 impl BakeOptions {
-    /// Projection with visibility and facing weights only: no edge band, no grazing cut-off, ring fill.
+    /// Projection with visibility and facing weights only: no edge band or erosion, no grazing cut-off, ring
+    /// fill.
     pub fn plain() -> Self {
         Self {
             edge_margin: 0.0,
+            mask_erosion: 0.0,
+            align: 0.0,
             min_facing: 0.0,
             fill: Fill::Rings,
             ..Self::default()
@@ -120,6 +133,9 @@ pub struct Atlas {
     /// Per texel (row-major), how much of its colour comes from the views (1) rather than from the fill (0);
     /// `None` outside the mesh's layout.
     pub confidence: Vec<Option<f32>>,
+    /// How far each view was moved to meet the body's outline ([`BakeOptions::align`]), pixels (x right, y
+    /// down in the view's image).
+    pub shifts: Vec<[f32; 2]>,
 }
 
 /// A view facing a surface point this squarely (cosine squared: 72.5° from its normal) is trusted alone; less
@@ -128,6 +144,7 @@ const FULL_WEIGHT: f32 = 0.09;
 /// Unseen atlas texels around the layout get colour this many rings out, so filtering and mipmaps at UV
 /// island borders show no dark seams.
 const BORDER_RINGS: usize = 8;
+const CONF_FULL: f32 = 0.02;
 
 /// The 2 × 2 pixels a bilinear sample at `p` reads, with their weights.
 fn footprint(p: Vec2) -> [(i64, i64, f32); 4] {
@@ -161,8 +178,8 @@ fn sample(img: &RgbaImage, p: Vec2) -> Option<Vec3> {
     (wsum > 1e-6).then(|| acc / wsum)
 }
 
-/// One view's depth buffer and, per pixel, how far it is from an edge: trust 0 on the background, on a mask
-/// hole and on both sides of a depth jump, rising to 1 at `margin` pixels.
+/// One view's depth and triangle buffers and, per pixel, how far to trust it: 0 on both sides of an occlusion
+/// edge rising to 1 at the edge margin, and 0 within the erosion of the background or a mask hole.
 struct ViewBuffers {
     depth: Vec<f32>,
     /// The triangle seen at each pixel (`u32::MAX` for none).
@@ -214,7 +231,7 @@ fn view_buffers(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     v: &Projected,
-    edge_margin: f32,
+    options: &BakeOptions,
     meeting: &Meeting,
 ) -> ViewBuffers {
     let drawn = render(
@@ -228,8 +245,9 @@ fn view_buffers(
     let (depth, hit): (Vec<f32>, Vec<u32>) =
         (drawn.depth, drawn.hits.iter().map(|h| h.0).collect());
     let n = v.frame.size as usize;
-    let margin = edge_margin * n as f32;
-    if margin < 0.5 {
+    let margin = options.edge_margin * n as f32;
+    let erosion = options.mask_erosion * n as f32;
+    if margin < 0.5 && erosion < 0.5 {
         return ViewBuffers {
             depth,
             hit,
@@ -261,22 +279,39 @@ fn view_buffers(
             && (meeting.apart(triangles, a, b)
                 || (!meeting.same(triangles, a, b) && (depth[i] - depth[j]).abs() > jump))
     };
-    let mut dist = vec![f32::INFINITY; n * n];
+    let mut to_edge = vec![f32::INFINITY; n * n];
+    let mut to_hole = vec![f32::INFINITY; n * n];
     for y in 0..n {
         for x in 0..n {
             let i = y * n + x;
-            let edge = hole(x, y)
-                || (x + 1 < n && split(i, i + 1))
+            if hole(x, y) {
+                to_hole[i] = 0.0;
+            }
+            if (x + 1 < n && split(i, i + 1))
                 || (y + 1 < n && split(i, i + n))
                 || (x > 0 && split(i, i - 1))
-                || (y > 0 && split(i, i - n));
-            if edge {
-                dist[i] = 0.0;
+                || (y > 0 && split(i, i - n))
+            {
+                to_edge[i] = 0.0;
             }
         }
     }
-    chamfer(&mut dist, n);
-    let trust = dist.iter().map(|d| (d / margin).min(1.0)).collect();
+    chamfer(&mut to_edge, n);
+    chamfer(&mut to_hole, n);
+    let trust = to_edge
+        .iter()
+        .zip(&to_hole)
+        .map(|(&e, &h)| {
+            let band = if margin < 0.5 {
+                1.0
+            } else {
+                (e / margin).min(1.0)
+            };
+            // The pixels next to the background are 1 px from it: erosion by k pixels drops those up to k.
+            let inside = if h > erosion.max(0.5) { 1.0 } else { 0.0 };
+            band * inside
+        })
+        .collect();
     ViewBuffers { depth, hit, trust }
 }
 
@@ -321,6 +356,83 @@ fn chamfer(d: &mut [f32], n: usize) {
             d[i] = v;
         }
     }
+}
+
+/// The shift (pixels, within `reach` of the view's side) that best lays the body's outline drawn in the
+/// view's frame onto the view's mask (alpha > 0): the largest intersection over union over whole pixels, then
+/// a parabola through the neighbours of the best for each axis.
+fn best_shift(positions: &[Vec3], triangles: &[[u32; 3]], v: &Projected, reach: f32) -> Vec2 {
+    let n = v.frame.size as usize;
+    let r = (reach * n as f32).round() as i64;
+    if r < 1 || v.image.width() as usize != n || v.image.height() as usize != n {
+        return Vec2::ZERO;
+    }
+    let body = render(
+        positions,
+        triangles,
+        &v.frame,
+        v.view,
+        Shading::Flat,
+        &|_, _| Vec3::ONE,
+    )
+    .depth;
+    let mask: Vec<bool> = v.image.pixels().map(|p| p.0[3] > 0).collect();
+    let covered: Vec<(i64, i64)> = (0..n * n)
+        .filter(|&i| body[i] > f32::NEG_INFINITY)
+        .map(|i| ((i % n) as i64, (i / n) as i64))
+        .collect();
+    let in_mask = mask.iter().filter(|&&m| m).count() as f64;
+    if covered.is_empty() || in_mask == 0.0 {
+        return Vec2::ZERO;
+    }
+    let iou = |dx: i64, dy: i64| {
+        let both = covered
+            .iter()
+            .filter(|&&(x, y)| {
+                let (xx, yy) = (x + dx, y + dy);
+                xx >= 0
+                    && yy >= 0
+                    && (xx as usize) < n
+                    && (yy as usize) < n
+                    && mask[yy as usize * n + xx as usize]
+            })
+            .count() as f64;
+        both / (covered.len() as f64 + in_mask - both)
+    };
+    let side = (2 * r + 1) as usize;
+    let scores: Vec<f64> = (0..side * side)
+        .map(|k| iou(k as i64 % side as i64 - r, k as i64 / side as i64 - r))
+        .collect();
+    let at = |dx: i64, dy: i64| scores[((dy + r) * side as i64 + dx + r) as usize];
+    let (mut bx, mut by) = (0i64, 0i64);
+    for dy in -r..=r {
+        for dx in -r..=r {
+            // Ties keep the smaller shift: no move without a reason.
+            if at(dx, dy) > at(bx, by) + 1e-9 {
+                (bx, by) = (dx, dy);
+            }
+        }
+    }
+    let refine = |minus: f64, mid: f64, plus: f64| {
+        let curve = minus - 2.0 * mid + plus;
+        if curve < -1e-12 {
+            (0.5 * (minus - plus) / curve).clamp(-0.5, 0.5)
+        } else {
+            0.0
+        }
+    };
+    let fx = if bx.abs() < r {
+        refine(at(bx - 1, by), at(bx, by), at(bx + 1, by))
+    } else {
+        0.0
+    };
+    let fy = if by.abs() < r {
+        refine(at(bx, by - 1), at(bx, by), at(bx, by + 1))
+    } else {
+        0.0
+    };
+    let q = |v: f64| ((v * 10.0).round() / 10.0) as f32;
+    Vec2::new(q(bx as f64 + fx), q(by as f64 + fy))
 }
 
 /// Area-weighted vertex normals.
@@ -406,10 +518,23 @@ pub fn bake_with(
             got: format!("{width} × {height}"),
         });
     }
+    let shifts: Vec<Vec2> = views
+        .iter()
+        .map(|v| best_shift(positions, triangles, v, options.align))
+        .collect();
+    let views: Vec<Projected> = views
+        .iter()
+        .zip(&shifts)
+        .map(|(v, &d)| Projected {
+            view: v.view,
+            image: v.image,
+            frame: v.frame.moved(v.view, d.to_array()),
+        })
+        .collect();
     let meeting = Meeting::new(triangles, &options.parts);
     let buffers: Vec<ViewBuffers> = views
         .iter()
-        .map(|v| view_buffers(positions, triangles, v, options.edge_margin, &meeting))
+        .map(|v| view_buffers(positions, triangles, v, options, &meeting))
         .collect();
     let normals = vertex_normals(positions, triangles);
     let (w, h) = (width as usize, height as usize);
@@ -508,7 +633,7 @@ pub fn bake_with(
             colour[i] = acc / wsum;
         }
         confidence[i] = Some(match options.fill {
-            Fill::Surface => trusted.min(1.0),
+            Fill::Surface => (trusted / CONF_FULL).min(1.0),
             Fill::Rings => f32::from(u8::from(wsum > 0.0)),
         });
     }
@@ -561,6 +686,7 @@ pub fn bake_with(
         seen: seen as f64 / inside.max(1) as f64,
         fill_share: fill_share / inside.max(1) as f64,
         confidence,
+        shifts: shifts.iter().map(|d| d.to_array()).collect(),
     })
 }
 

@@ -51,6 +51,20 @@ impl Frame {
         }
     }
 
+    /// The frame moved so that what `view` drew at pixel `p` lands at `p + by` (pixels, x right, y down).
+    pub fn moved(&self, view: View, by: [f32; 2]) -> Self {
+        let per_pixel = self.span / self.size as f32;
+        let dx = match view {
+            View::Front => -by[0],
+            View::Back => by[0],
+        };
+        Self {
+            x0: self.x0 + dx * per_pixel,
+            y0: self.y0 + by[1] * per_pixel,
+            ..*self
+        }
+    }
+
     /// Pixel coordinates (x right, y down, pixel centres at .5) of a world point seen from `view`.
     pub fn project(&self, p: Vec3, view: View) -> Vec2 {
         let s = self.size as f32 / self.span;
