@@ -42,7 +42,7 @@ use manikin_smplx::fit::{
 };
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake_with, lookup, Atlas, Projected};
-use manikin_texgan::dataset::{masked, mirrored};
+use manikin_texgan::dataset::{limit_chroma, masked, mirrored};
 use manikin_texgan::gan::{predict_back, shipped, Backend, Generator};
 use manikin_texgan::render::{render, Frame, Shading, View};
 
@@ -697,8 +697,8 @@ fn hands(
     Ok((stitched, how))
 }
 
-/// 4. The back view: the generator's prediction at its own size, scaled to the front's and cut to the
-///    back's silhouette.
+/// 4. The back view: the generator's prediction (from the front cut by its mask) at its own size, scaled to
+///    the front's, cut to the back's silhouette and kept to the front's range of colour.
 fn back_view(
     front: &FrontView,
     generator: Option<Generator>,
@@ -719,17 +719,22 @@ fn back_view(
         )
     };
     let small_mask = binary(&small(&front.mask), |p| p.0[0] > 127);
-    let back_small = predict_back(&generator, &small(&front.image), &small_mask)?;
+    // The generator learnt on fronts cut by their mask: the photo's background is not shown to it.
+    let cut = masked(&front.image, &front.mask);
+    let back_small = predict_back(&generator, &small(&cut), &small_mask)?;
     let back = image::imageops::resize(
         &back_small,
         side,
         side,
         image::imageops::FilterType::CatmullRom,
     );
-    let back = masked(&back, &mirrored(&front.mask));
+    // Where the generator is unsure it paints colour noise; the back keeps to the front's range of colour.
+    let back = limit_chroma(&masked(&back, &mirrored(&front.mask)), &cut, &front.mask);
     Ok((
         back,
-        format!("GAN back view at {gan_side}², upsampled to {side}²"),
+        format!(
+            "GAN back view at {gan_side}², upsampled to {side}², no more colourful than the front"
+        ),
     ))
 }
 

@@ -259,6 +259,58 @@ pub fn masked(img: &RgbaImage, mask: &RgbaImage) -> RgbaImage {
     out
 }
 
+/// `back` with no pixel more colourful than the front: each pixel's chroma (its distance from grey, Y/Cb/Cr
+/// of BT.601) is scaled down to at most the 95th percentile of the chroma inside `mask` on `front`. A back
+/// predicted from a grey photo stays grey; one from a colourful photo keeps its colours. `back` unchanged when
+/// the mask is empty.
+///
+/// ```
+/// use manikin_io::{Rgba, RgbaImage};
+/// use manikin_texgan::dataset::limit_chroma;
+/// let grey = RgbaImage::from_pixel(8, 8, Rgba([90, 90, 90, 255]));
+/// let mask = RgbaImage::from_pixel(8, 8, Rgba([255, 255, 255, 255]));
+/// let noisy = RgbaImage::from_pixel(8, 8, Rgba([200, 40, 160, 255]));
+/// let p = limit_chroma(&noisy, &grey, &mask).get_pixel(0, 0).0;
+/// assert!(p[0].abs_diff(p[1]) <= 1 && p[1].abs_diff(p[2]) <= 1, "{p:?}");
+/// // A front as colourful as the back leaves it as it is.
+/// assert_eq!(limit_chroma(&noisy, &noisy, &mask), noisy);
+/// ```
+pub fn limit_chroma(back: &RgbaImage, front: &RgbaImage, mask: &RgbaImage) -> RgbaImage {
+    let split = |p: [u8; 4]| {
+        let [r, g, b] = [p[0], p[1], p[2]].map(f32::from);
+        let y = 0.299 * r + 0.587 * g + 0.114 * b;
+        (y, b - y, r - y)
+    };
+    let mut chroma: Vec<f32> = front
+        .pixels()
+        .zip(mask.pixels())
+        .filter(|(_, m)| m.0[0] > 127)
+        .map(|(p, _)| {
+            let (_, cb, cr) = split(p.0);
+            cb.hypot(cr)
+        })
+        .collect();
+    if chroma.is_empty() {
+        return back.clone();
+    }
+    chroma.sort_by(f32::total_cmp);
+    let limit = chroma[(chroma.len() - 1) * 95 / 100];
+    let mut out = back.clone();
+    for p in out.pixels_mut() {
+        let (y, cb, cr) = split(p.0);
+        let m = cb.hypot(cr);
+        if m > limit {
+            let k = limit / m;
+            let (cb, cr) = (cb * k, cr * k);
+            let (r, b) = (y + cr, y + cb);
+            let g = (y - 0.299 * r - 0.114 * b) / 0.587;
+            let q = |v: f32| v.round().clamp(0.0, 255.0) as u8;
+            p.0 = [q(r), q(g), q(b), p.0[3]];
+        }
+    }
+    out
+}
+
 /// A data-set split.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Split {
