@@ -5,6 +5,7 @@
 
 use glam::{Vec2, Vec3};
 use manikin::avatar::bake::{bake_options, BackSource};
+use manikin::avatar::demo;
 use manikin::avatar::{uv_layout, BodyMesh};
 use manikin::io::RgbaImage;
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
@@ -18,15 +19,12 @@ const R_ARM: [usize; 3] = [17, 19, 21];
 
 /// The right forearm across the belly, the left arm down; `variant` turns the elbow a little.
 fn arm_across(model: &Model, variant: u32) -> Params {
-    let mut p = builtin::sample_params(model, u64::from(variant));
-    let mut body_pose = vec![0.0f32; p.body_pose.len()];
-    let twist = 0.08 * variant as f32;
-    body_pose[(17 - 1) * 3..(17 - 1) * 3 + 3].copy_from_slice(&[0.1, 0.0, 1.3]);
-    body_pose[(19 - 1) * 3..(19 - 1) * 3 + 3].copy_from_slice(&[0.0, 0.63 + twist, 1.93]);
-    body_pose[(16 - 1) * 3 + 2] = -1.2;
-    p.body_pose = body_pose;
-    p.global_orient = [0.0; 3];
-    p
+    let p = builtin::sample_params(model, u64::from(variant));
+    let p = demo::arm_across(&p, true, 0.08 * variant as f32);
+    Params {
+        global_orient: [0.0; 3],
+        ..p
+    }
 }
 
 fn dominant(mesh: &BodyMesh, v: usize) -> usize {

@@ -15,6 +15,7 @@
 
 use manikin_smplx::{builtin, Model, Output, Params};
 use manikin_texgan::dataset::{render_pair, Outfit, Pair, Sample, Split};
+use manikin_texgan::perturb::PhotoLike;
 
 use crate::Result;
 
@@ -95,6 +96,86 @@ pub fn synthetic_split(model: &Model, count: u32, size: u32, split: Split) -> Re
     (0..count)
         .filter(|i| Split::of_garment(i / 2) == split)
         .map(|i| synthetic_pair(model, i, size).map(|p| p.sample()))
+        .collect()
+}
+
+/// `params` with one forearm across the belly (`right`: the right one) and the other arm down, the elbow
+/// turned by `twist` radians (the rest of the pose kept): a front view where an arm hides part of the torso.
+pub fn arm_across(params: &Params, right: bool, twist: f32) -> Params {
+    let mut p = params.clone();
+    let mut body_pose = p.body_pose.clone();
+    body_pose.resize(body_pose.len().max(63), 0.0);
+    // SMPL-X body joints 16/17 (shoulders) and 18/19 (elbows); the left side mirrors the right (y, z negated).
+    let (shoulder, elbow, other, sign) = if right {
+        (17, 19, 16, 1.0)
+    } else {
+        (16, 18, 17, -1.0)
+    };
+    body_pose[(shoulder - 1) * 3..(shoulder - 1) * 3 + 3].copy_from_slice(&[0.1, 0.0, 1.3 * sign]);
+    body_pose[(elbow - 1) * 3..(elbow - 1) * 3 + 3].copy_from_slice(&[
+        0.0,
+        (0.63 + twist) * sign,
+        1.93 * sign,
+    ]);
+    body_pose[(other - 1) * 3..(other - 1) * 3 + 3].copy_from_slice(&[0.0, 0.0, -1.2 * sign]);
+    p.body_pose = body_pose;
+    p
+}
+
+/// Pair `index` made to look like a photo ([`PhotoLike`], drawn from the index) on a body whose arm crosses
+/// its torso for one pair in three: the photo-like split of the same garments.
+///
+/// # Errors
+/// As [`synthetic_pair`], or when the JPEG round trip fails.
+pub fn photo_like_pair(model: &Model, index: u32, size: u32) -> Result<SyntheticPair> {
+    let mut params = body_params(model, index);
+    if index % 3 == 0 {
+        params = arm_across(&params, index % 2 == 0, 0.1 * (index % 5) as f32);
+    }
+    let body = model.forward(&params)?;
+    let garment = index / 2;
+    let clean = render_pair(
+        &body.vertices,
+        &model.template(),
+        model.faces(),
+        &Outfit::new(garment, index),
+        size,
+    )?;
+    Ok(SyntheticPair {
+        index,
+        name: format!("{index:05}"),
+        split: Split::of_garment(garment),
+        pair: PhotoLike::draw(u64::from(index)).apply(&clean)?,
+    })
+}
+
+/// The photo-like samples of `split` among the first `count` pairs ([`photo_like_pair`]).
+///
+/// # Errors
+/// As [`photo_like_pair`].
+pub fn photo_like_split(model: &Model, count: u32, size: u32, split: Split) -> Result<Vec<Sample>> {
+    (0..count)
+        .filter(|i| Split::of_garment(i / 2) == split)
+        .map(|i| photo_like_pair(model, i, size).map(|p| p.sample()))
+        .collect()
+}
+
+/// The samples of `split` among the first `count` pairs, the second pair of each garment made photo-like
+/// ([`photo_like_pair`]) and the first kept clean: a training set for fronts of both kinds.
+///
+/// # Errors
+/// As [`photo_like_pair`].
+pub fn mixed_split(model: &Model, count: u32, size: u32, split: Split) -> Result<Vec<Sample>> {
+    (0..count)
+        .filter(|i| Split::of_garment(i / 2) == split)
+        .map(|i| {
+            if i % 2 == 1 {
+                photo_like_pair(model, i, size)
+            } else {
+                synthetic_pair(model, i, size)
+            }
+            .map(|p| p.sample())
+        })
         .collect()
 }
 

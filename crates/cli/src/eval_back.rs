@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use manikin::avatar::demo::synthetic_split;
+use manikin::avatar::demo::{photo_like_split, synthetic_split};
 use manikin::io::{Rgba, RgbaImage};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::tensor::Device;
@@ -42,6 +42,10 @@ pub struct Args {
     /// Train the autoencoder and VAE baselines for this many steps (0: leave them out).
     #[arg(long = "train-baselines", default_value_t = 0)]
     baseline_steps: usize,
+    /// Make the synthetic pairs look like photos (light, white balance, blur, noise, JPEG, a mask over a
+    /// cluttered background, an arm across the torso in one pair in three; `texgan::perturb`).
+    #[arg(long = "photo-like")]
+    photo_like: bool,
     /// The picture of predictions to write.
     #[arg(long, default_value = "out/back_texture_eval.png")]
     picture: PathBuf,
@@ -54,6 +58,7 @@ pub fn run(args: Args) -> Result<()> {
         generator,
         count,
         baseline_steps,
+        photo_like,
         picture,
     } = args;
     let device = Device::flex();
@@ -68,7 +73,7 @@ pub fn run(args: Args) -> Result<()> {
             read_split(dir, Split::Train)?,
             read_split(dir, Split::Test)?,
         ),
-        None => generate(count, side)?,
+        None => generate(count, side, photo_like)?,
     };
     if train.is_empty() || test.is_empty() {
         bail!("the data set needs train and test samples");
@@ -81,9 +86,10 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     println!(
-        "{} training and {} test pairs (synthetic unless --dataset is given).",
+        "{} training and {} test pairs (synthetic unless --dataset is given{}).",
         train.len(),
-        test.len()
+        test.len(),
+        if photo_like { "; photo-like" } else { "" }
     );
     let mean = mean_back(&train);
     // The autoencoder baselines: the generator's encoder and decoder without skips, trained here on the
@@ -211,16 +217,22 @@ pub fn run(args: Args) -> Result<()> {
                 serde_json::json!({ "method": r.method, "psnr_db": ms(0), "ssim": ms(1), "mse": ms(2), "vifp": ms(3) })
             })
             .collect();
-        let doc = serde_json::json!({ "test_pairs": test.len(), "train_pairs": train.len(), "synthetic": dataset.is_none(), "methods": table });
+        let doc = serde_json::json!({ "test_pairs": test.len(), "train_pairs": train.len(), "synthetic": dataset.is_none(), "photo_like": photo_like, "methods": table });
         crate::output::write_json(&path, &doc)?;
         println!("wrote {}", path.display());
     }
     Ok(())
 }
 
-fn generate(count: u32, size: u32) -> Result<(Vec<Sample>, Vec<Sample>)> {
+fn generate(count: u32, size: u32, photo_like: bool) -> Result<(Vec<Sample>, Vec<Sample>)> {
     let model = builtin::model(&LoadOptions::default())?;
-    let split = |which| synthetic_split(&model, count, size, which);
+    let split = |which| {
+        if photo_like {
+            photo_like_split(&model, count, size, which)
+        } else {
+            synthetic_split(&model, count, size, which)
+        }
+    };
     Ok((split(Split::Train)?, split(Split::Test)?))
 }
 

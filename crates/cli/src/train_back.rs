@@ -4,7 +4,7 @@ use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 use anyhow::{anyhow, bail, Context, Result};
-use manikin::avatar::demo::synthetic_split;
+use manikin::avatar::demo::{mixed_split, synthetic_split};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::module::Module;
 use manikin::texgan::burn::tensor::Device;
@@ -68,6 +68,10 @@ pub struct Args {
     /// Adversarial loss: lsgan or bce.
     #[arg(long, default_value = "lsgan")]
     gan_loss: String,
+    /// Make the second pair of each synthetic garment look like a photo (`texgan::perturb`: light, white
+    /// balance, blur, noise, JPEG, mask over clutter; an arm across the torso in one pair in three).
+    #[arg(long = "photo-like")]
+    photo_like: bool,
     /// Average the validation snapshots from this step on (default: one interval into the second half; 0: none).
     #[arg(long)]
     average_from: Option<usize>,
@@ -88,6 +92,7 @@ pub fn run(args: Args) -> Result<()> {
         vgg19,
         gan_loss,
         average_from,
+        photo_like,
     } = args;
     let backend = Backend::from_name(&backend).with_context(|| {
         format!(
@@ -98,7 +103,7 @@ pub fn run(args: Args) -> Result<()> {
         .with_context(|| format!("--gan-loss {gan_loss}: bce or lsgan"))?;
     let (train_set, val) = match &dataset {
         Some(dir) => (read_split(dir, Split::Train)?, read_split(dir, Split::Val)?),
-        None => synthetic(count, size)?,
+        None => synthetic(count, size, photo_like)?,
     };
     let side = train_set
         .first()
@@ -205,9 +210,15 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-fn synthetic(count: u32, size: u32) -> Result<(Vec<Sample>, Vec<Sample>)> {
+fn synthetic(count: u32, size: u32, photo_like: bool) -> Result<(Vec<Sample>, Vec<Sample>)> {
     let model = builtin::model(&LoadOptions::default())?;
-    let split = |which| synthetic_split(&model, count, size, which);
+    let split = |which| {
+        if photo_like {
+            mixed_split(&model, count, size, which)
+        } else {
+            synthetic_split(&model, count, size, which)
+        }
+    };
     Ok((split(Split::Train)?, split(Split::Val)?))
 }
 

@@ -43,6 +43,19 @@ pub fn png_bytes(img: &RgbaImage) -> Result<Vec<u8>> {
     Ok(out.into_inner())
 }
 
+/// The image's colour as JPEG bytes at `quality` (1–100, clamped); alpha is dropped.
+///
+/// # Errors
+/// [`Error::Format`] when the JPEG encoder fails.
+pub fn jpeg_bytes(img: &RgbaImage, quality: u8) -> Result<Vec<u8>> {
+    let rgb = image::DynamicImage::ImageRgba8(img.clone()).to_rgb8();
+    let mut out = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut out, quality.clamp(1, 100))
+        .encode_image(&rgb)
+        .map_err(|e| format_error("JPEG", e.to_string()))?;
+    Ok(out)
+}
+
 /// Writes a PNG atomically.
 ///
 /// # Errors

@@ -41,6 +41,7 @@ mod error;
 #[cfg(feature = "gan")]
 pub mod gan;
 pub mod metrics;
+pub mod perturb;
 pub mod render;
 #[cfg(feature = "gan")]
 pub mod train;
