@@ -129,8 +129,8 @@ pub fn arm_across(params: &Params, right: bool, twist: f32) -> Params {
 /// As [`synthetic_pair`], or when the JPEG round trip fails.
 pub fn photo_like_pair(model: &Model, index: u32, size: u32) -> Result<SyntheticPair> {
     let mut params = body_params(model, index);
-    if index % 3 == 0 {
-        params = arm_across(&params, index % 2 == 0, 0.1 * (index % 5) as f32);
+    if index.is_multiple_of(3) {
+        params = arm_across(&params, index.is_multiple_of(2), 0.1 * (index % 5) as f32);
     }
     let body = model.forward(&params)?;
     let garment = index / 2;

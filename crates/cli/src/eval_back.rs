@@ -7,7 +7,7 @@ use manikin::avatar::demo::{photo_like_split, synthetic_split};
 use manikin::io::{Rgba, RgbaImage};
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::tensor::Device;
-use manikin::texgan::dataset::{masked, mirrored, read_split, Sample, Split};
+use manikin::texgan::dataset::{limit_chroma, masked, mirrored, read_split, Sample, Split};
 use manikin::texgan::gan::{
     predict_back, shipped, Backend, Generator, GeneratorConfig, Kind, TrainConfig,
 };
@@ -144,10 +144,21 @@ pub fn run(args: Args) -> Result<()> {
             "GAN (ours)",
             Box::new(|s: &Sample| Ok(predict_back(&g, &s.front, &s.mask)?)),
         ),
+        // As the pipeline uses it: no more colourful than the front.
+        (
+            "GAN, front's colours",
+            Box::new(|s: &Sample| {
+                Ok(limit_chroma(
+                    &predict_back(&g, &s.front, &s.mask)?,
+                    &s.front,
+                    &s.mask,
+                ))
+            }),
+        ),
     ];
     for (name, g) in &baselines {
         methods.insert(
-            methods.len() - 1,
+            methods.len() - 2,
             (
                 name,
                 Box::new(move |s: &Sample| Ok(predict_back(g, &s.front, &s.mask)?)),

@@ -226,7 +226,7 @@ mod tests {
             let q = p.apply(&pair).unwrap();
             assert_eq!(q.front.dimensions(), (64, 64));
             let inside = q.mask.pixels().filter(|m| m.0[0] > 127).count();
-            assert!(inside >= 24 * 48 && inside <= 28 * 52, "{inside}");
+            assert!((24 * 48..=28 * 52).contains(&inside), "{inside}");
             // Outside the (grown) mask nothing is shown; inside, the colour moved.
             assert!(q
                 .front
