@@ -68,10 +68,11 @@ pub struct Args {
     /// Adversarial loss: lsgan or bce.
     #[arg(long, default_value = "lsgan")]
     gan_loss: String,
-    /// Make the second pair of each synthetic garment look like a photo (`texgan::perturb`: light, white
-    /// balance, blur, noise, JPEG, mask over clutter; an arm across the torso in one pair in three).
-    #[arg(long = "photo-like")]
-    photo_like: bool,
+    /// Train on clean renders only. By default the second pair of each synthetic garment is made to look like
+    /// a photo (`texgan::perturb`: light, white balance, blur, noise, JPEG, a mask over clutter; an arm across
+    /// the torso in one pair in three), as the shipped weights were trained.
+    #[arg(long)]
+    clean: bool,
     /// Average the validation snapshots from this step on (default: one interval into the second half; 0: none).
     #[arg(long)]
     average_from: Option<usize>,
@@ -92,8 +93,9 @@ pub fn run(args: Args) -> Result<()> {
         vgg19,
         gan_loss,
         average_from,
-        photo_like,
+        clean,
     } = args;
+    let photo_like = !clean;
     let backend = Backend::from_name(&backend).with_context(|| {
         format!(
             "backend {backend} is not in this build (flex; ndarray, wgpu, cuda with the cargo features of those names)"
