@@ -1,7 +1,8 @@
 //! Texture completion on the mesh: the front image and the (predicted) back image are projected onto the
-//! surface, each texel of the UV atlas taking only the views in which its surface point is the visible surface
-//! (z-buffer visibility), away from depth and mask edges, blended by how squarely each view faces it so the
-//! silhouette leaves no seam. Surface no view sees is filled over the mesh, not across the atlas: a harmonic
+//! surface, each view first moved to where the body's outline best meets its mask, each texel of the UV atlas
+//! taking only the views in which its surface point is the visible surface (z-buffer and triangle visibility),
+//! away from occlusion and mask edges, blended by how squarely each view faces it so the silhouette leaves no
+//! seam. Surface no view sees is filled over the mesh, not across the atlas: a harmonic
 //! (smooth) continuation of the seen colours along the surface, from the mirrored twin where one was seen, and
 //! within regions (the back of the head, a hand, a foot) when the caller marks them.
 //!
@@ -53,8 +54,9 @@ pub enum Fill {
     Rings,
 }
 
-/// What a bake trusts and how it fills the rest. The per-vertex hints (`exclude`, `mirror`, `regions`) are
-/// empty by default; the body assembly knows which vertices are heads, hands and limbs and sets them.
+/// What a bake trusts and how it fills the rest. The per-vertex hints (`exclude`, `mirror`, `parts`,
+/// `regions`) are empty by default; the body assembly knows which vertices are heads, hands and limbs and sets
+/// them (`manikin_avatar::bake::bake_options`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct BakeOptions {
     /// Width of the band along occlusion edges (an arm in front of the torso: a depth jump, or parts side by
@@ -107,8 +109,8 @@ impl Default for BakeOptions {
 }
 
 impl BakeOptions {
-    /// Projection with visibility and facing weights only: no edge band or erosion, no grazing cut-off, ring
-    /// fill.
+    /// Projection with visibility and facing weights only: no alignment, edge band or erosion, no grazing
+    /// cut-off, ring fill.
     pub fn plain() -> Self {
         Self {
             edge_margin: 0.0,
