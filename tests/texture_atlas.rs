@@ -1,9 +1,9 @@
 //! Texture completion on the built-in body: a synthetic front/back pair projected into its UV atlas and
 //! rendered again from the front reproduces the front view.
 
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 use manikin::smplx::{builtin, LoadOptions, Params};
-use manikin::texgan::atlas::{bake_with, BakeOptions, Projected};
+use manikin::texgan::atlas::{bake_with, lookup, BakeOptions, Projected};
 use manikin::texgan::dataset::{render_pair, Outfit};
 use manikin::texgan::metrics::{psnr, Planes};
 use manikin::texgan::render::{render, Shading, View};
@@ -57,43 +57,21 @@ fn the_baked_atlas_reproduces_both_views() {
             "only {:.1} % of the texels seen",
             100.0 * atlas.seen
         );
-        redraw(&atlas, &pair);
+        redraw(&body.vertices, model.faces(), uv, &atlas, &pair);
     }
 }
 
-fn redraw(atlas: &manikin::texgan::atlas::Atlas, pair: &manikin::texgan::dataset::Pair) {
-    let model = builtin::model(&LoadOptions::default()).unwrap();
-    let uv = model.uv().unwrap();
-    let p = builtin::sample_params(&model, 7);
-    let body = model
-        .forward(&Params {
-            global_orient: [0.0; 3],
-            ..p
-        })
-        .unwrap();
-    let texture = |t: u32, b: [f32; 3]| {
-        let f = uv.ft[t as usize];
-        let at = (0..3)
-            .map(|k| Vec2::from(uv.vt[f[k] as usize]) * b[k])
-            .sum::<Vec2>();
-        let px = atlas
-            .image
-            .get_pixel(
-                ((at.x * 512.0) as u32).min(511),
-                ((at.y * 256.0) as u32).min(255),
-            )
-            .0;
-        Vec3::new(f32::from(px[0]), f32::from(px[1]), f32::from(px[2])) / 255.0
-    };
+/// The views drawn again from the atlas match the originals.
+fn redraw(
+    positions: &[Vec3],
+    faces: &[[u32; 3]],
+    uv: &manikin::smplx::UvLayout,
+    atlas: &manikin::texgan::atlas::Atlas,
+    pair: &manikin::texgan::dataset::Pair,
+) {
+    let texture = |t: u32, b: [f32; 3]| lookup(&atlas.image, &uv.vt, &uv.ft, t, b);
     for (view, original) in [(View::Front, &pair.front), (View::Back, &pair.back)] {
-        let again = render(
-            &body.vertices,
-            model.faces(),
-            &pair.frame,
-            view,
-            Shading::Flat,
-            &texture,
-        );
+        let again = render(positions, faces, &pair.frame, view, Shading::Flat, &texture);
         let db = psnr(&Planes::rgb(original), &Planes::rgb(&again.image)).unwrap();
         assert!(db > 35.0, "{view:?}: {db:.1} dB");
         println!(

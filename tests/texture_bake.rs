@@ -11,7 +11,7 @@ use manikin::io::RgbaImage;
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
 use manikin::texgan::atlas::{bake_with, Atlas, BakeOptions, Projected};
 use manikin::texgan::dataset::{mirrored, Outfit};
-use manikin::texgan::render::{render, Frame, Shading, View};
+use manikin::texgan::render::{raster, render, Frame, Shading, View};
 
 const SIDE: u32 = 512;
 const ATLAS: u32 = 512;
@@ -38,31 +38,13 @@ fn texel_points(mesh: &BodyMesh, vt: &[[f32; 2]], ft: &[[u32; 3]]) -> Vec<Option
     let mut out = vec![None; n * n];
     for (t, uv) in ft.iter().enumerate() {
         let q = uv.map(|i| Vec2::from(vt[i as usize]) * n as f32);
-        let area = (q[1] - q[0]).perp_dot(q[2] - q[0]);
-        if area.abs() < 1e-12 {
-            continue;
-        }
-        let lo = q[0].min(q[1]).min(q[2]).floor().max(Vec2::ZERO);
-        let hi = q[0]
-            .max(q[1])
-            .max(q[2])
-            .ceil()
-            .min(Vec2::splat(n as f32 - 1.0));
-        for y in lo.y as usize..=hi.y as usize {
-            for x in lo.x as usize..=hi.x as usize {
-                let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                let b0 = (q[1] - c).perp_dot(q[2] - c) / area;
-                let b1 = (q[2] - c).perp_dot(q[0] - c) / area;
-                let b2 = 1.0 - b0 - b1;
-                if b0 >= 0.0 && b1 >= 0.0 && b2 >= 0.0 {
-                    let tri = mesh.triangles[t];
-                    let at = mesh.template(tri[0] as usize) * b0
-                        + mesh.template(tri[1] as usize) * b1
-                        + mesh.template(tri[2] as usize) * b2;
-                    out[y * n + x] = Some((at, t as u32));
-                }
-            }
-        }
+        let tri = mesh.triangles[t];
+        raster(q, n, n, 0.0, |x, y, b| {
+            let at = (0..3)
+                .map(|k| mesh.template(tri[k] as usize) * b[k])
+                .sum::<Vec3>();
+            out[y * n + x] = Some((at, t as u32));
+        });
     }
     out
 }

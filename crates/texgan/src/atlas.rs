@@ -267,17 +267,9 @@ fn view_buffers(
     // Neighbouring pixels on one stretch of surface show touching triangles or (given parts) one part,
     // however steep the slope; two surfaces meet at a jump in depth, or where parts that are no neighbours on
     // the mesh lie side by side.
-    let touching = |a: u32, b: u32| {
-        a == b
-            || (a != u32::MAX
-                && b != u32::MAX
-                && triangles[a as usize]
-                    .iter()
-                    .any(|v| triangles[b as usize].contains(v)))
-    };
     let split = |i: usize, j: usize| {
         let (a, b) = (hit[i], hit[j]);
-        !touching(a, b)
+        !touch(triangles, a, b)
             && (meeting.apart(triangles, a, b)
                 || (!meeting.same(triangles, a, b) && (depth[i] - depth[j]).abs() > jump))
     };
@@ -315,6 +307,16 @@ fn view_buffers(
         })
         .collect();
     ViewBuffers { depth, hit, trust }
+}
+
+/// Whether triangles `a` and `b` are one or share a corner (`u32::MAX`, no triangle, touches nothing).
+fn touch(triangles: &[[u32; 3]], a: u32, b: u32) -> bool {
+    a == b
+        || (a != u32::MAX
+            && b != u32::MAX
+            && triangles[a as usize]
+                .iter()
+                .any(|v| triangles[b as usize].contains(v)))
 }
 
 /// Two-pass chamfer distance (1, √2) from the zero pixels of an `n × n` grid, in pixels.
@@ -604,8 +606,7 @@ pub fn bake_with(
             // at about the same depth (an arm resting on the belly is a nearer surface).
             let pixel = (iy * size + ix) as usize;
             let shown = buf.hit[pixel];
-            let touching =
-                shown != u32::MAX && triangles[shown as usize].iter().any(|a| tri.contains(a));
+            let touching = touch(triangles, shown, t);
             let tolerance = 1.5 * v.frame.span / v.frame.size as f32;
             if !touching
                 && (Frame::depth(at, v.view) < buf.depth[pixel] - tolerance

@@ -93,7 +93,7 @@ pub struct Rendered {
 
 /// Calls `f(x, y, barycentrics)` for every pixel of a `w × h` grid whose centre lies in the 2-D triangle `q`
 /// (barycentrics down to `−slack` count as inside, to grow the triangle a little).
-pub(crate) fn raster(
+pub fn raster(
     q: [Vec2; 3],
     w: usize,
     h: usize,
