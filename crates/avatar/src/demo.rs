@@ -70,7 +70,12 @@ pub fn body_params(model: &Model, index: u32) -> Params {
 /// # Errors
 /// When the forward pass or the renderer refuses the model (a vertex layout without the built-in UV frame).
 pub fn synthetic_pair(model: &Model, index: u32, size: u32) -> Result<SyntheticPair> {
-    let body = model.forward(&body_params(model, index))?;
+    pair_in(model, index, &body_params(model, index), size)
+}
+
+/// Pair `index`'s garment on the body posed by `params`.
+fn pair_in(model: &Model, index: u32, params: &Params, size: u32) -> Result<SyntheticPair> {
+    let body = model.forward(params)?;
     let garment = index / 2;
     let pair = render_pair(
         &body.vertices,
@@ -132,20 +137,10 @@ pub fn photo_like_pair(model: &Model, index: u32, size: u32) -> Result<Synthetic
     if index.is_multiple_of(3) {
         params = arm_across(&params, index.is_multiple_of(2), 0.1 * (index % 5) as f32);
     }
-    let body = model.forward(&params)?;
-    let garment = index / 2;
-    let clean = render_pair(
-        &body.vertices,
-        &model.template(),
-        model.faces(),
-        &Outfit::new(garment, index),
-        size,
-    )?;
+    let clean = pair_in(model, index, &params, size)?;
     Ok(SyntheticPair {
-        index,
-        name: format!("{index:05}"),
-        split: Split::of_garment(garment),
-        pair: PhotoLike::draw(u64::from(index)).apply(&clean)?,
+        pair: PhotoLike::draw(u64::from(index)).apply(&clean.pair)?,
+        ..clean
     })
 }
 
