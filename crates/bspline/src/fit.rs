@@ -478,7 +478,28 @@ pub(crate) fn solve_interpolation(
         }
     }
     a.factor()?;
-    a.solve(x, w);
+    // Open collocation matrices are totally positive, so LU without pivoting is stable for them (de Boor); the
+    // rotated periodic ones are not, and random zig-zags of high degree lose a few digits: one step of iterative
+    // refinement wins them back.
+    if !periodic {
+        a.solve(x, w);
+    } else {
+        let b = x.to_vec();
+        a.solve(x, w);
+        let mut r = b;
+        for (row, (first, vals)) in rows.rows().enumerate() {
+            for (j, &v) in vals.iter().enumerate() {
+                let c = col(first + j);
+                for k in 0..w {
+                    r[row * w + k] -= v * x[c * w + k];
+                }
+            }
+        }
+        a.solve(&mut r, w);
+        for (xi, ri) in x.iter_mut().zip(&r) {
+            *xi += ri;
+        }
+    }
     // Undo the rotation: unknown c holds control point (c + shift) mod n.
     x.rotate_right(shift * w);
     Ok(())
@@ -713,6 +734,23 @@ pub fn fit_tolerance<const D: usize>(
     points: &[[f64; D]],
     opts: &ToleranceFit,
 ) -> Result<FitReport<D>> {
+    match fit_tolerance_from(points, opts, true) {
+        // Carried parameters can drift into clusters that no knot vector serves; parameters that start afresh
+        // for every knot vector cannot.
+        Err(Error::ToleranceNotReached { .. } | Error::Singular(_)) => {
+            fit_tolerance_from(points, opts, false)
+        }
+        done => done,
+    }
+}
+
+/// [`fit_tolerance`], each knot vector's fit starting from the parameters the last one corrected (`carry`) or
+/// from the initial ones.
+fn fit_tolerance_from<const D: usize>(
+    points: &[[f64; D]],
+    opts: &ToleranceFit,
+    carry: bool,
+) -> Result<FitReport<D>> {
     check_degree(opts.degree)?;
     if !is_positive_finite(opts.tolerance) {
         return Err(Error::InvalidArgument(format!(
@@ -765,20 +803,33 @@ pub fn fit_tolerance<const D: usize>(
             ),
             Err(Error::Singular(_)) => {
                 u.clone_from(&initial);
-                let curve = lsq(&u)?;
-                (
-                    Footpoints::of(&curve, points, &u, opts.closed, &sagitta),
-                    curve,
-                )
+                match lsq(&u) {
+                    Ok(curve) => (
+                        Footpoints::of(&curve, points, &u, opts.closed, &sagitta),
+                        curve,
+                    ),
+                    Err(Error::Singular(_)) => {
+                        // Knots split for carried parameters can crowd closer than the data: place the same
+                        // number afresh by the initial parameters, where every span holds data.
+                        knots = lsq_knots(&initial, knots.num_control_points(), p, opts.closed)?;
+                        continue;
+                    }
+                    Err(e) => return Err(e),
+                }
             }
             Err(e) => return Err(e),
         };
         solves += 1;
-        if cur.strays > opts.tolerance && u != initial {
-            // The carried parameters opened a gap the new knots cannot close: start again from the initial ones.
-            u.clone_from(&initial);
-            cur_curve = lsq(&u)?;
-            cur = Footpoints::of(&cur_curve, points, &u, opts.closed, &sagitta);
+        if (cur.strays > opts.tolerance || cur.collapsed) && u != initial {
+            // The carried parameters opened a gap the new knots cannot close, or slid a point onto a held end where
+            // no knot can reach it: start again from the initial ones.
+            // Knots placed for the carried parameters may leave a span without data under the initial ones; then
+            // the carried fit stands.
+            if let Ok(curve) = lsq(&initial) {
+                u.clone_from(&initial);
+                cur = Footpoints::of(&curve, points, &u, opts.closed, &sagitta);
+                cur_curve = curve;
+            }
             solves += 1;
         }
         // Once within the tolerance, one more pass tightens the fit cheaply (passes converge fast there).
@@ -798,7 +849,7 @@ pub fn fit_tolerance<const D: usize>(
             let foot = Footpoints::of(&next, points, &cur.params, opts.closed, &sagitta);
             let gain = cur.sse - foot.sse;
             // A step must lower the squared error without letting the curve stray further between the points.
-            if gain <= 0.0 || foot.strays > cur.strays.max(opts.tolerance) {
+            if gain <= 0.0 || foot.strays > cur.strays.max(opts.tolerance) || foot.collapsed {
                 break;
             }
             (cur, cur_curve) = (foot, next);
@@ -807,7 +858,9 @@ pub fn fit_tolerance<const D: usize>(
                 break;
             }
         }
-        u.clone_from(&cur.params);
+        if carry {
+            u.clone_from(&cur.params);
+        }
         let n = knots.num_control_points();
         if best.is_none_or(|(e, _)| cur.worst < e) {
             best = Some((cur.worst, n));
@@ -863,6 +916,8 @@ struct Footpoints<const D: usize> {
     max: f64,
     /// Largest of `max` and the gaps: what the tolerance bounds.
     worst: f64,
+    /// An inner point of an open curve has its foot point on an end.
+    collapsed: bool,
     sse: f64,
 }
 
@@ -888,6 +943,7 @@ impl<const D: usize> Footpoints<D> {
             strays: 0.0,
             max: 0.0,
             worst: 0.0,
+            collapsed: false,
             sse: 0.0,
         };
         let mut span = knots.degree();
@@ -952,12 +1008,13 @@ impl<const D: usize> Footpoints<D> {
             if uj < ui {
                 uj += b - a;
             }
-            // Wide gaps get more probes: that is where a curve can swing out.
+            // Wide gaps get more probes: that is where a curve can swing out (a single midpoint missed a swing next
+            // to a pinned end in a gap twice the mean).
             let wide = (uj - ui) / mean_step;
-            let probes = if wide <= 2.0 {
+            let probes = if wide <= 1.25 {
                 1
             } else {
-                1 + (wide as usize).min(7)
+                ((2.0 * wide).ceil() as usize).min(8)
             };
             let mut dev = 0.0f64;
             for k in 1..=probes {
@@ -974,6 +1031,7 @@ impl<const D: usize> Footpoints<D> {
                 .max(out.gaps[i] - out.errors[i].max(out.errors[j]));
         }
         out.worst = out.gaps.iter().fold(out.max, |w, &g| w.max(g));
+        out.collapsed = !closed && m > 2 && (out.params[1] <= a || out.params[m - 2] >= b);
         out
     }
 }
@@ -1177,12 +1235,18 @@ fn split_worst_span(knots: &Knots, u: &[f64], errors: &[f64]) -> Result<Option<K
     }
     let mut order: Vec<usize> = (0..nspan).collect();
     order.sort_by(|&a, &b| worst[b].total_cmp(&worst[a]));
+    // A point whose foot point slid onto an end of the domain still belongs to the end span: otherwise its error
+    // would pick that span while no knot could ever be placed for it.
+    let within = |t: f64, s: usize| {
+        (t > breaks[s] || (s == 0 && t >= breaks[s]))
+            && (t < breaks[s + 1] || (s + 1 == nspan && t <= breaks[s + 1]))
+    };
     for s in order {
         let (lo, hi) = (breaks[s], breaks[s + 1]);
         let mut inside: Vec<(f64, f64)> = u
             .iter()
             .zip(errors)
-            .filter(|(&t, _)| t > lo && t < hi)
+            .filter(|(&t, _)| within(t, s))
             .map(|(&t, &e)| (t, e * e))
             .collect();
         // Both new spans keep at least two data points: spans with fewer let the curve swing freely between
