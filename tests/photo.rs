@@ -63,6 +63,11 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     }
     // BlazePose marks surface points (the shoulder's top, the ankle bones), SMPL-X's joints sit inside.
     let mean = errors.iter().sum::<f32>() / errors.len() as f32;
+    let median = {
+        let mut e = errors.clone();
+        e.sort_by(f32::total_cmp);
+        0.5 * (e[e.len() / 2 - 1] + e[e.len() / 2])
+    };
     let height =
         512.0 * (truth.joints[15].y - truth.joints[7].y.min(truth.joints[8].y)) / pair.frame.span;
     assert!(
@@ -93,7 +98,10 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     );
     // The outline fitted to the detected mask (0.72 from the joints alone, 0.81 with the silhouette stage).
     assert!(fit.mask_iou > 0.78, "{fit:?}");
-    println!("synthetic render: keypoints {mean:.2} px from the true joints (body {height:.0} px), mask IoU {iou:.3}, {fit:?}");
+    println!(
+        "synthetic render: keypoints {mean:.2} px (median {median:.2} px) from the true joints (body {height:.0} px), \
+         per joint {errors:.1?}, mask IoU {iou:.3}, {fit:?}"
+    );
     assert!(fit.keypoints >= 20);
 }
 
