@@ -711,6 +711,8 @@ pub struct FitReport<const D: usize> {
 /// projection (every parameter moves to its point's foot point, so the error measured is geometric) with
 /// tangent-distance least squares, until a pass gains less than 5 %. While the tolerance is not met it inserts
 /// one knot in the span whose largest error is worst, at the error-weighted median of that span's parameters.
+/// Should that fail (parameters carried from one knot vector to the next can drift into clusters that no knot
+/// vector serves), it starts over with each knot vector's fit starting from the initial parameters.
 ///
 /// # Errors
 /// [`Error::Degree`] on an unsupported degree; [`Error::InvalidArgument`] when the tolerance is not positive and
@@ -779,6 +781,8 @@ fn fit_tolerance_from<const D: usize>(
     let data = points.as_flattened();
     let mut solves = 0;
     let mut best: Option<(f64, usize)> = None;
+    // The knots were just placed afresh after a singular refit.
+    let mut fresh = false;
     loop {
         // Corrected parameters can leave a span without data; then restart this knot vector from the initial
         // parameterisation.
@@ -808,9 +812,13 @@ fn fit_tolerance_from<const D: usize>(
                         Footpoints::of(&curve, points, &u, opts.closed, &sagitta),
                         curve,
                     ),
-                    Err(Error::Singular(_)) => {
+                    Err(Error::Singular(s)) => {
                         // Knots split for carried parameters can crowd closer than the data: place the same
-                        // number afresh by the initial parameters, where every span holds data.
+                        // number afresh by the initial parameters, where every span holds data (once).
+                        if fresh {
+                            return Err(Error::Singular(s));
+                        }
+                        fresh = true;
                         knots = lsq_knots(&initial, knots.num_control_points(), p, opts.closed)?;
                         continue;
                     }
@@ -819,6 +827,7 @@ fn fit_tolerance_from<const D: usize>(
             }
             Err(e) => return Err(e),
         };
+        fresh = false;
         solves += 1;
         if (cur.strays > opts.tolerance || cur.collapsed) && u != initial {
             // The carried parameters opened a gap the new knots cannot close, or slid a point onto a held end where
