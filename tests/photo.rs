@@ -15,6 +15,78 @@ fn real_photo(name: &str) -> RgbaImage {
     manikin::io::image::read_rgba8(path).unwrap()
 }
 
+/// A focal length, in units of the photo's width, that makes the fit's camera all but orthographic, like the
+/// synthetic renders.
+const ORTHOGRAPHIC_FOCAL: f32 = 50.0;
+
+/// BlazePose's points in the BODY_25 layout and the SMPL-X joints they stand for: shoulders, elbows, wrists,
+/// knees and ankles.
+const BODY25_JOINTS: [(usize, usize); 10] = [
+    (2, 17),
+    (3, 19),
+    (4, 21),
+    (5, 16),
+    (6, 18),
+    (7, 20),
+    (10, 5),
+    (11, 8),
+    (13, 4),
+    (14, 7),
+];
+
+/// A synthetic body of the data set rendered at 512² on a 640 × 512 grey backdrop (64 px in): the photo, the
+/// render and the true posed body.
+fn synthetic_photo(
+    model: &manikin::smplx::Model,
+    body: u32,
+) -> (
+    RgbaImage,
+    manikin::texgan::dataset::Pair,
+    manikin::smplx::Output,
+) {
+    let params = manikin::avatar::demo::body_params(model, body);
+    let truth = model.forward(&params).unwrap();
+    let pair = manikin::avatar::demo::synthetic_pair(model, body, 512)
+        .unwrap()
+        .pair;
+    let mut photo = RgbaImage::from_pixel(640, 512, image::Rgba([128, 128, 128, 255]));
+    image::imageops::overlay(&mut photo, &pair.front, 64, 0);
+    (photo, pair, truth)
+}
+
+/// The found keypoints' distances from the true joints (pixels of the render) and the body's height there.
+fn keypoint_errors(
+    avatar: &manikin::pipeline::Avatar,
+    pair: &manikin::texgan::dataset::Pair,
+    truth: &manikin::smplx::Output,
+) -> (Vec<f32>, f32) {
+    let detected = avatar.detected.as_ref().expect("the front end ran");
+    let keypoints = avatar.keypoints.as_ref().unwrap();
+    let errors = BODY25_JOINTS
+        .iter()
+        .map(|&(body25, joint)| {
+            let k = keypoints.body[body25];
+            let p = detected.crop.unapply([k[0], k[1]]);
+            let t = pair.frame.project(truth.joints[joint], View::Front);
+            (p[0] - 64.0 - t.x).hypot(p[1] - t.y)
+        })
+        .collect();
+    let height =
+        512.0 * (truth.joints[15].y - truth.joints[7].y.min(truth.joints[8].y)) / pair.frame.span;
+    (errors, height)
+}
+
+fn median(v: &[f32]) -> f32 {
+    let mut v = v.to_vec();
+    v.sort_by(f32::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
 fn quick(front: RgbaImage) -> AvatarBuilder {
     AvatarBuilder {
         front: Some(front),
@@ -28,48 +100,21 @@ fn quick(front: RgbaImage) -> AvatarBuilder {
 fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     // A synthetic body of the data set, rendered at 512² and put on a grey backdrop: no mask, no keypoints.
     let model = builtin::model(&LoadOptions::default()).unwrap();
-    let params = manikin::avatar::demo::body_params(&model, 3);
-    let truth = model.forward(&params).unwrap();
-    let pair = manikin::avatar::demo::synthetic_pair(&model, 3, 512)
-        .unwrap()
-        .pair;
-    let mut photo = RgbaImage::from_pixel(640, 512, image::Rgba([128, 128, 128, 255]));
-    image::imageops::overlay(&mut photo, &pair.front, 64, 0);
-    let avatar = quick(photo)
-        .build(|_| {})
-        .expect("the photo alone is enough");
+    let (photo, pair, truth) = synthetic_photo(&model, 3);
+    // The render is orthographic: the photo's camera is far away with a long lens.
+    let avatar = AvatarBuilder {
+        focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
+        ..quick(photo)
+    }
+    .build(|_| {})
+    .expect("the photo alone is enough");
     let detected = avatar.detected.as_ref().expect("the front end ran");
     assert_eq!((detected.people, detected.index), (1, 0));
     // Detected keypoints against the true joints (SMPL-X joints projected in the render's frame).
-    let keypoints = avatar.keypoints.as_ref().unwrap();
-    let pairs = [
-        (2, 17),
-        (3, 19),
-        (4, 21),
-        (5, 16),
-        (6, 18),
-        (7, 20),
-        (10, 5),
-        (11, 8),
-        (13, 4),
-        (14, 7),
-    ];
-    let mut errors = Vec::new();
-    for (body25, joint) in pairs {
-        let k = keypoints.body[body25];
-        let p = detected.crop.unapply([k[0], k[1]]);
-        let t = pair.frame.project(truth.joints[joint], View::Front);
-        errors.push((p[0] - 64.0 - t.x).hypot(p[1] - t.y));
-    }
     // BlazePose marks surface points (the shoulder's top, the ankle bones), SMPL-X's joints sit inside.
+    let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
     let mean = errors.iter().sum::<f32>() / errors.len() as f32;
-    let median = {
-        let mut e = errors.clone();
-        e.sort_by(f32::total_cmp);
-        0.5 * (e[e.len() / 2 - 1] + e[e.len() / 2])
-    };
-    let height =
-        512.0 * (truth.joints[15].y - truth.joints[7].y.min(truth.joints[8].y)) / pair.frame.span;
+    let median = median(&errors);
     assert!(
         mean < 0.04 * height,
         "keypoints {mean:.1} px from the true joints (body {height:.0} px): {errors:?}"
@@ -96,13 +141,49 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
         fit.reprojection_px_mean < 0.02 * avatar.front.width() as f64,
         "{fit:?}"
     );
-    // The outline fitted to the detected mask (0.72 from the joints alone, 0.81 with the silhouette stage).
-    assert!(fit.mask_iou > 0.78, "{fit:?}");
+    // The outline fitted to the detected mask: 0.853 with the render's camera (0.821 when the fit assumes a
+    // phone's lens, 0.72 from the joints alone).
+    assert!(fit.mask_iou > 0.84, "{fit:?}");
     println!(
         "synthetic render: keypoints {mean:.2} px (median {median:.2} px) from the true joints (body {height:.0} px), \
          per joint {errors:.1?}, mask IoU {iou:.3}, {fit:?}"
     );
     assert!(fit.keypoints >= 20);
+}
+
+/// Eight synthetic bodies of the data set, each rendered and found as in the test above: the front end's
+/// keypoint error and the fitted outline's IoU, body by body and their medians. Run with
+/// `cargo test --release --features pipeline --test photo -- --ignored --nocapture`.
+#[test]
+#[ignore = "a survey of eight bodies (about 40 s in release)"]
+fn synthetic_bodies_survey() {
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let (mut relative, mut ious) = (Vec::new(), Vec::new());
+    for body in 0..8 {
+        let (photo, pair, truth) = synthetic_photo(&model, body);
+        let avatar = AvatarBuilder {
+            focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
+            ..quick(photo)
+        }
+        .build(|_| {})
+        .expect("the photo alone is enough");
+        let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
+        let fit = avatar.summary.fit.as_ref().expect("fitted");
+        println!(
+            "body {body}: keypoints median {:.1} px = {:.1} % of {height:.0} px, fitted outline IoU {:.3}",
+            median(&errors),
+            100.0 * median(&errors) / height,
+            fit.mask_iou
+        );
+        relative.extend(errors.iter().map(|e| e / height));
+        ious.push(fit.mask_iou as f32);
+    }
+    let (kp, iou) = (median(&relative), median(&ious));
+    println!(
+        "all bodies: keypoint error median {:.1} % of the height, fitted outline IoU median {iou:.3}",
+        100.0 * kp
+    );
+    assert!(iou >= 0.85, "median IoU {iou:.3}");
 }
 
 #[test]

@@ -68,6 +68,9 @@ pub enum Error {
     /// No open forearm boundary near a wrist after the cut.
     #[error("no open forearm boundary near the {0} wrist")]
     NoForearmLoop(&'static str),
+    /// The photo's focal length is not a positive number of pixels.
+    #[error("the photo's focal length must be a positive number of pixels, got {0}")]
+    Focal(f32),
     /// The front image is too small or not square.
     #[error("the front image must be square and at least 32 px (got {width}×{height}): pad it to a square around the person")]
     FrontImage {

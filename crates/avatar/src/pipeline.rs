@@ -81,6 +81,10 @@ pub struct AvatarBuilder {
     pub keypoints: Option<Person>,
     /// Which person of the photo, when they are found in it (0: the largest).
     pub person: usize,
+    /// The photo's focal length in its own pixels, when known (a phone's main camera: about 0.8 × the longer
+    /// side; from a 35 mm-equivalent focal length `f35`: `f35 / 36 × width` for a landscape photo). Default:
+    /// 1.2 × the side of the square cut around the person.
+    pub focal: Option<f32>,
     /// Body parameters when no keypoints are given.
     pub params: Option<Params>,
     /// The back-texture generator (default: the shipped weights on `backend`); it predicts at its own size.
@@ -114,6 +118,7 @@ impl Default for AvatarBuilder {
             mask: None,
             keypoints: None,
             person: 0,
+            focal: None,
             params: None,
             generator: None,
             backend: Backend::default(),
@@ -337,6 +342,9 @@ impl AvatarBuilder {
     /// [`Error::MaskSize`], [`Error::NoMask`], [`Error::TooFewKeypoints`], …), or the member crate's error.
     pub fn build(self, on_stage: impl FnMut(&StageReport)) -> Result<Avatar> {
         let start = Instant::now();
+        if let Some(f) = self.focal.filter(|f| !(f.is_finite() && *f > 0.0)) {
+            return Err(Error::Focal(f));
+        }
         let mut stages = Stages {
             on_stage,
             done: Vec::new(),
@@ -350,10 +358,23 @@ impl AvatarBuilder {
                 self.person,
             )
         })?;
-        let (front_image, mask, keypoints, detected) = match prepared {
-            Some(p) => (Some(p.image), Some(p.mask), Some(p.keypoints), p.detected),
-            None => (self.front, self.mask, self.keypoints, None),
+        let photo_given = self.front.is_some();
+        let (front_image, mask, keypoints, detected, crop) = match prepared {
+            Some(p) => (
+                Some(p.image),
+                Some(p.mask),
+                Some(p.keypoints),
+                p.detected,
+                Some(p.crop),
+            ),
+            None => (self.front, self.mask, self.keypoints, None, None),
         };
+        // The photo's focal length in front-view pixels (scaled with the cut). The camera looks through the
+        // cut's centre, where the person is: the texture's front frame is a weak perspective of that view.
+        let focal = self
+            .focal
+            .filter(|_| photo_given)
+            .map(|f| f * crop.map_or(1.0, |c| c.scale()));
         let parts = if detected.is_some() {
             // Face Mesh's points mapped to OpenPose's 68 land 15–20 px from the model's landmarks even in a face
             // stage of their own: not fitted yet (they are still written out); body and hands only.
@@ -368,6 +389,7 @@ impl AvatarBuilder {
             body(
                 self.model.clone(),
                 front_image.as_ref(),
+                focal,
                 mask.as_ref(),
                 keypoints.as_ref().map(|k| (k, parts)),
                 self.params.as_ref(),
@@ -497,11 +519,15 @@ fn photo_stage(
 /// Body keypoints a fit needs at the least.
 const MIN_FIT_KEYPOINTS: usize = 6;
 
+/// The fit's focal length when the photo's is not given, in units of the front view's side.
+const DEFAULT_FOCAL: f32 = 1.2;
+
 /// 1. The body: fitted to `keypoints` (on the `front` image), else `params`, else the demo's (no front image)
 ///    or the rest pose.
 fn body(
     model: Option<Model>,
     front: Option<&RgbaImage>,
+    focal: Option<f32>,
     mask: Option<&RgbaImage>,
     keypoints: Option<(&Person, KeypointParts)>,
     params: Option<&Params>,
@@ -523,7 +549,8 @@ fn body(
                 });
             }
             let (w, h) = front.dimensions();
-            let camera = Camera::for_image(w, h, 1.2 * w.max(h) as f32);
+            let focal = focal.unwrap_or(DEFAULT_FOCAL * w.max(h) as f32);
+            let camera = Camera::for_image(w, h, focal);
             // The face in a stage of its own, so that its many points cannot inflate the shape.
             let options = FitOptions {
                 face_weight: Some(FACE_WEIGHT_2D),

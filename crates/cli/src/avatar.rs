@@ -38,6 +38,10 @@ pub struct Args {
     /// Which person of the photo when they are found in it (0: the largest).
     #[arg(long, default_value_t = 0, requires = "front")]
     person: usize,
+    /// The photo's focal length in its pixels, when known (a phone's main camera: about 0.8 × the longer
+    /// side); default: 1.2 × the side of the square cut around the person.
+    #[arg(long, requires = "front", value_parser = positive_focal)]
+    focal: Option<f32>,
     /// An SMPL-X model file (`SMPLX_NEUTRAL.npz`); default: the built-in synthetic body.
     #[arg(long)]
     model: Option<PathBuf>,
@@ -106,6 +110,7 @@ pub fn run(args: Args) -> Result<()> {
         mask: args.mask.as_ref().map(read_image).transpose()?,
         keypoints,
         person: args.person,
+        focal: args.focal,
         backend: Backend::from_name(&args.backend).with_context(|| {
             format!(
                 "--backend {}: not in this build (flex always; ndarray, wgpu, cuda with their cargo features)",
@@ -344,4 +349,12 @@ fn flatten(img: &RgbaImage) -> image::RgbaImage {
         let mix = |c: u8| (f32::from(c) * a + 255.0 * (1.0 - a)).round() as u8;
         image::Rgba([mix(p[0]), mix(p[1]), mix(p[2]), 255])
     })
+}
+
+/// A focal length must be a positive, finite number of pixels.
+fn positive_focal(s: &str) -> Result<f32, String> {
+    match s.parse::<f32>() {
+        Ok(f) if f.is_finite() && f > 0.0 => Ok(f),
+        _ => Err(format!("{s}: not a positive number of pixels")),
+    }
 }
