@@ -151,6 +151,33 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     assert!(fit.keypoints >= 20);
 }
 
+/// A body with its arms held out level (data-set body 1), which BlazePose reads from behind: the front photo's
+/// premise turns it to face the camera, so its left shoulder lies right of its right one and the keypoints land
+/// on the true joints' sides.
+#[test]
+fn arms_held_out_are_read_facing_the_camera() {
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let (photo, pair, truth) = synthetic_photo(&model, 1);
+    let avatar = AvatarBuilder {
+        focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
+        ..quick(photo)
+    }
+    .build(|_| {})
+    .expect("the photo alone is enough");
+    let body = &avatar.keypoints.as_ref().unwrap().body;
+    assert!(
+        body[5][0] > body[2][0],
+        "left shoulder {:?}, right {:?}",
+        body[5],
+        body[2]
+    );
+    let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
+    // 2.6 % of the height by median (27.6 % read from behind).
+    assert!(median(&errors) < 0.05 * height, "{errors:?}");
+    let fit = avatar.summary.fit.as_ref().expect("fitted");
+    assert!(fit.mask_iou > 0.8, "{fit:?}");
+}
+
 /// Eight synthetic bodies of the data set, each rendered and found as in the test above: the front end's
 /// keypoint error and the fitted outline's IoU, body by body and their medians. Run with
 /// `cargo test --release --features pipeline --test photo -- --ignored --nocapture`.

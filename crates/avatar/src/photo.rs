@@ -35,6 +35,8 @@ pub struct Detected {
     pub people: usize,
     /// Which of them was used (0: the largest).
     pub index: usize,
+    /// BlazePose read the person from behind, and left and right were swapped to face the camera.
+    pub turned: bool,
     /// BlazePose landmarks of that person outside the photo or predicted absent (a cut-off body).
     pub missing: Vec<&'static str>,
     /// The photo with the mask, landmarks, hands and face of that person drawn over it.
@@ -121,6 +123,14 @@ pub fn prepare(
                         index: person,
                         found,
                     })?;
+            // The photo shows the person's front; BlazePose reads a body with its arms held out from behind
+            // as readily as from the front.
+            let turned = chosen.facing() < 0.0;
+            let chosen = if turned {
+                chosen.turned_around()
+            } else {
+                chosen
+            };
             let mask = m.unwrap_or_else(|| {
                 let grey = chosen.mask.to_luma8();
                 RgbaImage::from_fn(w, h, |x, y| {
@@ -132,6 +142,7 @@ pub fn prepare(
             let detected = Detected {
                 people: found,
                 index: person,
+                turned,
                 missing: chosen.missing(w, h),
                 overlay: manikin_vision::draw::overlay(photo, std::slice::from_ref(&chosen)),
                 crop: Crop {

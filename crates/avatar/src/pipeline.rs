@@ -495,15 +495,20 @@ fn photo_stage(
     }
     let p = photo::prepare(image, mask, keypoints, person)?;
     let found = match &p.detected {
-        Some(d) if d.missing.is_empty() => format!(
-            "person {} of {} found, whole body in the picture; ",
-            d.index, d.people
-        ),
         Some(d) => format!(
-            "person {} of {} found, not in the picture: {}; ",
+            "person {} of {} found{}, {}; ",
             d.index,
             d.people,
-            d.missing.join(", ")
+            if d.turned {
+                " (read from behind, turned to face the camera)"
+            } else {
+                ""
+            },
+            if d.missing.is_empty() {
+                "whole body in the picture".to_string()
+            } else {
+                format!("not in the picture: {}", d.missing.join(", "))
+            }
         ),
         None => String::new(),
     };

@@ -175,8 +175,7 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     if let Some(d) = &avatar.detected {
-        summary["photo"] =
-            serde_json::json!({ "people": d.people, "person": d.index, "missing": d.missing });
+        summary["photo"] = serde_json::json!({ "people": d.people, "person": d.index, "turned": d.turned, "missing": d.missing });
     }
     if !args.no_pictures {
         let (preview_s, turntable_s) = pictures_of(&avatar, &args.out, &progress)?;

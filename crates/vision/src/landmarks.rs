@@ -105,6 +105,45 @@ pub fn world_in_photo(raw: &[f32], roi: &Roi) -> Vec<[f32; 3]> {
         .collect()
 }
 
+/// BlazePose's left–right pairs of landmarks (the nose, 0, has none).
+const MIRROR_PAIRS: [(usize, usize); 16] = [
+    (1, 4),
+    (2, 5),
+    (3, 6),
+    (7, 8),
+    (9, 10),
+    (11, 12),
+    (13, 14),
+    (15, 16),
+    (17, 18),
+    (19, 20),
+    (21, 22),
+    (23, 24),
+    (25, 26),
+    (27, 28),
+    (29, 30),
+    (31, 32),
+];
+
+/// The same 33 body points read as the person turned around (seen from the front instead of from behind, or
+/// the other way): left and right swapped where they are, depths reversed.
+pub fn turned_around(points: &[Landmark]) -> Vec<Landmark> {
+    let mut out: Vec<Landmark> = points.iter().map(|p| Landmark { z: -p.z, ..*p }).collect();
+    for (l, r) in MIRROR_PAIRS {
+        out.swap(l, r);
+    }
+    out
+}
+
+/// [`turned_around`] for world points (metres about the hips, z away from the camera).
+pub fn turned_around_world(points: &[[f32; 3]]) -> Vec<[f32; 3]> {
+    let mut out: Vec<[f32; 3]> = points.iter().map(|p| [p[0], p[1], -p[2]]).collect();
+    for (l, r) in MIRROR_PAIRS {
+        out.swap(l, r);
+    }
+    out
+}
+
 /// The square of the next landmark pass, from the network's own alignment points (33: centre, 34: size).
 pub fn refined_roi(all: &[Landmark]) -> Roi {
     let (centre, size) = (all[33].xy(), all[34].xy());
@@ -147,6 +186,37 @@ pub fn face_roi(body: &[Landmark]) -> Roi {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Turning around swaps each left point with its right twin, keeps the nose, reverses depths, and twice is
+    /// no turn at all.
+    #[test]
+    fn turning_around_swaps_left_and_right() {
+        let points: Vec<Landmark> = (0..BODY_LANDMARKS)
+            .map(|i| Landmark {
+                x: i as f32,
+                y: 2.0 * i as f32,
+                z: 0.5 + i as f32,
+                visibility: 1.0,
+                presence: 1.0,
+            })
+            .collect();
+        let turned = turned_around(&points);
+        assert_eq!(
+            turned[0],
+            Landmark {
+                z: -0.5,
+                ..points[0]
+            }
+        );
+        assert_eq!((turned[11].x, turned[12].x), (12.0, 11.0));
+        assert_eq!((turned[31].y, turned[32].y), (64.0, 62.0));
+        assert_eq!(turned[11].z, -12.5);
+        assert_eq!(turned_around(&turned), points);
+        let world: Vec<[f32; 3]> = (0..BODY_LANDMARKS).map(|i| [i as f32, 0.0, 1.0]).collect();
+        let w = turned_around_world(&world);
+        assert_eq!((w[23], w[24]), ([24.0, 0.0, -1.0], [23.0, 0.0, -1.0]));
+        assert_eq!(turned_around_world(&w), world);
+    }
 
     #[test]
     fn crop_landmarks_come_back_in_photo_pixels() {

@@ -55,6 +55,28 @@ pub const MAX_PEOPLE: usize = 8;
 /// People, hands and faces whose presence (the landmark network's confidence) is below this are dropped.
 pub const MIN_PRESENCE: f32 = 0.5;
 
+/// How far apart two pose passes may put the body's points (mean distance over shoulders to ankles, in units of
+/// the landmark square's side) and still read the same pose: agreeing passes differ by ≤ 0.015 on the test
+/// photos, passes that read another pose by 0.15–0.28.
+const MAX_PASS_DISAGREEMENT: f32 = 0.05;
+
+/// Mean distance between two passes' body landmarks 11–28 (shoulders, arms, hands, hips, legs), over `side`.
+fn pass_disagreement(a: &[Landmark], b: &[Landmark], side: f32) -> f32 {
+    let d: f32 = (11..29)
+        .map(|i| (a[i].x - b[i].x).hypot(a[i].y - b[i].y))
+        .sum();
+    d / 18.0 / side.max(f32::MIN_POSITIVE)
+}
+
+/// How far the person's left shoulder and hip lie to the right of their right ones across `roi` (its x axis),
+/// over its side: positive for a person facing the camera, negative from behind, near 0 from the side.
+fn facing(points: &[Landmark], roi: &Roi) -> f32 {
+    let (s, c) = roi.rotation.sin_cos();
+    let across =
+        |l: usize, r: usize| c * (points[l].x - points[r].x) + s * (points[l].y - points[r].y);
+    (across(11, 12) + across(23, 24)) / roi.side.max(f32::MIN_POSITIVE)
+}
+
 /// One person found in a photo.
 #[derive(Debug, Clone)]
 pub struct Person {
@@ -76,6 +98,27 @@ pub struct Person {
     pub right_hand: Option<Hand>,
     /// The face, when found.
     pub face: Option<Face>,
+}
+
+impl Person {
+    /// How far the person's left shoulder and hip lie to the right of their right ones across the landmark
+    /// square, over its side: positive when the landmarks read the person facing the camera, negative when
+    /// they read them from behind, near 0 from the side.
+    pub fn facing(&self) -> f32 {
+        facing(&self.landmarks, &self.roi)
+    }
+
+    /// The same person read as turned around: left and right swapped (landmarks, world points and hands),
+    /// depths reversed. For a body BlazePose read from behind in a picture known to show its front.
+    pub fn turned_around(self) -> Person {
+        Person {
+            landmarks: landmarks::turned_around(&self.landmarks),
+            world: landmarks::turned_around_world(&self.world),
+            left_hand: self.right_hand,
+            right_hand: self.left_hand,
+            ..self
+        }
+    }
 }
 
 /// A hand's 21 points (OpenPose's hand order).
@@ -275,11 +318,23 @@ impl Vision {
         ))?;
         let first_points = landmarks_in_photo(&first.landmarks, 5, POSE_SIDE, &detection.roi());
         // The second pass looks at the square the first one's alignment points give: tighter, better aligned.
-        let roi = refined_roi(&first_points);
-        let out = self
-            .nets
-            .pose(roi.crop(photo, POSE_SIDE, (0.0, 1.0), Border::Replicate))?;
-        let all = landmarks_in_photo(&out.landmarks, 5, POSE_SIDE, &roi);
+        let refined = refined_roi(&first_points);
+        let second =
+            self.nets
+                .pose(refined.crop(photo, POSE_SIDE, (0.0, 1.0), Border::Replicate))?;
+        let second_points = landmarks_in_photo(&second.landmarks, 5, POSE_SIDE, &refined);
+        // A second pass that reads another pose than the first (arms held out level read as a person seen from
+        // the side, or from behind) is no refinement: then the pass with the wider shoulders and hips stands.
+        let agree =
+            pass_disagreement(&first_points, &second_points, refined.side) <= MAX_PASS_DISAGREEMENT;
+        let (out, roi, all) = if agree
+            || facing(&second_points, &refined).abs()
+                >= facing(&first_points, &detection.roi()).abs()
+        {
+            (second, refined, second_points)
+        } else {
+            (first, detection.roi(), first_points)
+        };
         let landmarks = all[..landmarks::BODY_LANDMARKS].to_vec();
         let world = world_in_photo(&out.world, &roi)[..landmarks::BODY_LANDMARKS].to_vec();
         let coarse = Mask::from_logits(
