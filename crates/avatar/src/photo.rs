@@ -86,6 +86,10 @@ pub fn is_ready(photo: &RgbaImage, mask: Option<&RgbaImage>, keypoints: Option<&
     photo.width() == photo.height() && (mask.is_some() || has_alpha(photo)) && keypoints.is_some()
 }
 
+/// How clearly a reading must face away to be turned around ([`manikin_vision::Person::facing`]): bodies read
+/// from the front or from behind give about ±0.2, from the side near 0.
+const MIN_FACING: f32 = 0.05;
+
 /// Prepares a front view from `photo`: runs the photo front end for what is missing (`person`: which person,
 /// 0 the largest), then cuts a square around that person (padded where it leaves the photo, scaled down to at
 /// most [`MAX_FRONT_SIDE`]) and carries mask and keypoints into it.
@@ -124,8 +128,8 @@ pub fn prepare(
                         found,
                     })?;
             // The photo shows the person's front; BlazePose reads a body with its arms held out from behind
-            // as readily as from the front.
-            let turned = chosen.facing() < 0.0;
+            // as readily as from the front. Side views (facing near 0) keep their reading.
+            let turned = chosen.facing() < -MIN_FACING;
             let chosen = if turned {
                 chosen.turned_around()
             } else {
