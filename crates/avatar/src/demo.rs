@@ -155,16 +155,24 @@ pub fn photo_like_split(model: &Model, count: u32, size: u32, split: Split) -> R
         .collect()
 }
 
-/// The samples of `split` among the first `count` pairs, the second pair of each garment made photo-like
-/// ([`photo_like_pair`]) and the first kept clean: a training set for fronts of both kinds.
+/// The samples of `split` among the first `count` pairs, one pair in `photo_every` made photo-like
+/// ([`photo_like_pair`]; with 2, the second pair of each garment) and the others kept clean: a training set for
+/// fronts of both kinds.
 ///
 /// # Errors
 /// As [`photo_like_pair`].
-pub fn mixed_split(model: &Model, count: u32, size: u32, split: Split) -> Result<Vec<Sample>> {
+pub fn mixed_split(
+    model: &Model,
+    count: u32,
+    size: u32,
+    split: Split,
+    photo_every: u32,
+) -> Result<Vec<Sample>> {
+    let every = photo_every.max(1);
     (0..count)
         .filter(|i| Split::of_garment(i / 2) == split)
         .map(|i| {
-            if i % 2 == 1 {
+            if i % every == every - 1 {
                 photo_like_pair(model, i, size)
             } else {
                 synthetic_pair(model, i, size)

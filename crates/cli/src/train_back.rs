@@ -73,6 +73,10 @@ pub struct Args {
     /// the torso in one pair in three), as the shipped weights were trained.
     #[arg(long)]
     clean: bool,
+    /// Make one synthetic pair in this many photo-like (2: the second pair of each garment, as the shipped
+    /// weights were trained; 1: all of them).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..), conflicts_with = "clean")]
+    photo_every: u32,
     /// Average the validation snapshots from this step on (default: one interval into the second half; 0: none).
     #[arg(long)]
     average_from: Option<usize>,
@@ -94,8 +98,9 @@ pub fn run(args: Args) -> Result<()> {
         gan_loss,
         average_from,
         clean,
+        photo_every,
     } = args;
-    let photo_like = !clean;
+    let photo_like = (!clean).then_some(photo_every);
     let backend = Backend::from_name(&backend).with_context(|| {
         format!(
             "backend {backend} is not in this build (flex; ndarray, wgpu, cuda with the cargo features of those names)"
@@ -212,14 +217,15 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-fn synthetic(count: u32, size: u32, photo_like: bool) -> Result<(Vec<Sample>, Vec<Sample>)> {
+fn synthetic(
+    count: u32,
+    size: u32,
+    photo_like: Option<u32>,
+) -> Result<(Vec<Sample>, Vec<Sample>)> {
     let model = builtin::model(&LoadOptions::default())?;
-    let split = |which| {
-        if photo_like {
-            mixed_split(&model, count, size, which)
-        } else {
-            synthetic_split(&model, count, size, which)
-        }
+    let split = |which| match photo_like {
+        Some(every) => mixed_split(&model, count, size, which, every),
+        None => synthetic_split(&model, count, size, which),
     };
     Ok((split(Split::Train)?, split(Split::Val)?))
 }
