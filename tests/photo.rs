@@ -34,8 +34,11 @@ const BODY25_JOINTS: [(usize, usize); 10] = [
     (14, 7),
 ];
 
-/// A synthetic body of the data set rendered at 512² on a 640 × 512 grey backdrop (64 px in): the photo, the
-/// render and the true posed body.
+/// Where the 512² render sits on the 640 × 512 backdrop: this many pixels from the left.
+const BACKDROP_X: u32 = 64;
+
+/// A synthetic body of the data set rendered at 512² on a 640 × 512 grey backdrop ([`BACKDROP_X`] in): the
+/// photo, the render and the true posed body.
 fn synthetic_photo(
     model: &manikin::smplx::Model,
     body: u32,
@@ -50,7 +53,7 @@ fn synthetic_photo(
         .unwrap()
         .pair;
     let mut photo = RgbaImage::from_pixel(640, 512, image::Rgba([128, 128, 128, 255]));
-    image::imageops::overlay(&mut photo, &pair.front, 64, 0);
+    image::imageops::overlay(&mut photo, &pair.front, BACKDROP_X.into(), 0);
     (photo, pair, truth)
 }
 
@@ -68,7 +71,7 @@ fn keypoint_errors(
             let k = keypoints.body[body25];
             let p = detected.crop.unapply([k[0], k[1]]);
             let t = pair.frame.project(truth.joints[joint], View::Front);
-            (p[0] - 64.0 - t.x).hypot(p[1] - t.y)
+            (p[0] - BACKDROP_X as f32 - t.x).hypot(p[1] - t.y)
         })
         .collect();
     let height =
@@ -76,7 +79,9 @@ fn keypoint_errors(
     (errors, height)
 }
 
+/// The median of a non-empty list.
 fn median(v: &[f32]) -> f32 {
+    assert!(!v.is_empty(), "the median of nothing");
     let mut v = v.to_vec();
     v.sort_by(f32::total_cmp);
     let n = v.len();
@@ -114,7 +119,7 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     // BlazePose marks surface points (the shoulder's top, the ankle bones), SMPL-X's joints sit inside.
     let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
     let mean = errors.iter().sum::<f32>() / errors.len() as f32;
-    let median = median(&errors);
+    let median_px = median(&errors);
     assert!(
         mean < 0.04 * height,
         "keypoints {mean:.1} px from the true joints (body {height:.0} px): {errors:?}"
@@ -122,7 +127,7 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     // The detected mask against the true silhouette, both on the front view.
     let truth_mask = {
         let mut m = RgbaImage::from_pixel(640, 512, image::Rgba([0, 0, 0, 255]));
-        image::imageops::overlay(&mut m, &pair.mask, 64, 0);
+        image::imageops::overlay(&mut m, &pair.mask, BACKDROP_X.into(), 0);
         m
     };
     let (mut both, mut either) = (0u32, 0u32);
@@ -145,7 +150,7 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     // phone's lens, 0.72 from the joints alone).
     assert!(fit.mask_iou > 0.84, "{fit:?}");
     println!(
-        "synthetic render: keypoints {mean:.2} px (median {median:.2} px) from the true joints (body {height:.0} px), \
+        "synthetic render: keypoints {mean:.2} px (median {median_px:.2} px) from the true joints (body {height:.0} px), \
          per joint {errors:.1?}, mask IoU {iou:.3}, {fit:?}"
     );
     assert!(fit.keypoints >= 20);

@@ -156,8 +156,8 @@ pub fn photo_like_split(model: &Model, count: u32, size: u32, split: Split) -> R
 }
 
 /// The samples of `split` among the first `count` pairs, one pair in `photo_every` made photo-like
-/// ([`photo_like_pair`]; with 2, the second pair of each garment) and the others kept clean: a training set for
-/// fronts of both kinds.
+/// ([`photo_like_pair`]; with 2, the second pair of each garment; 0 counts as 1, all of them) and the others
+/// kept clean: a training set for fronts of both kinds.
 ///
 /// # Errors
 /// As [`photo_like_pair`].

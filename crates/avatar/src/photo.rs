@@ -129,7 +129,7 @@ pub fn prepare(
                     })?;
             // The photo shows the person's front; BlazePose reads a body with its arms held out from behind
             // as readily as from the front. Side views (facing near 0) keep their reading.
-            let turned = chosen.facing() < -MIN_FACING;
+            let turned = k.is_none() && chosen.facing() < -MIN_FACING;
             let chosen = if turned {
                 chosen.turned_around()
             } else {

@@ -83,7 +83,9 @@ pub struct AvatarBuilder {
     pub person: usize,
     /// The photo's focal length in its own pixels, when known (a phone's main camera: about 0.8 × the longer
     /// side; from a 35 mm-equivalent focal length `f35`: `f35 / 36 × width` for a landscape photo). Default:
-    /// 1.2 × the side of the square cut around the person.
+    /// 1.2 × the side of the square cut around the person. The camera looks through the cut's centre, as the
+    /// texture's orthographic front frame does (the photo's own centre, tried, fitted worse). Unused without
+    /// `front`.
     pub focal: Option<f32>,
     /// Body parameters when no keypoints are given.
     pub params: Option<Params>,

@@ -717,8 +717,8 @@ pub struct FitReport<const D: usize> {
 /// # Errors
 /// [`Error::Degree`] on an unsupported degree; [`Error::InvalidArgument`] when the tolerance is not positive and
 /// finite; [`Error::TooFewPoints`] on fewer than `degree + 1` points; the errors of [`parameters`];
-/// [`Error::ToleranceNotReached`] when the control-point limit is reached first; [`Error::Singular`] when a refit
-/// from the initial parameters is still singular.
+/// [`Error::ToleranceNotReached`] when the control-point limit is reached first (the closer of the two searches);
+/// [`Error::Singular`] when knots placed afresh by the initial parameters are still singular.
 ///
 /// ```
 /// use manikin_bspline::{fit_tolerance, ToleranceFit};
@@ -738,9 +738,17 @@ pub fn fit_tolerance<const D: usize>(
 ) -> Result<FitReport<D>> {
     match fit_tolerance_from(points, opts, true) {
         // Carried parameters can drift into clusters that no knot vector serves; parameters that start afresh
-        // for every knot vector cannot.
-        Err(Error::ToleranceNotReached { .. } | Error::Singular(_)) => {
-            fit_tolerance_from(points, opts, false)
+        // for every knot vector cannot. (A tolerance out of reach thus costs two searches.)
+        Err(first @ (Error::ToleranceNotReached { .. } | Error::Singular(_))) => {
+            match (fit_tolerance_from(points, opts, false), first) {
+                (Ok(fit), _) => Ok(fit),
+                // Of two misses, the closer one.
+                (
+                    Err(Error::ToleranceNotReached { achieved: b, .. }),
+                    first @ Error::ToleranceNotReached { achieved: a, .. },
+                ) if a <= b => Err(first),
+                (Err(second), _) => Err(second),
+            }
         }
         done => done,
     }
@@ -806,8 +814,13 @@ fn fit_tolerance_from<const D: usize>(
                 curve,
             ),
             Err(Error::Singular(_)) => {
-                u.clone_from(&initial);
-                match lsq(&u) {
+                let again = if u == initial {
+                    Err(Error::Singular(0))
+                } else {
+                    u.clone_from(&initial);
+                    lsq(&u)
+                };
+                match again {
                     Ok(curve) => (
                         Footpoints::of(&curve, points, &u, opts.closed, &sagitta),
                         curve,
@@ -925,7 +938,8 @@ struct Footpoints<const D: usize> {
     max: f64,
     /// Largest of `max` and the gaps: what the tolerance bounds.
     worst: f64,
-    /// An inner point of an open curve has its foot point on an end.
+    /// An inner point of an open curve has its foot point on an end. Such a step is refused, also for data that
+    /// truly doubles back at an end: the fit then needs a knot more there rather than a corrected parameter.
     collapsed: bool,
     sse: f64,
 }
@@ -1244,18 +1258,14 @@ fn split_worst_span(knots: &Knots, u: &[f64], errors: &[f64]) -> Result<Option<K
     }
     let mut order: Vec<usize> = (0..nspan).collect();
     order.sort_by(|&a, &b| worst[b].total_cmp(&worst[a]));
-    // A point whose foot point slid onto an end of the domain still belongs to the end span: otherwise its error
-    // would pick that span while no knot could ever be placed for it.
-    let within = |t: f64, s: usize| {
-        (t > breaks[s] || (s == 0 && t >= breaks[s]))
-            && (t < breaks[s + 1] || (s + 1 == nspan && t <= breaks[s + 1]))
-    };
     for s in order {
         let (lo, hi) = (breaks[s], breaks[s + 1]);
         let mut inside: Vec<(f64, f64)> = u
             .iter()
             .zip(errors)
-            .filter(|(&t, _)| within(t, s))
+            // The span's points as `worst` counts them: one on an end of the domain (a pinned end, or a foot
+            // point slid onto it) belongs to the end span, else its error would pick a span no knot can split.
+            .filter(|(&t, _)| span_of(t) == s)
             .map(|(&t, &e)| (t, e * e))
             .collect();
         // Both new spans keep at least two data points: spans with fewer let the curve swing freely between

@@ -68,9 +68,9 @@ pub struct Args {
     /// Adversarial loss: lsgan or bce.
     #[arg(long, default_value = "lsgan")]
     gan_loss: String,
-    /// Train on clean renders only. By default the second pair of each synthetic garment is made to look like
-    /// a photo (`texgan::perturb`: light, white balance, blur, noise, JPEG, a mask over clutter; an arm across
-    /// the torso in one pair in three), as the shipped weights were trained.
+    /// Train on clean renders only. By default one synthetic pair in `--photo-every` is made to look like a
+    /// photo (`texgan::perturb`: light, white balance, blur, noise, JPEG, a mask over clutter; an arm across the
+    /// torso in one pair in three), as the shipped weights were trained.
     #[arg(long)]
     clean: bool,
     /// Make one synthetic pair in this many photo-like (2: the second pair of each garment, as the shipped
@@ -217,11 +217,7 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-fn synthetic(
-    count: u32,
-    size: u32,
-    photo_like: Option<u32>,
-) -> Result<(Vec<Sample>, Vec<Sample>)> {
+fn synthetic(count: u32, size: u32, photo_like: Option<u32>) -> Result<(Vec<Sample>, Vec<Sample>)> {
     let model = builtin::model(&LoadOptions::default())?;
     let split = |which| match photo_like {
         Some(every) => mixed_split(&model, count, size, which, every),

@@ -125,23 +125,28 @@ const MIRROR_PAIRS: [(usize, usize); 16] = [
     (31, 32),
 ];
 
-/// The same 33 body points read as the person turned around (seen from the front instead of from behind, or
-/// the other way): left and right swapped where they are, depths reversed.
+/// The same body points read as the person turned around (seen from the front instead of from behind, or the
+/// other way): left and right swapped where they are, depths reversed.
 pub fn turned_around(points: &[Landmark]) -> Vec<Landmark> {
     let mut out: Vec<Landmark> = points.iter().map(|p| Landmark { z: -p.z, ..*p }).collect();
-    for (l, r) in MIRROR_PAIRS {
-        out.swap(l, r);
-    }
+    swap_sides(&mut out);
     out
 }
 
 /// [`turned_around`] for world points (metres about the hips, z away from the camera).
 pub fn turned_around_world(points: &[[f32; 3]]) -> Vec<[f32; 3]> {
     let mut out: Vec<[f32; 3]> = points.iter().map(|p| [p[0], p[1], -p[2]]).collect();
-    for (l, r) in MIRROR_PAIRS {
-        out.swap(l, r);
-    }
+    swap_sides(&mut out);
     out
+}
+
+/// Swaps each left landmark with its right twin (pairs past the end are left alone).
+fn swap_sides<T>(v: &mut [T]) {
+    for (l, r) in MIRROR_PAIRS {
+        if r < v.len() {
+            v.swap(l, r);
+        }
+    }
 }
 
 /// The square of the next landmark pass, from the network's own alignment points (33: centre, 34: size).

@@ -69,11 +69,14 @@ fn pass_disagreement(a: &[Landmark], b: &[Landmark], side: f32) -> f32 {
 }
 
 /// How far the person's left shoulder and hip lie to the right of their right ones across `roi` (its x axis),
-/// over its side: positive for a person facing the camera, negative from behind, near 0 from the side.
+/// over its side: positive for a person facing the camera, negative from behind, near 0 from the side (0 for
+/// points missing).
 fn facing(points: &[Landmark], roi: &Roi) -> f32 {
     let (s, c) = roi.rotation.sin_cos();
-    let across =
-        |l: usize, r: usize| c * (points[l].x - points[r].x) + s * (points[l].y - points[r].y);
+    let across = |l: usize, r: usize| match (points.get(l), points.get(r)) {
+        (Some(a), Some(b)) => c * (a.x - b.x) + s * (a.y - b.y),
+        _ => 0.0,
+    };
     (across(11, 12) + across(23, 24)) / roi.side.max(f32::MIN_POSITIVE)
 }
 
@@ -323,13 +326,13 @@ impl Vision {
             self.nets
                 .pose(refined.crop(photo, POSE_SIDE, (0.0, 1.0), Border::Replicate))?;
         let second_points = landmarks_in_photo(&second.landmarks, 5, POSE_SIDE, &refined);
-        // A second pass that reads another pose than the first (arms held out level read as a person seen from
-        // the side, or from behind) is no refinement: then the pass with the wider shoulders and hips stands.
+        // The second pass refines the first, except where it reads another pose and folds the shoulders and hips
+        // to less than half the first one's width (arms held out level read as a person seen from the side):
+        // then the first stands. Front read as back is left to the caller (`Person::facing`).
         let agree =
             pass_disagreement(&first_points, &second_points, refined.side) <= MAX_PASS_DISAGREEMENT;
         let (out, roi, all) = if agree
-            || facing(&second_points, &refined).abs()
-                >= facing(&first_points, &detection.roi()).abs()
+            || facing(&second_points, &refined).abs() >= 0.5 * facing(&first_points, &refined).abs()
         {
             (second, refined, second_points)
         } else {
