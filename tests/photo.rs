@@ -92,6 +92,16 @@ fn median(v: &[f32]) -> f32 {
     }
 }
 
+/// The avatar of a synthetic render alone, the fit given the render's own (all but orthographic) camera.
+fn found_in_render(photo: RgbaImage) -> manikin::pipeline::Avatar {
+    AvatarBuilder {
+        focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
+        ..quick(photo)
+    }
+    .build(|_| {})
+    .expect("the photo alone is enough")
+}
+
 fn quick(front: RgbaImage) -> AvatarBuilder {
     AvatarBuilder {
         front: Some(front),
@@ -106,13 +116,7 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
     // A synthetic body of the data set, rendered at 512² and put on a grey backdrop: no mask, no keypoints.
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let (photo, pair, truth) = synthetic_photo(&model, 3);
-    // The render is orthographic: the photo's camera is far away with a long lens.
-    let avatar = AvatarBuilder {
-        focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
-        ..quick(photo)
-    }
-    .build(|_| {})
-    .expect("the photo alone is enough");
+    let avatar = found_in_render(photo);
     let detected = avatar.detected.as_ref().expect("the front end ran");
     assert_eq!((detected.people, detected.index), (1, 0));
     // Detected keypoints against the true joints (SMPL-X joints projected in the render's frame).
@@ -163,12 +167,7 @@ fn a_synthetic_render_alone_is_found_and_fitted_against_ground_truth() {
 fn arms_held_out_are_read_facing_the_camera() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let (photo, pair, truth) = synthetic_photo(&model, 1);
-    let avatar = AvatarBuilder {
-        focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
-        ..quick(photo)
-    }
-    .build(|_| {})
-    .expect("the photo alone is enough");
+    let avatar = found_in_render(photo);
     let body = &avatar.keypoints.as_ref().unwrap().body;
     assert!(
         body[5][0] > body[2][0],
@@ -193,12 +192,7 @@ fn synthetic_bodies_survey() {
     let (mut relative, mut ious) = (Vec::new(), Vec::new());
     for body in 0..8 {
         let (photo, pair, truth) = synthetic_photo(&model, body);
-        let avatar = AvatarBuilder {
-            focal: Some(ORTHOGRAPHIC_FOCAL * photo.width() as f32),
-            ..quick(photo)
-        }
-        .build(|_| {})
-        .expect("the photo alone is enough");
+        let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
         let fit = avatar.summary.fit.as_ref().expect("fitted");
         println!(

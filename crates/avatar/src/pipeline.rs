@@ -360,7 +360,6 @@ impl AvatarBuilder {
                 self.person,
             )
         })?;
-        let photo_given = self.front.is_some();
         let (front_image, mask, keypoints, detected, crop) = match prepared {
             Some(p) => (
                 Some(p.image),
@@ -373,10 +372,7 @@ impl AvatarBuilder {
         };
         // The photo's focal length in front-view pixels (scaled with the cut). The camera looks through the
         // cut's centre, where the person is: the texture's front frame is a weak perspective of that view.
-        let focal = self
-            .focal
-            .filter(|_| photo_given)
-            .map(|f| f * crop.map_or(1.0, |c| c.scale()));
+        let focal = self.focal.map(|f| f * crop.map_or(1.0, |c| c.scale()));
         let parts = if detected.is_some() {
             // Face Mesh's points mapped to OpenPose's 68 land 15–20 px from the model's landmarks even in a face
             // stage of their own: not fitted yet (they are still written out); body and hands only.

@@ -40,7 +40,7 @@ pub struct Args {
     person: usize,
     /// The photo's focal length in its pixels, when known (a phone's main camera: about 0.8 × the longer
     /// side); default: 1.2 × the side of the square cut around the person.
-    #[arg(long, requires = "front", value_parser = positive_focal)]
+    #[arg(long, requires = "front")]
     focal: Option<f32>,
     /// An SMPL-X model file (`SMPLX_NEUTRAL.npz`); default: the built-in synthetic body.
     #[arg(long)]
@@ -348,12 +348,4 @@ fn flatten(img: &RgbaImage) -> image::RgbaImage {
         let mix = |c: u8| (f32::from(c) * a + 255.0 * (1.0 - a)).round() as u8;
         image::Rgba([mix(p[0]), mix(p[1]), mix(p[2]), 255])
     })
-}
-
-/// A focal length must be a positive, finite number of pixels.
-fn positive_focal(s: &str) -> Result<f32, String> {
-    match s.parse::<f32>() {
-        Ok(f) if f.is_finite() && f > 0.0 => Ok(f),
-        _ => Err(format!("{s}: not a positive number of pixels")),
-    }
 }

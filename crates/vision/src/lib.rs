@@ -57,7 +57,7 @@ pub const MIN_PRESENCE: f32 = 0.5;
 
 /// How far apart two pose passes may put the body's points (mean distance over shoulders to ankles, in units of
 /// the landmark square's side) and still read the same pose: agreeing passes differ by ≤ 0.015 on the test
-/// photos, passes that read another pose by 0.15–0.28.
+/// photos, passes that read another pose by 0.15–0.34.
 const MAX_PASS_DISAGREEMENT: f32 = 0.05;
 
 /// Mean distance between two passes' body landmarks 11–28 (shoulders, arms, hands, hips, legs), over `side`.
