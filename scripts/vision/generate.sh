@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the vision networks from MediaPipe's models: TFLite → ONNX (our converter) → burn code + weights.
 #   scripts/vision/generate.sh WORK_DIR     (WORK_DIR holds a Python venv with the packages reference.py lists)
-# Writes crates/vision/src/nets/<model>.rs, crates/vision/models/<model>.bpk and the test fixtures.
+# Writes crates/vision/src/nets/<model>.rs (weights), nets/native/<model>.rs (the graph), crates/vision/models/<model>.bpk and the test fixtures.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -17,5 +17,7 @@ for m in "${models[@]}"; do
     > "$root/crates/vision/src/nets/$m.rs"
 done
 cp "$work/LICENSE" "$root/crates/vision/models/LICENSE"
-rustfmt --edition 2021 "$root"/crates/vision/src/nets/*.rs
+# The graphs move onto the crate's own layers; burn's modules keep reading the weights.
+python3 "$here/native.py" $(printf "$root/crates/vision/src/nets/%s.rs " "${models[@]}")
+rustfmt --edition 2021 "$root"/crates/vision/src/nets/*.rs "$root"/crates/vision/src/nets/native/*.rs
 echo "regenerated: ${models[*]}"

@@ -11,81 +11,81 @@ use burn::prelude::*;
 
 #[derive(Module, Debug)]
 pub struct Model {
-    conv2d1: Conv2d,
-    prelu1: PRelu,
-    conv2d2: Conv2d,
-    conv2d3: Conv2d,
-    prelu2: PRelu,
-    conv2d4: Conv2d,
-    conv2d5: Conv2d,
-    prelu3: PRelu,
-    conv2d6: Conv2d,
-    maxpool2d1: MaxPool2d,
-    conv2d7: Conv2d,
-    prelu4: PRelu,
-    conv2d8: Conv2d,
-    conv2d9: Conv2d,
-    prelu5: PRelu,
-    conv2d10: Conv2d,
-    conv2d11: Conv2d,
-    prelu6: PRelu,
-    conv2d12: Conv2d,
-    maxpool2d2: MaxPool2d,
-    conv2d13: Conv2d,
-    prelu7: PRelu,
-    conv2d14: Conv2d,
-    conv2d15: Conv2d,
-    prelu8: PRelu,
-    conv2d16: Conv2d,
-    conv2d17: Conv2d,
-    prelu9: PRelu,
-    conv2d18: Conv2d,
-    maxpool2d3: MaxPool2d,
-    conv2d19: Conv2d,
-    prelu10: PRelu,
-    conv2d20: Conv2d,
-    conv2d21: Conv2d,
-    prelu11: PRelu,
-    conv2d22: Conv2d,
-    conv2d23: Conv2d,
-    prelu12: PRelu,
-    conv2d24: Conv2d,
-    conv2d25: Conv2d,
-    maxpool2d4: MaxPool2d,
-    prelu13: PRelu,
-    conv2d26: Conv2d,
-    conv2d27: Conv2d,
-    prelu14: PRelu,
-    conv2d28: Conv2d,
-    conv2d29: Conv2d,
-    prelu15: PRelu,
-    conv2d30: Conv2d,
-    conv2d31: Conv2d,
-    maxpool2d5: MaxPool2d,
-    prelu16: PRelu,
-    conv2d32: Conv2d,
-    conv2d33: Conv2d,
-    prelu17: PRelu,
-    conv2d34: Conv2d,
-    conv2d35: Conv2d,
-    conv2d36: Conv2d,
-    conv2d37: Conv2d,
-    prelu18: PRelu,
-    prelu19: PRelu,
-    conv2d38: Conv2d,
-    conv2d39: Conv2d,
-    prelu20: PRelu,
-    prelu21: PRelu,
-    conv2d40: Conv2d,
-    conv2d41: Conv2d,
-    conv2d42: Conv2d,
-    conv2d43: Conv2d,
-    prelu22: PRelu,
-    prelu23: PRelu,
-    conv2d44: Conv2d,
-    conv2d45: Conv2d,
+    pub(crate) conv2d1: Conv2d,
+    pub(crate) prelu1: PRelu,
+    pub(crate) conv2d2: Conv2d,
+    pub(crate) conv2d3: Conv2d,
+    pub(crate) prelu2: PRelu,
+    pub(crate) conv2d4: Conv2d,
+    pub(crate) conv2d5: Conv2d,
+    pub(crate) prelu3: PRelu,
+    pub(crate) conv2d6: Conv2d,
+    pub(crate) maxpool2d1: MaxPool2d,
+    pub(crate) conv2d7: Conv2d,
+    pub(crate) prelu4: PRelu,
+    pub(crate) conv2d8: Conv2d,
+    pub(crate) conv2d9: Conv2d,
+    pub(crate) prelu5: PRelu,
+    pub(crate) conv2d10: Conv2d,
+    pub(crate) conv2d11: Conv2d,
+    pub(crate) prelu6: PRelu,
+    pub(crate) conv2d12: Conv2d,
+    pub(crate) maxpool2d2: MaxPool2d,
+    pub(crate) conv2d13: Conv2d,
+    pub(crate) prelu7: PRelu,
+    pub(crate) conv2d14: Conv2d,
+    pub(crate) conv2d15: Conv2d,
+    pub(crate) prelu8: PRelu,
+    pub(crate) conv2d16: Conv2d,
+    pub(crate) conv2d17: Conv2d,
+    pub(crate) prelu9: PRelu,
+    pub(crate) conv2d18: Conv2d,
+    pub(crate) maxpool2d3: MaxPool2d,
+    pub(crate) conv2d19: Conv2d,
+    pub(crate) prelu10: PRelu,
+    pub(crate) conv2d20: Conv2d,
+    pub(crate) conv2d21: Conv2d,
+    pub(crate) prelu11: PRelu,
+    pub(crate) conv2d22: Conv2d,
+    pub(crate) conv2d23: Conv2d,
+    pub(crate) prelu12: PRelu,
+    pub(crate) conv2d24: Conv2d,
+    pub(crate) conv2d25: Conv2d,
+    pub(crate) maxpool2d4: MaxPool2d,
+    pub(crate) prelu13: PRelu,
+    pub(crate) conv2d26: Conv2d,
+    pub(crate) conv2d27: Conv2d,
+    pub(crate) prelu14: PRelu,
+    pub(crate) conv2d28: Conv2d,
+    pub(crate) conv2d29: Conv2d,
+    pub(crate) prelu15: PRelu,
+    pub(crate) conv2d30: Conv2d,
+    pub(crate) conv2d31: Conv2d,
+    pub(crate) maxpool2d5: MaxPool2d,
+    pub(crate) prelu16: PRelu,
+    pub(crate) conv2d32: Conv2d,
+    pub(crate) conv2d33: Conv2d,
+    pub(crate) prelu17: PRelu,
+    pub(crate) conv2d34: Conv2d,
+    pub(crate) conv2d35: Conv2d,
+    pub(crate) conv2d36: Conv2d,
+    pub(crate) conv2d37: Conv2d,
+    pub(crate) prelu18: PRelu,
+    pub(crate) prelu19: PRelu,
+    pub(crate) conv2d38: Conv2d,
+    pub(crate) conv2d39: Conv2d,
+    pub(crate) prelu20: PRelu,
+    pub(crate) prelu21: PRelu,
+    pub(crate) conv2d40: Conv2d,
+    pub(crate) conv2d41: Conv2d,
+    pub(crate) conv2d42: Conv2d,
+    pub(crate) conv2d43: Conv2d,
+    pub(crate) prelu22: PRelu,
+    pub(crate) prelu23: PRelu,
+    pub(crate) conv2d44: Conv2d,
+    pub(crate) conv2d45: Conv2d,
     #[module(skip)]
-    device: Device,
+    pub(crate) device: Device,
 }
 
 impl Model {
@@ -535,131 +535,5 @@ impl Model {
             conv2d45,
             device: device.clone(),
         }
-    }
-
-    #[allow(clippy::let_and_return, clippy::approx_constant)]
-    pub fn forward(&self, input_1: Tensor<4>) -> (Tensor<4>, Tensor<4>) {
-        let transpose1_out1 = input_1.permute([0, 3, 1, 2]);
-        let conv2d1_out1 = self.conv2d1.forward(transpose1_out1);
-        let prelu1_out1 = self.prelu1.forward(conv2d1_out1);
-        let conv2d2_out1 = self.conv2d2.forward(prelu1_out1.clone());
-        let conv2d3_out1 = self.conv2d3.forward(conv2d2_out1);
-        let add1_out1 = prelu1_out1.add(conv2d3_out1);
-        let prelu2_out1 = self.prelu2.forward(add1_out1);
-        let conv2d4_out1 = self.conv2d4.forward(prelu2_out1.clone());
-        let conv2d5_out1 = self.conv2d5.forward(conv2d4_out1);
-        let add2_out1 = prelu2_out1.add(conv2d5_out1);
-        let prelu3_out1 = self.prelu3.forward(add2_out1);
-        let conv2d6_out1 = self.conv2d6.forward(prelu3_out1.clone());
-        let maxpool2d1_out1 = self.maxpool2d1.forward(prelu3_out1);
-        let conv2d7_out1 = self.conv2d7.forward(conv2d6_out1);
-        let pad1_out1 = maxpool2d1_out1.pad(
-            [
-                (0usize, 0usize),
-                (0usize, 16usize),
-                (0usize, 0usize),
-                (0usize, 0usize),
-            ],
-            burn::tensor::ops::PadMode::Constant(0f32),
-        );
-        let add3_out1 = pad1_out1.add(conv2d7_out1);
-        let prelu4_out1 = self.prelu4.forward(add3_out1);
-        let conv2d8_out1 = self.conv2d8.forward(prelu4_out1.clone());
-        let conv2d9_out1 = self.conv2d9.forward(conv2d8_out1);
-        let add4_out1 = prelu4_out1.add(conv2d9_out1);
-        let prelu5_out1 = self.prelu5.forward(add4_out1);
-        let conv2d10_out1 = self.conv2d10.forward(prelu5_out1.clone());
-        let conv2d11_out1 = self.conv2d11.forward(conv2d10_out1);
-        let add5_out1 = prelu5_out1.add(conv2d11_out1);
-        let prelu6_out1 = self.prelu6.forward(add5_out1);
-        let conv2d12_out1 = self.conv2d12.forward(prelu6_out1.clone());
-        let maxpool2d2_out1 = self.maxpool2d2.forward(prelu6_out1);
-        let conv2d13_out1 = self.conv2d13.forward(conv2d12_out1);
-        let pad2_out1 = maxpool2d2_out1.pad(
-            [
-                (0usize, 0usize),
-                (0usize, 32usize),
-                (0usize, 0usize),
-                (0usize, 0usize),
-            ],
-            burn::tensor::ops::PadMode::Constant(0f32),
-        );
-        let add6_out1 = pad2_out1.add(conv2d13_out1);
-        let prelu7_out1 = self.prelu7.forward(add6_out1);
-        let conv2d14_out1 = self.conv2d14.forward(prelu7_out1.clone());
-        let conv2d15_out1 = self.conv2d15.forward(conv2d14_out1);
-        let add7_out1 = prelu7_out1.add(conv2d15_out1);
-        let prelu8_out1 = self.prelu8.forward(add7_out1);
-        let conv2d16_out1 = self.conv2d16.forward(prelu8_out1.clone());
-        let conv2d17_out1 = self.conv2d17.forward(conv2d16_out1);
-        let add8_out1 = prelu8_out1.add(conv2d17_out1);
-        let prelu9_out1 = self.prelu9.forward(add8_out1);
-        let conv2d18_out1 = self.conv2d18.forward(prelu9_out1.clone());
-        let maxpool2d3_out1 = self.maxpool2d3.forward(prelu9_out1);
-        let conv2d19_out1 = self.conv2d19.forward(conv2d18_out1);
-        let pad3_out1 = maxpool2d3_out1.pad(
-            [
-                (0usize, 0usize),
-                (0usize, 64usize),
-                (0usize, 0usize),
-                (0usize, 0usize),
-            ],
-            burn::tensor::ops::PadMode::Constant(0f32),
-        );
-        let add9_out1 = pad3_out1.add(conv2d19_out1);
-        let prelu10_out1 = self.prelu10.forward(add9_out1);
-        let conv2d20_out1 = self.conv2d20.forward(prelu10_out1.clone());
-        let conv2d21_out1 = self.conv2d21.forward(conv2d20_out1);
-        let add10_out1 = prelu10_out1.add(conv2d21_out1);
-        let prelu11_out1 = self.prelu11.forward(add10_out1);
-        let conv2d22_out1 = self.conv2d22.forward(prelu11_out1.clone());
-        let conv2d23_out1 = self.conv2d23.forward(conv2d22_out1);
-        let add11_out1 = prelu11_out1.add(conv2d23_out1);
-        let prelu12_out1 = self.prelu12.forward(add11_out1);
-        let conv2d24_out1 = self.conv2d24.forward(prelu12_out1.clone());
-        let conv2d25_out1 = self.conv2d25.forward(conv2d24_out1);
-        let maxpool2d4_out1 = self.maxpool2d4.forward(prelu12_out1);
-        let add12_out1 = maxpool2d4_out1.add(conv2d25_out1);
-        let prelu13_out1 = self.prelu13.forward(add12_out1);
-        let conv2d26_out1 = self.conv2d26.forward(prelu13_out1.clone());
-        let conv2d27_out1 = self.conv2d27.forward(conv2d26_out1);
-        let add13_out1 = prelu13_out1.add(conv2d27_out1);
-        let prelu14_out1 = self.prelu14.forward(add13_out1);
-        let conv2d28_out1 = self.conv2d28.forward(prelu14_out1.clone());
-        let conv2d29_out1 = self.conv2d29.forward(conv2d28_out1);
-        let add14_out1 = prelu14_out1.add(conv2d29_out1);
-        let prelu15_out1 = self.prelu15.forward(add14_out1);
-        let conv2d30_out1 = self.conv2d30.forward(prelu15_out1.clone());
-        let conv2d31_out1 = self.conv2d31.forward(conv2d30_out1);
-        let maxpool2d5_out1 = self.maxpool2d5.forward(prelu15_out1.clone());
-        let add15_out1 = maxpool2d5_out1.clone().add(conv2d31_out1);
-        let prelu16_out1 = self.prelu16.forward(add15_out1);
-        let conv2d32_out1 = self.conv2d32.forward(prelu16_out1.clone());
-        let conv2d33_out1 = self.conv2d33.forward(conv2d32_out1);
-        let add16_out1 = prelu16_out1.add(conv2d33_out1);
-        let prelu17_out1 = self.prelu17.forward(add16_out1);
-        let conv2d34_out1 = self.conv2d34.forward(prelu15_out1);
-        let conv2d35_out1 = self.conv2d35.forward(prelu17_out1.clone());
-        let conv2d36_out1 = self.conv2d36.forward(conv2d34_out1);
-        let conv2d37_out1 = self.conv2d37.forward(conv2d35_out1);
-        let add17_out1 = maxpool2d5_out1.add(conv2d36_out1);
-        let add18_out1 = prelu17_out1.add(conv2d37_out1);
-        let prelu18_out1 = self.prelu18.forward(add17_out1);
-        let prelu19_out1 = self.prelu19.forward(add18_out1);
-        let conv2d38_out1 = self.conv2d38.forward(prelu18_out1);
-        let conv2d39_out1 = self.conv2d39.forward(prelu19_out1);
-        let prelu20_out1 = self.prelu20.forward(conv2d38_out1);
-        let prelu21_out1 = self.prelu21.forward(conv2d39_out1);
-        let conv2d40_out1 = self.conv2d40.forward(prelu20_out1.clone());
-        let conv2d41_out1 = self.conv2d41.forward(prelu21_out1.clone());
-        let conv2d42_out1 = self.conv2d42.forward(conv2d40_out1);
-        let conv2d43_out1 = self.conv2d43.forward(conv2d41_out1);
-        let add19_out1 = prelu20_out1.add(conv2d42_out1);
-        let add20_out1 = prelu21_out1.add(conv2d43_out1);
-        let prelu22_out1 = self.prelu22.forward(add19_out1);
-        let prelu23_out1 = self.prelu23.forward(add20_out1);
-        let conv2d44_out1 = self.conv2d44.forward(prelu22_out1);
-        let conv2d45_out1 = self.conv2d45.forward(prelu23_out1);
-        (conv2d45_out1, conv2d44_out1)
     }
 }

@@ -1,8 +1,11 @@
-//! The four networks, as burn code generated from the ONNX conversions (`scripts/vision/generate.sh`), and
-//! their half-precision weights embedded in the library.
+//! The four networks: burn modules generated from the ONNX conversions (`scripts/vision/generate.sh`) read their
+//! half-precision weights, embedded in the library; the same graphs run on the engine's channels-last layers
+//! (`native/`, generated from burn's code by `scripts/vision/native.py`).
 
-use burn::tensor::{DType, Device, Tensor, TensorData};
+use burn::tensor::{DType, Device};
 use burn_store::{BurnpackStore, FloatCastAdapter, ModuleSnapshot};
+
+use engine::Act;
 
 use crate::detect::{anchors, ANCHORS, DETECTOR_SIDE};
 use crate::{Error, Result, FACE_SIDE, HAND_SIDE, POSE_SIDE};
@@ -15,6 +18,15 @@ mod hand_landmark_full;
 mod pose_detection;
 #[allow(clippy::all, clippy::pedantic, missing_docs, unused)]
 mod pose_landmark_full;
+
+mod engine;
+#[allow(clippy::all, clippy::pedantic, missing_docs, unused)]
+mod native {
+    pub mod face_landmark;
+    pub mod hand_landmark_full;
+    pub mod pose_detection;
+    pub mod pose_landmark_full;
+}
 
 /// The pose landmark network's outputs that are used.
 pub(crate) struct PoseOutput {
@@ -29,11 +41,10 @@ pub(crate) struct PoseOutput {
 }
 
 pub(crate) struct Nets {
-    device: Device,
-    detector: pose_detection::Model,
-    pose: pose_landmark_full::Model,
-    hand: hand_landmark_full::Model,
-    face: face_landmark::Model,
+    detector: native::pose_detection::Model,
+    pose: native::pose_landmark_full::Model,
+    hand: native::hand_landmark_full::Model,
+    face: native::face_landmark::Model,
     pub anchors: Vec<[f32; 2]>,
 }
 
@@ -49,7 +60,7 @@ macro_rules! load {
             network: $file,
             message: e.to_string(),
         })?;
-        model
+        native::$module::Model::from_burn(&model)?
     }};
 }
 
@@ -62,12 +73,11 @@ impl Nets {
             hand: load!(hand_landmark_full, "hand_landmark_full.bpk", &device),
             face: load!(face_landmark, "face_landmark.bpk", &device),
             anchors: anchors(),
-            device,
         })
     }
 
-    fn input(&self, pixels: Vec<f32>, side: usize) -> Tensor<4> {
-        Tensor::from_data(TensorData::new(pixels, [1, side, side, 3]), &self.device)
+    fn input(&self, pixels: Vec<f32>, side: usize) -> Act {
+        Act::nhwc(pixels, side, side, 3)
     }
 
     /// Regressors (12 per anchor) and score logits of the person detector on a 224² input in `[−1, 1]`.
@@ -114,14 +124,8 @@ impl Nets {
 }
 
 /// A network output as floats, checked for its size and for non-finite values.
-fn values<const D: usize>(network: &'static str, t: Tensor<D>, len: usize) -> Result<Vec<f32>> {
-    let v: Vec<f32> = t
-        .into_data()
-        .try_into_vec::<f32>()
-        .map_err(|e| Error::Output {
-            network,
-            what: format!("unreadable data ({e:?})"),
-        })?;
+fn values(network: &'static str, t: Act, len: usize) -> Result<Vec<f32>> {
+    let v = t.into_vec();
     if v.len() != len {
         return Err(Error::Output {
             network,
