@@ -168,6 +168,8 @@ impl Person {
 pub struct Vision {
     nets: Nets,
     min_score: f32,
+    hands: bool,
+    face: bool,
 }
 
 impl Vision {
@@ -179,6 +181,8 @@ impl Vision {
         Ok(Vision {
             nets: Nets::load()?,
             min_score: detect::MIN_SCORE,
+            hands: true,
+            face: true,
         })
     }
 
@@ -190,6 +194,18 @@ impl Vision {
             min_score: min_score.clamp(0.0, 1.0),
             ..self
         }
+    }
+
+    /// Whether [`Vision::person`] runs the hand network on each visible wrist (default on). Off, people come
+    /// without hands, in less time.
+    pub fn with_hands(self, hands: bool) -> Self {
+        Vision { hands, ..self }
+    }
+
+    /// Whether [`Vision::person`] runs Face Mesh on a visible face (default on). Off, people come without a
+    /// face, in less time; [`Vision::people`] then accepts anyone after the first without the face check.
+    pub fn with_face(self, face: bool) -> Self {
+        Vision { face, ..self }
     }
 
     /// The people the detector finds, photo pixels, the largest (by body size) first.
@@ -265,7 +281,9 @@ impl Vision {
                 let person = self.person(photo, d)?;
                 // The landmark network must see a person there; after the first, they must show their face
                 // (painted-out photos and round objects give the detector false finds).
-                if person.presence < MIN_PRESENCE || (!people.is_empty() && person.face.is_none()) {
+                if person.presence < MIN_PRESENCE
+                    || (self.face && !people.is_empty() && person.face.is_none())
+                {
                     continue;
                 }
                 // A detection whose landmarks land on someone already found is that person again.
@@ -353,7 +371,7 @@ impl Vision {
         let (w, h) = (photo.width(), photo.height());
         let hand = |wrist: usize, pinky: usize, index: usize| -> Result<Option<Hand>> {
             let p = &landmarks[wrist];
-            if p.visibility < MIN_PRESENCE || !p.inside(w, h) {
+            if !self.hands || p.visibility < MIN_PRESENCE || !p.inside(w, h) {
                 return Ok(None);
             }
             let roi = hand_roi(p.xy(), landmarks[pinky].xy(), landmarks[index].xy());
@@ -367,7 +385,8 @@ impl Vision {
             }))
         };
         let (left_hand, right_hand) = (hand(15, 17, 19)?, hand(16, 18, 20)?);
-        let face = if landmarks[..11].iter().all(|p| p.inside(w, h))
+        let face = if self.face
+            && landmarks[..11].iter().all(|p| p.inside(w, h))
             && landmarks[0].visibility >= MIN_PRESENCE
         {
             let roi = face_roi(&landmarks);
