@@ -132,24 +132,45 @@ impl Mask {
     }
 }
 
-/// The mean over the `(2r + 1)²` window around every pixel (clipped at the borders), by a summed-area table.
+/// The mean over the `(2r + 1)²` window around every pixel (clipped at the borders), by running sums: along
+/// each row, then down the columns a row at a time (contiguous, so it vectorises).
 fn box_mean(v: &[f32], w: usize, h: usize, r: usize) -> Vec<f32> {
-    let mut sat = vec![0.0f64; (w + 1) * (h + 1)];
-    for y in 0..h {
-        let mut row = 0.0;
+    let end = |i: usize, n: usize| (i + r + 1).min(n);
+    let mut rows = vec![0.0f64; w * h];
+    for (src, dst) in v.chunks_exact(w).zip(rows.chunks_exact_mut(w)) {
+        let mut sum: f64 = src[..end(0, w)].iter().map(|&x| x as f64).sum();
         for x in 0..w {
-            row += v[y * w + x] as f64;
-            sat[(y + 1) * (w + 1) + x + 1] = sat[y * (w + 1) + x + 1] + row;
+            dst[x] = sum;
+            if x + r + 1 < w {
+                sum += src[x + r + 1] as f64;
+            }
+            if x >= r {
+                sum -= src[x - r] as f64;
+            }
         }
     }
+    let inv_count = |i: usize, n: usize| 1.0 / (end(i, n) - i.saturating_sub(r)) as f64;
+    let inv_x: Vec<f64> = (0..w).map(|x| inv_count(x, w)).collect();
+    let mut columns = vec![0.0f64; w];
+    let add = |columns: &mut [f64], y: usize, sign: f64| {
+        for (c, s) in columns.iter_mut().zip(&rows[y * w..(y + 1) * w]) {
+            *c += sign * s;
+        }
+    };
+    for y in 0..end(0, h) {
+        add(&mut columns, y, 1.0);
+    }
     let mut out = vec![0.0; w * h];
-    for y in 0..h {
-        let (y0, y1) = (y.saturating_sub(r), (y + r + 1).min(h));
-        for x in 0..w {
-            let (x0, x1) = (x.saturating_sub(r), (x + r + 1).min(w));
-            let s = sat[y1 * (w + 1) + x1] - sat[y0 * (w + 1) + x1] - sat[y1 * (w + 1) + x0]
-                + sat[y0 * (w + 1) + x0];
-            out[y * w + x] = (s / ((y1 - y0) * (x1 - x0)) as f64) as f32;
+    for (y, dst) in out.chunks_exact_mut(w).enumerate() {
+        let inv_y = inv_count(y, h);
+        for ((o, c), ix) in dst.iter_mut().zip(&columns).zip(&inv_x) {
+            *o = (c * ix * inv_y) as f32;
+        }
+        if y + r + 1 < h {
+            add(&mut columns, y + r + 1, 1.0);
+        }
+        if y >= r {
+            add(&mut columns, y - r, -1.0);
         }
     }
     out
@@ -158,6 +179,32 @@ fn box_mean(v: &[f32], w: usize, h: usize, r: usize) -> Vec<f32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn box_mean_is_the_mean_of_the_clipped_window() {
+        let (w, h) = (7, 5);
+        let v: Vec<f32> = (0..w * h).map(|i| ((i * 37) % 11) as f32 - 3.0).collect();
+        for r in [0, 1, 2, 6, 9] {
+            let fast = box_mean(&v, w, h, r);
+            for y in 0..h {
+                for x in 0..w {
+                    let (ys, xs) = (
+                        y.saturating_sub(r)..(y + r + 1).min(h),
+                        x.saturating_sub(r)..(x + r + 1).min(w),
+                    );
+                    let n = (ys.len() * xs.len()) as f32;
+                    let v = &v;
+                    let sum: f32 = ys
+                        .flat_map(|yy| xs.clone().map(move |xx| v[yy * w + xx]))
+                        .sum();
+                    assert!(
+                        (fast[y * w + x] - sum / n).abs() < 1e-5,
+                        "r {r} at ({x}, {y})"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn logits_land_where_the_roi_is() {

@@ -630,11 +630,11 @@ fn depthwise_rows(
             return unsafe { depthwise_avx2(out, first, x, weight, c, g) };
         }
     }
-    depthwise_generic(out, first, x, weight, c, g)
+    depthwise_generic::<false>(out, first, x, weight, c, g)
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
+#[target_feature(enable = "avx512f,fma")]
 unsafe fn depthwise_avx512(
     out: &mut [f32],
     first: usize,
@@ -643,7 +643,7 @@ unsafe fn depthwise_avx512(
     c: usize,
     g: &Geometry,
 ) {
-    depthwise_generic(out, first, x, w, c, g)
+    depthwise_generic::<true>(out, first, x, w, c, g)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -656,12 +656,23 @@ unsafe fn depthwise_avx2(
     c: usize,
     g: &Geometry,
 ) {
-    depthwise_generic(out, first, x, w, c, g)
+    depthwise_generic::<true>(out, first, x, w, c, g)
 }
 
-/// The plain loop, vectorised over the channels by the compiler for whichever instruction set calls it.
+/// The taps of one output pixel that fall inside the image: `(ky, kx)` ranges and the input pixel of tap (0, 0)
+/// (which may lie outside; only in-range taps are read).
+struct Taps {
+    ky: std::ops::Range<usize>,
+    kx: std::ops::Range<usize>,
+    /// Input row and column of tap (0, 0), shifted by the padding so that they stay unsigned.
+    y0: usize,
+    x0: usize,
+}
+
+/// The plain loop, in channel blocks that the compiler keeps in vector registers for whichever instruction set
+/// calls it (`FMA`: fused multiply-adds, only where the hardware has them).
 #[inline(always)]
-fn depthwise_generic(
+fn depthwise_generic<const FMA: bool>(
     out: &mut [f32],
     first: usize,
     x: &[f32],
@@ -671,23 +682,67 @@ fn depthwise_generic(
 ) {
     let [kh, kw] = g.kernel;
     for (r, out_row) in out.chunks_mut(g.ow * c).enumerate() {
-        let oy = first + r;
+        let y0 = (first + r) * g.stride[0];
+        let ky = g.top.saturating_sub(y0)..kh.min((g.h + g.top).saturating_sub(y0));
         for ox in 0..g.ow {
+            let x0 = ox * g.stride[1];
+            let taps = Taps {
+                ky: ky.clone(),
+                kx: g.left.saturating_sub(x0)..kw.min((g.w + g.left).saturating_sub(x0)),
+                y0,
+                x0,
+            };
             let acc = &mut out_row[ox * c..(ox + 1) * c];
-            for ky in 0..kh {
-                for kx in 0..kw {
-                    let Some(p) = g.tap(oy, ox, ky, kx) else {
-                        continue;
-                    };
-                    let src = &x[p * c..(p + 1) * c];
-                    let tap = &weight[(ky * kw + kx) * c..(ky * kw + kx + 1) * c];
-                    for ((a, s), t) in acc.iter_mut().zip(src).zip(tap) {
-                        *a = s.mul_add(*t, *a);
-                    }
-                }
+            let mut ch = 0;
+            while ch + 16 <= c {
+                depthwise_block::<16, FMA>(acc, ch, x, weight, c, g, &taps);
+                ch += 16;
+            }
+            while ch + 8 <= c {
+                depthwise_block::<8, FMA>(acc, ch, x, weight, c, g, &taps);
+                ch += 8;
+            }
+            while ch < c {
+                depthwise_block::<1, FMA>(acc, ch, x, weight, c, g, &taps);
+                ch += 1;
             }
         }
     }
+}
+
+/// `L` channels from `ch` of one output pixel: the accumulator stays in registers over all taps.
+#[inline(always)]
+fn depthwise_block<const L: usize, const FMA: bool>(
+    acc: &mut [f32],
+    ch: usize,
+    x: &[f32],
+    weight: &[f32],
+    c: usize,
+    g: &Geometry,
+    taps: &Taps,
+) {
+    let kw = g.kernel[1];
+    assert!(x.len() == g.h * g.w * c && weight.len() == g.kernel[0] * kw * c && ch + L <= c);
+    let mut a: [f32; L] = acc[ch..ch + L].try_into().expect("block");
+    for ky in taps.ky.clone() {
+        let iy = taps.y0 + ky - g.top;
+        for kx in taps.kx.clone() {
+            let ix = taps.x0 + kx - g.left;
+            debug_assert!(iy < g.h && ix < g.w);
+            let (s, t) = ((iy * g.w + ix) * c + ch, (ky * kw + kx) * c + ch);
+            for i in 0..L {
+                // SAFETY: the tap ranges keep `iy < h`, `ix < w` and `ky < kh`, `kx < kw` (Taps), and
+                // `ch + L <= c`, so both indices are inside the slices whose lengths are asserted above.
+                let (s, t) = unsafe { (*x.get_unchecked(s + i), *weight.get_unchecked(t + i)) };
+                a[i] = if FMA {
+                    s.mul_add(t, a[i])
+                } else {
+                    a[i] + s * t
+                };
+            }
+        }
+    }
+    acc[ch..ch + L].copy_from_slice(&a);
 }
 
 /// PReLU with one slope per channel.
