@@ -730,15 +730,11 @@ fn depthwise_block<const L: usize, const FMA: bool>(
             let ix = taps.x0 + kx - g.left;
             debug_assert!(iy < g.h && ix < g.w);
             let (s, t) = ((iy * g.w + ix) * c + ch, (ky * kw + kx) * c + ch);
-            for i in 0..L {
+            for (i, a) in a.iter_mut().enumerate() {
                 // SAFETY: the tap ranges keep `iy < h`, `ix < w` and `ky < kh`, `kx < kw` (Taps), and
                 // `ch + L <= c`, so both indices are inside the slices whose lengths are asserted above.
                 let (s, t) = unsafe { (*x.get_unchecked(s + i), *weight.get_unchecked(t + i)) };
-                a[i] = if FMA {
-                    s.mul_add(t, a[i])
-                } else {
-                    a[i] + s * t
-                };
+                *a = if FMA { s.mul_add(t, *a) } else { *a + s * t };
             }
         }
     }
