@@ -14,7 +14,7 @@
 //! | [`smplx`] | `manikin-smplx` | the SMPL-X body model: official `.npz` files, exact forward pass, a built-in synthetic body, keypoint fitting |
 //! | [`texgan`] | `manikin-texgan` | back textures: the conditional GAN in burn, image metrics, the synthetic front/back data set, texture atlas baking |
 //! | [`animate`] | `manikin-animate` | retargeting onto SMPL-X, B-spline motion curves, a synthetic motion library, action matching, glTF export |
-//! | [`vision`] | `manikin-vision` | the photo front end: people, 33 body landmarks (2-D and 3-D), a soft person mask, hands and face, from MediaPipe's networks run in burn |
+//! | [`vision`] | `manikin-vision` | the photo front end: people, 33 body landmarks (2-D and 3-D), a soft person mask, hands and face, from MediaPipe's networks run on the CPU |
 //! | [`avatar`] | `manikin-avatar` | body assembly: the attributed body mesh, hand replacement, the UV rule, the photo's camera, the synthetic demo, the [`pipeline`] |
 //! | [`rng`] | `manikin-rng` | the one seeded generator every synthetic input is drawn from |
 //!

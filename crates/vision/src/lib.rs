@@ -1,5 +1,5 @@
 //! The photo front end of manikin: the people in a photo, each with 33 body landmarks (and 3-D world
-//! landmarks), a soft person mask, hands and face, from Google's MediaPipe networks run in burn on the CPU.
+//! landmarks), a soft person mask, hands and face, from Google's MediaPipe networks run on the CPU.
 //!
 //! ```no_run
 //! let photo = manikin_io::image::read_rgba8("photo.jpg")?;
@@ -15,7 +15,9 @@
 //! Hands' landmark network and Face Mesh) come from the PyPI wheel `mediapipe==0.10.21` (Apache-2.0),
 //! converted to ONNX by `scripts/vision/tflite_to_onnx.py` and to burn code by `scripts/vision/generate.sh`;
 //! their weights ship inside this crate in half precision, as the originals store them. See the crate's
-//! `models/NOTICE` for licence and model cards.
+//! `models/NOTICE` for licence and model cards. burn's modules read the weights; the graphs run on the crate's
+//! own channels-last layers (one `gemm` per 1×1 convolution, depthwise taps vectorised over the channels),
+//! about 80 ms for one person in a 1024 × 768 photo on one core (BENCHMARKS.md).
 //!
 //! The steps are MediaPipe's: detect people on the letterboxed photo (224²), crop each upright around the
 //! hips (256²), run the landmark network twice (the second time on the square its first answer steers to),
@@ -173,7 +175,7 @@ pub struct Vision {
 }
 
 impl Vision {
-    /// Loads the shipped networks onto burn's Flex CPU backend.
+    /// Loads the shipped networks (≈ 40 ms).
     ///
     /// # Errors
     /// [`Error::Weights`] when the embedded weights do not load (a broken build).
