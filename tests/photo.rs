@@ -79,6 +79,33 @@ fn keypoint_errors(
     (errors, height)
 }
 
+/// The fitted body's joints, drawn with the fit's camera, against the true joints (pixels of the render): what
+/// the fit made of the front end's surface points.
+fn fitted_joint_errors(
+    model: &manikin::smplx::Model,
+    avatar: &manikin::pipeline::Avatar,
+    pair: &manikin::texgan::dataset::Pair,
+    truth: &manikin::smplx::Output,
+) -> Vec<f32> {
+    let detected = avatar.detected.as_ref().expect("the front end ran");
+    let fitted = model.forward(&avatar.params).unwrap();
+    let (w, h) = avatar.front.dimensions();
+    let camera = manikin::smplx::fit::Camera::for_image(
+        w,
+        h,
+        ORTHOGRAPHIC_FOCAL * 640.0 * detected.crop.scale(),
+    );
+    BODY25_JOINTS
+        .iter()
+        .map(|&(_, joint)| {
+            let q = camera.project(fitted.joints[joint], glam::Vec3::ZERO);
+            let p = detected.crop.unapply([q.x, q.y]);
+            let t = pair.frame.project(truth.joints[joint], View::Front);
+            (p[0] - BACKDROP_X as f32 - t.x).hypot(p[1] - t.y)
+        })
+        .collect()
+}
+
 /// The median of a non-empty list.
 fn median(v: &[f32]) -> f32 {
     assert!(!v.is_empty(), "the median of nothing");
@@ -189,25 +216,29 @@ fn arms_held_out_are_read_facing_the_camera() {
 #[ignore = "a survey of eight bodies (about 40 s in release)"]
 fn synthetic_bodies_survey() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
-    let (mut relative, mut ious) = (Vec::new(), Vec::new());
+    let (mut relative, mut fitted, mut ious) = (Vec::new(), Vec::new(), Vec::new());
     for body in 0..8 {
         let (photo, pair, truth) = synthetic_photo(&model, body);
         let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
+        let joints = fitted_joint_errors(&model, &avatar, &pair, &truth);
         let fit = avatar.summary.fit.as_ref().expect("fitted");
         println!(
-            "body {body}: keypoints median {:.1} px = {:.1} % of {height:.0} px, fitted outline IoU {:.3}",
+            "body {body}: keypoints median {:.1} px = {:.1} % of {height:.0} px, fitted joints {:.1} %, fitted outline IoU {:.3}",
             median(&errors),
             100.0 * median(&errors) / height,
+            100.0 * median(&joints) / height,
             fit.mask_iou
         );
         relative.extend(errors.iter().map(|e| e / height));
+        fitted.extend(joints.iter().map(|e| e / height));
         ious.push(fit.mask_iou as f32);
     }
     let (kp, iou) = (median(&relative), median(&ious));
     println!(
-        "all bodies: keypoint error median {:.1} % of the height, fitted outline IoU median {iou:.3}",
-        100.0 * kp
+        "all bodies: keypoint error median {:.1} % of the height (fitted joints {:.1} %), fitted outline IoU median {iou:.3}",
+        100.0 * kp,
+        100.0 * median(&fitted)
     );
     assert!(iou >= 0.85, "median IoU {iou:.3}");
 }

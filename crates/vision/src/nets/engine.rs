@@ -869,3 +869,126 @@ impl Resize {
         Act::map(c, oh, ow, out)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! Each layer against burn's own on random data (burn's modules compute what the ONNX graph says).
+    use super::*;
+    use burn::nn::conv::Conv2dConfig;
+    use burn::nn::interpolate::Interpolate2dConfig;
+    use burn::nn::pool::MaxPool2dConfig;
+    use burn::nn::PReluConfig;
+    use burn::tensor::{Device, Distribution, TensorData};
+
+    fn device() -> Device {
+        Device::flex()
+    }
+
+    fn random(shape: [usize; 4]) -> Tensor<4> {
+        Tensor::random(shape, Distribution::Uniform(-1.0, 1.0), &device())
+    }
+
+    /// The same NCHW tensor as an activation (stored channels-last, as the layers keep it).
+    fn act(t: &Tensor<4>) -> Act {
+        let [_, c, h, w] = t.dims();
+        let v = t.clone().into_data().to_vec::<f32>().unwrap();
+        Act {
+            shape: vec![1, c, h, w],
+            channels_last: false,
+            data: Arc::new(v),
+        }
+        .into_channels_last()
+    }
+
+    fn assert_close(ours: Act, theirs: Tensor<4>, what: &str) {
+        assert_eq!(ours.shape, theirs.dims().to_vec(), "{what}: shape");
+        let (a, b) = (ours.into_vec(), theirs.into_data().to_vec::<f32>().unwrap());
+        let d = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f32::max);
+        assert!(d < 1e-4, "{what}: differs by {d}");
+    }
+
+    #[test]
+    fn convolutions_match_burn() {
+        let cases = [
+            // (in, out, kernel, stride, padding, groups)
+            (8, 16, 1, 1, PaddingConfig2d::Valid, 1),
+            (3, 24, 3, 2, PaddingConfig2d::Explicit(0, 0, 1, 1), 1),
+            (20, 20, 3, 1, PaddingConfig2d::Explicit(1, 1, 1, 1), 20),
+            (27, 27, 5, 2, PaddingConfig2d::Explicit(1, 1, 2, 2), 27),
+            (24, 24, 3, 2, PaddingConfig2d::Valid, 24),
+            (6, 10, 3, 1, PaddingConfig2d::Explicit(2, 2, 2, 2), 1),
+        ];
+        for (cin, cout, k, s, padding, groups) in cases {
+            let conv = Conv2dConfig::new([cin, cout], [k, k])
+                .with_stride([s, s])
+                .with_padding(padding.clone())
+                .with_groups(groups)
+                .init(&device());
+            let x = random([1, cin, 11, 9]);
+            let what = format!("{cin}→{cout}, {k}×{k}/{s}, {padding:?}, {groups} groups");
+            assert_close(
+                Conv::from_burn(&conv).unwrap().forward(act(&x)),
+                conv.forward(x),
+                &what,
+            );
+        }
+    }
+
+    #[test]
+    fn pooling_resizing_prelu_and_pads_match_burn() {
+        let x = random([1, 5, 8, 6]);
+        let pool = MaxPool2dConfig::new([2, 2]).with_strides([2, 2]).init();
+        assert_close(
+            MaxPool::from_burn(&pool).unwrap().forward(act(&x)),
+            pool.forward(x.clone()),
+            "pool",
+        );
+        for size in [[16, 12], [11, 7]] {
+            let resize = Interpolate2dConfig::new()
+                .with_output_size(Some(size))
+                .with_mode(InterpolateMode::Linear)
+                .with_align_corners(false)
+                .init();
+            let ours = Resize::from_burn(&resize).unwrap().forward(act(&x));
+            assert_close(ours, resize.forward(x.clone()), "resize");
+        }
+        let prelu = PReluConfig::new().with_num_parameters(5).init(&device());
+        let alpha =
+            Tensor::<1>::from_data(TensorData::from([0.1f32, -0.2, 0.3, 0.5, 2.0]), &device());
+        let prelu = burn::nn::PRelu {
+            alpha: Param::from_tensor(alpha),
+            ..prelu
+        };
+        assert_close(
+            Prelu::from_burn(&prelu).unwrap().forward(act(&x)),
+            prelu.forward(x.clone()),
+            "prelu",
+        );
+        let pads = [(0, 0), (0, 3), (1, 2), (2, 0)];
+        let theirs = x.clone().pad(pads, PadMode::Constant(0.0));
+        assert_close(act(&x).pad(pads, PadMode::Constant(0.0)), theirs, "pad");
+    }
+
+    #[test]
+    fn depth_to_space_and_layout_changes_match_burn() {
+        let x = random([1, 12, 3, 4]);
+        let [b, c, h, w] = x.dims();
+        let dcr = x
+            .clone()
+            .reshape([b, 4, c / 4, h, w])
+            .swap_dims(1, 2)
+            .reshape([b, c, h, w]);
+        let theirs = burn::nn::PixelShuffleConfig::new(2).init().forward(dcr);
+        assert_close(act(&x).depth_to_space(2), theirs, "depth to space");
+        // NCHW → NHWC → [1, H·W·C] as the heads reshape their outputs.
+        let flat = x.clone().permute([0, 2, 3, 1]).reshape([1, 144]);
+        let ours = act(&x).permute([0, 2, 3, 1]).reshape([1, 144]).into_vec();
+        assert_eq!(ours, flat.into_data().to_vec::<f32>().unwrap());
+        let means = x.clone().mean_dim(2).mean_dim(3);
+        assert_close(act(&x).mean_dim(2).mean_dim(3), means, "mean");
+    }
+}
