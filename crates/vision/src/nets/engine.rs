@@ -891,7 +891,7 @@ mod tests {
     /// The same NCHW tensor as an activation (stored channels-last, as the layers keep it).
     fn act(t: &Tensor<4>) -> Act {
         let [_, c, h, w] = t.dims();
-        let v = t.clone().into_data().to_vec::<f32>().unwrap();
+        let v = t.clone().into_data().try_to_vec::<f32>().unwrap();
         Act {
             shape: vec![1, c, h, w],
             channels_last: false,
@@ -902,7 +902,7 @@ mod tests {
 
     fn assert_close(ours: Act, theirs: Tensor<4>, what: &str) {
         assert_eq!(ours.shape, theirs.dims().to_vec(), "{what}: shape");
-        let (a, b) = (ours.into_vec(), theirs.into_data().to_vec::<f32>().unwrap());
+        let (a, b) = (ours.into_vec(), theirs.into_data().try_to_vec::<f32>().unwrap());
         let d = a
             .iter()
             .zip(&b)
@@ -987,7 +987,7 @@ mod tests {
         // NCHW → NHWC → [1, H·W·C] as the heads reshape their outputs.
         let flat = x.clone().permute([0, 2, 3, 1]).reshape([1, 144]);
         let ours = act(&x).permute([0, 2, 3, 1]).reshape([1, 144]).into_vec();
-        assert_eq!(ours, flat.into_data().to_vec::<f32>().unwrap());
+        assert_eq!(ours, flat.into_data().try_to_vec::<f32>().unwrap());
         let means = x.clone().mean_dim(2).mean_dim(3);
         assert_close(act(&x).mean_dim(2).mean_dim(3), means, "mean");
     }
