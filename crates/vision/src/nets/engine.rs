@@ -902,7 +902,10 @@ mod tests {
 
     fn assert_close(ours: Act, theirs: Tensor<4>, what: &str) {
         assert_eq!(ours.shape, theirs.dims().to_vec(), "{what}: shape");
-        let (a, b) = (ours.into_vec(), theirs.into_data().try_to_vec::<f32>().unwrap());
+        let (a, b) = (
+            ours.into_vec(),
+            theirs.into_data().try_to_vec::<f32>().unwrap(),
+        );
         let d = a
             .iter()
             .zip(&b)
