@@ -70,18 +70,25 @@ pub fn body_params(model: &Model, index: u32) -> Params {
 /// # Errors
 /// When the forward pass or the renderer refuses the model (a vertex layout without the built-in UV frame).
 pub fn synthetic_pair(model: &Model, index: u32, size: u32) -> Result<SyntheticPair> {
-    pair_in(model, index, &body_params(model, index), size)
+    let outfit = Outfit::new(index / 2, index);
+    pair_in(model, index, &body_params(model, index), &outfit, size)
 }
 
-/// Pair `index`'s garment on the body posed by `params`.
-fn pair_in(model: &Model, index: u32, params: &Params, size: u32) -> Result<SyntheticPair> {
+/// Pair `index` in `outfit` on the body posed by `params`.
+fn pair_in(
+    model: &Model,
+    index: u32,
+    params: &Params,
+    outfit: &Outfit,
+    size: u32,
+) -> Result<SyntheticPair> {
     let body = model.forward(params)?;
     let garment = index / 2;
     let pair = render_pair(
         &body.vertices,
         &model.template(),
         model.faces(),
-        &Outfit::new(garment, index),
+        outfit,
         size,
     )?;
     Ok(SyntheticPair {
@@ -128,7 +135,8 @@ pub fn arm_across(params: &Params, right: bool, twist: f32) -> Params {
 }
 
 /// Pair `index` made to look like a photo ([`PhotoLike`], drawn from the index) on a body whose arm crosses
-/// its torso for one pair in three: the photo-like split of the same garments.
+/// its torso for one pair in three, its garment in richer cloth ([`Outfit::richer`]: plaid, denim, knits,
+/// image prints): the photo-like split of the same garments.
 ///
 /// # Errors
 /// As [`synthetic_pair`], or when the JPEG round trip fails.
@@ -137,7 +145,9 @@ pub fn photo_like_pair(model: &Model, index: u32, size: u32) -> Result<Synthetic
     if index.is_multiple_of(3) {
         params = arm_across(&params, index.is_multiple_of(2), 0.1 * (index % 5) as f32);
     }
-    let clean = pair_in(model, index, &params, size)?;
+    let garment = index / 2;
+    let outfit = Outfit::new(garment, index).richer(u64::from(garment));
+    let clean = pair_in(model, index, &params, &outfit, size)?;
     Ok(SyntheticPair {
         pair: PhotoLike::draw(u64::from(index)).apply(&clean.pair)?,
         ..clean

@@ -23,6 +23,45 @@ pub enum Pattern {
     Checks(f32, Vec3),
     /// Dots on this grid in a second colour.
     Dots(f32, Vec3),
+    /// Tartan: crossed bands of this period in a second colour, thin lines of a third where they meet.
+    Plaid(f32, Vec3, Vec3),
+    /// Denim: a diagonal twill of this pitch (metres) in lighter and darker threads of the base colour, with
+    /// worn streaks.
+    Denim(f32),
+    /// A knit: vertical ribs of this pitch (metres), shaded, with rows of stitches in a second colour.
+    Knit(f32, Vec3),
+}
+
+/// The image prints garments may carry ([`Outfit::image_print`]): 64² crops of public-domain and CC0 photos
+/// shipped in scikit-image (`prints/README.md`), side by side in one PNG.
+static PRINTS_PNG: &[u8] = include_bytes!("../prints/prints.png");
+
+/// How many image prints there are.
+pub const IMAGE_PRINTS: u32 = 4;
+
+/// Print `which`'s colour at `(u, v)` in 0–1 (nearest texel).
+fn print_colour(which: u32, u: f32, v: f32) -> Vec3 {
+    static PRINTS: std::sync::OnceLock<image::RgbImage> = std::sync::OnceLock::new();
+    let prints = PRINTS.get_or_init(|| {
+        image::load_from_memory(PRINTS_PNG)
+            .expect("the shipped prints decode")
+            .to_rgb8()
+    });
+    let side = prints.height();
+    let x = (which % IMAGE_PRINTS) * side + ((u * side as f32) as u32).min(side - 1);
+    let y = ((v * side as f32) as u32).min(side - 1);
+    let p = prints.get_pixel(x, y).0;
+    Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32) / 255.0
+}
+
+/// A stable pseudo-random value in 0–1 for an integer lattice point (worn streaks, stitches).
+fn lattice_noise(a: i64, b: i64) -> f32 {
+    let mut h = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    h ^= h >> 29;
+    h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    h ^= h >> 32;
+    (h >> 40) as f32 / (1u64 << 24) as f32
 }
 
 /// A procedural outfit (synthetic). Colours are RGB in 0–1.
@@ -40,6 +79,8 @@ pub struct Outfit {
     pub dress: bool,
     /// A print on the chest, front only: colour and radius (metres).
     pub print: Option<(Vec3, f32)>,
+    /// An image print on the chest instead, front only: which of [`IMAGE_PRINTS`] and its half side (metres).
+    pub image_print: Option<(u32, f32)>,
     /// Hair colour and length below the crown at the back (metres).
     pub hair: (Vec3, f32),
     /// Shoe colour.
@@ -86,8 +127,61 @@ impl Outfit {
             trousers,
             dress,
             print,
+            image_print: None,
             hair,
             shoes,
+        }
+    }
+
+    /// The same outfit in richer cloth (deterministic in `seed`): two draws in three turn the shirt and the
+    /// trousers into plaid, denim or a knit, and one in two turns the chest print into an image print. The
+    /// photo-like data set wears these.
+    pub fn richer(self, seed: u64) -> Self {
+        let mut r = SplitMix64::new(0x81C4_0000 ^ seed);
+        // Denim mostly on trousers; a third of the garments keep their cloth.
+        let cloth =
+            |r: &mut SplitMix64, base: Vec3, p: Pattern, trousers: bool| -> (Vec3, Pattern) {
+                let (k, period, c2, c3) = (
+                    r.next_f32(),
+                    0.04 + 0.08 * r.next_f32(),
+                    colour(r),
+                    colour(r),
+                );
+                let (tone, pitch) = (r.next_f32(), r.next_f32());
+                let denim = if trousers { 0.35 } else { 0.1 };
+                if k < denim {
+                    let blue = Vec3::new(0.16, 0.25, 0.45).lerp(Vec3::new(0.45, 0.55, 0.7), tone);
+                    let c = if tone < 0.7 { blue } else { base };
+                    (c, Pattern::Denim(0.004 + 0.003 * pitch))
+                } else if k < denim + 0.3 {
+                    (base, Pattern::Plaid(period, c2, c3))
+                } else if k < 2.0 / 3.0 {
+                    (base, Pattern::Knit(0.008 + 0.006 * pitch, c2))
+                } else {
+                    (base, p)
+                }
+            };
+        let (c, p) = cloth(&mut r, self.shirt.0, self.shirt.1, false);
+        let shirt = (c, p, self.shirt.2);
+        let (c, p) = cloth(&mut r, self.trousers.0, self.trousers.1, true);
+        let trousers = (c, p, self.trousers.2);
+        let image_print = match self.print {
+            Some((_, radius)) if r.next_f32() < 0.5 => Some((
+                (r.next_f32() * IMAGE_PRINTS as f32) as u32 % IMAGE_PRINTS,
+                radius * 1.3,
+            )),
+            _ => None,
+        };
+        Self {
+            shirt,
+            trousers,
+            print: if image_print.is_some() {
+                None
+            } else {
+                self.print
+            },
+            image_print,
+            ..self
         }
     }
 
@@ -119,7 +213,35 @@ impl Outfit {
                     base
                 }
             }
+            Pattern::Plaid(period, c, line) => {
+                let band = |v: f32| (v / period).rem_euclid(1.0);
+                let (across, down) = (band(at.y), band(at.x + at.z));
+                if (across - 0.5).abs() < 0.03 || (down - 0.5).abs() < 0.03 {
+                    line
+                } else {
+                    let weight = 0.55 * (u8::from(across < 0.3) + u8::from(down < 0.3)) as f32;
+                    base.lerp(c, weight.min(0.9))
+                }
+            }
+            Pattern::Denim(pitch) => {
+                let twill = ((at.x + at.z + at.y) / pitch).rem_euclid(1.0) < 0.5;
+                let wear = lattice_noise((at.x / 0.02) as i64, (at.y / 0.12) as i64);
+                base * if twill { 1.12 } else { 0.86 } * (0.9 + 0.25 * wear)
+            }
+            Pattern::Knit(pitch, c) => {
+                let rib = ((at.x + at.z) / pitch).rem_euclid(1.0);
+                let row = (at.y / (1.5 * pitch)).floor() as i64;
+                let shade = 0.8 + 0.35 * (std::f32::consts::PI * rib).sin();
+                if row.rem_euclid(9) == 0
+                    && lattice_noise(((at.x + at.z) / pitch) as i64, row) < 0.6
+                {
+                    c * shade
+                } else {
+                    base * shade
+                }
+            }
         }
+        .clamp(Vec3::ZERO, Vec3::ONE)
     }
 
     /// The albedo at a point given in the SMPL-X rest frame (T-pose, facing +Z, floor at y = −1.3).
@@ -149,6 +271,16 @@ impl Outfit {
             if let Some((c, radius)) = self.print {
                 if z > 0.0 && Vec3::new(rest.x, y + 0.05, 0.0).length() < radius {
                     return c;
+                }
+            }
+            // An image print sits higher than the disc, its middle 5 cm above the rest frame's origin.
+            if let Some((which, half)) = self.image_print {
+                let (u, v) = (
+                    (rest.x + half) / (2.0 * half),
+                    (0.05 - y + half) / (2.0 * half),
+                );
+                if z > 0.0 && (0.0..1.0).contains(&u) && (0.0..1.0).contains(&v) {
+                    return print_colour(which, u, v);
                 }
             }
             return if y > 0.17 {
@@ -451,6 +583,54 @@ pub fn read_split(dir: &Path, split: Split) -> Result<Vec<Sample>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn richer_cloth_is_deterministic_varied_and_in_range() {
+        let outfits: Vec<Outfit> = (0..60)
+            .map(|g| Outfit::new(g, g).richer(u64::from(g)))
+            .collect();
+        assert_eq!(outfits[7], Outfit::new(7, 7).richer(7), "deterministic");
+        let kinds = |f: fn(&Pattern) -> bool| {
+            outfits
+                .iter()
+                .filter(|o| f(&o.shirt.1) || f(&o.trousers.1))
+                .count()
+        };
+        let plaid = kinds(|p| matches!(p, Pattern::Plaid(..)));
+        let denim = kinds(|p| matches!(p, Pattern::Denim(..)));
+        let knit = kinds(|p| matches!(p, Pattern::Knit(..)));
+        let prints = outfits.iter().filter(|o| o.image_print.is_some()).count();
+        assert!(
+            plaid > 5 && denim > 5 && knit > 5 && prints > 5,
+            "{plaid} {denim} {knit} {prints}"
+        );
+        // Every cloth paints colours in range, and an image print shows on the chest's front only.
+        for o in &outfits {
+            for i in 0..400 {
+                let at = Vec3::new(-0.2 + 0.001 * i as f32, 0.0 - 0.003 * i as f32, 0.1);
+                let c = o.paint(at);
+                assert!(c.min_element() >= 0.0 && c.max_element() <= 1.0, "{c}");
+            }
+        }
+        let printed = outfits.iter().find(|o| o.image_print.is_some()).unwrap();
+        let chest = Vec3::new(0.0, 0.05, 0.12);
+        assert_eq!(
+            printed.paint(Vec3::new(chest.x, chest.y, -chest.z)),
+            Outfit {
+                image_print: None,
+                ..printed.clone()
+            }
+            .paint(Vec3::new(chest.x, chest.y, -chest.z)),
+            "the back carries no print"
+        );
+        let (which, _) = printed.image_print.unwrap();
+        let at_centre = print_colour(which, 0.5, 0.5);
+        assert_eq!(
+            printed.paint(chest),
+            at_centre,
+            "the print's middle on the chest"
+        );
+    }
 
     /// A closed box standing in for a body (rest = posed).
     fn cuboid() -> (Vec<Vec3>, Vec<[u32; 3]>) {
