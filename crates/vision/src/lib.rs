@@ -17,7 +17,8 @@
 //! their weights ship inside this crate in half precision, as the originals store them. See the crate's
 //! `models/NOTICE` for licence and model cards. burn's modules read the weights; the graphs run on the crate's
 //! own channels-last layers (one `gemm` per 1×1 convolution, depthwise taps vectorised over the channels),
-//! about 80 ms for one person in a 1024 × 768 photo on one core (BENCHMARKS.md).
+//! about 85 ms for one person's body and mask in a 1024 × 768 photo on one core, 105 ms with hands and
+//! face (BENCHMARKS.md).
 //!
 //! The steps are MediaPipe's: detect people on the letterboxed photo (224²), crop each upright around the
 //! hips (256²), run the landmark network twice (the second time on the square its first answer steers to),
