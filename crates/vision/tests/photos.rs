@@ -198,3 +198,25 @@ fn a_body_filling_the_picture_needs_a_lower_score_and_is_flagged_cut() {
     );
     assert!(!missing.contains(&"nose"));
 }
+
+#[test]
+fn the_body_alone_is_the_same_reading_without_hands_and_face() {
+    // `with_hands(false).with_face(false)`: the same person, the same landmarks and mask, nothing else; and
+    // without the face check, the painted-out rounds still find nobody else.
+    let img = photo("basketball1.png");
+    let full = Vision::new().unwrap().people(&img).unwrap();
+    let body = Vision::new()
+        .unwrap()
+        .with_hands(false)
+        .with_face(false)
+        .people(&img)
+        .unwrap();
+    assert_eq!(body.len(), full.len());
+    let (a, b) = (&full[0], &body[0]);
+    assert!(a.left_hand.is_some() || a.right_hand.is_some() || a.face.is_some());
+    assert!(b.left_hand.is_none() && b.right_hand.is_none() && b.face.is_none());
+    for (p, q) in a.landmarks.iter().zip(&b.landmarks) {
+        assert_eq!(p.xy(), q.xy());
+    }
+    assert_eq!(a.mask.coverage(), b.mask.coverage());
+}
