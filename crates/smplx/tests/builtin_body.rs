@@ -229,3 +229,24 @@ fn expressions_move_only_the_face_and_fingers_are_separate() {
         assert!(d > 0.012, "fingertips {pair:?} {d}");
     }
 }
+
+#[test]
+fn the_face_landmarks_sit_on_the_front_of_the_face() {
+    // The 51 static landmarks (keypoints 76..127; joint 15 is the head): each on the face's front surface, in the designed layout
+    // (brows above the eyes above the nose tip above the mouth), none on the back of the head or elsewhere.
+    let m = model(LoadOptions::default());
+    let out = m.forward(&Params::default()).unwrap();
+    let (head, nose) = (out.joints[15], out.joints[76 + 16]);
+    for i in 0..51 {
+        let p = out.joints[76 + i];
+        assert!(
+            p.x.abs() < 0.07 && p.z > 0.05 && (p.y - head.y).abs() < 0.16,
+            "landmark {i} at {p} (head joint {head})"
+        );
+    }
+    let y = |i: usize| out.joints[76 + i].y;
+    assert!(
+        y(2) > y(21) && y(21) > nose.y && nose.y > y(34),
+        "brow, eye, nose, mouth"
+    );
+}

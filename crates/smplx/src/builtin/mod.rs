@@ -887,15 +887,26 @@ fn landmarks(body: &Body) -> (Vec<(u32, [f64; 3])>, Vec<(u32, [f64; 3])>) {
                 .all(|&v| head_mask(&body.weights[v as usize]) > 0.5)
         })
         .collect();
+    // The head's frontmost surface under (x, y), looking along −z: where a landmark designed at (x, y) sits.
+    // (Nearby vertices are too sparse for this at the nose and lips.)
     let front_z = |x: f64, y: f64| {
-        body.pos
+        let z = head_tris
             .iter()
-            .zip(&body.weights)
-            .filter(|(p, w)| {
-                head_mask(w) > 0.5 && (p.x - x).abs() < 0.006 && (p.y - y).abs() < 0.006
+            .filter_map(|&t| {
+                let [a, b, c] = body.faces[t as usize].map(|i| body.pos[i as usize]);
+                let d = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
+                if d.abs() < 1e-15 {
+                    return None;
+                }
+                let l0 = ((b.y - c.y) * (x - c.x) + (c.x - b.x) * (y - c.y)) / d;
+                let l1 = ((c.y - a.y) * (x - c.x) + (a.x - c.x) * (y - c.y)) / d;
+                let l2 = 1.0 - l0 - l1;
+                let inside = [l0, l1, l2].iter().all(|&l| l >= -1e-9); // on an edge counts
+                inside.then(|| l0 * a.z + l1 * b.z + l2 * c.z)
             })
-            .map(|(p, _)| p.z)
-            .fold(f64::NEG_INFINITY, f64::max)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(z.is_finite(), "landmark ({x}, {y}) lies off the head");
+        z
     };
     let stat = landmark_xy()
         .into_iter()
