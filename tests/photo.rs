@@ -260,6 +260,15 @@ fn a_real_photo_alone_makes_an_avatar() {
         fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.75,
         "{fit:?}"
     );
+    // The face in its own last stage: its landmarks within a few pixels, the shape not inflated by them.
+    let face = fit.face_px_mean.expect("a face in the photo");
+    assert!(face < 4.0, "face landmarks {face:.2} px");
+    let beta = avatar
+        .params
+        .betas
+        .iter()
+        .fold(0.0f32, |m, b| m.max(b.abs()));
+    assert!(beta <= 3.0, "|β| {beta}");
     // The bake keeps the predicted back off the back of the head and trusts no view at depth and mask edges:
     // 0.67 of the layout seen (0.80 with the plain projection, `BakeOptions::plain`).
     assert!(

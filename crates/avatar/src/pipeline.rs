@@ -37,8 +37,8 @@ use manikin_io::gltf::Document;
 use manikin_io::openpose::Person;
 use manikin_io::RgbaImage;
 use manikin_smplx::fit::{
-    openpose_targets, Camera, FitOptions, KeypointParts, Silhouette, SilhouetteOptions,
-    FACE_WEIGHT_2D,
+    is_face_keypoint, openpose_targets, Camera, FitOptions, KeypointParts, Silhouette,
+    SilhouetteOptions, Target2, FACE_WEIGHT_2D,
 };
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake_with, lookup, Atlas, Projected};
@@ -256,12 +256,42 @@ pub struct Reprojection {
 /// How well the fitted body matches the photo.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct FitReport {
-    /// Mean distance between the keypoints and the fitted body's projected joints, front-view pixels.
+    /// Mean distance between the body and hand keypoints and the fitted body's projected joints, front-view
+    /// pixels.
     pub reprojection_px_mean: f64,
+    /// The same for the face landmarks, when the photo shows a face.
+    pub face_px_mean: Option<f64>,
     /// Intersection over union of the fitted body's silhouette and the person mask.
     pub mask_iou: f64,
-    /// Keypoints the fit used (confidence above 0).
+    /// Keypoints the fit used (confidence above 0), face landmarks included.
     pub keypoints: usize,
+}
+
+/// Mean reprojection error (front-view pixels) of the fitted body against the targets with weight, apart: the
+/// body and hands, and the face.
+fn reprojection_by_part(
+    model: &Model,
+    params: &Params,
+    targets: &[Target2],
+    camera: &Camera,
+) -> Result<(f64, Option<f64>)> {
+    let posed = model.forward(params)?;
+    let nk = model.num_keypoints();
+    let (mut body, mut face) = (Vec::new(), Vec::new());
+    for t in targets.iter().filter(|t| t.weight > 0.0) {
+        let p = match t.keypoint.checked_sub(nk) {
+            Some(v) => posed.vertices[v],
+            None => posed.joints[t.keypoint],
+        };
+        let e = f64::from(camera.project(p, Vec3::ZERO).distance(t.pixel));
+        if is_face_keypoint(t.keypoint, model) {
+            face.push(e)
+        } else {
+            body.push(e)
+        }
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    Ok((mean(&body), (!face.is_empty()).then(|| mean(&face))))
 }
 
 /// The result: the mesh, its texture, motion and the exported glTF document.
@@ -303,8 +333,8 @@ struct Body {
     model: Model,
     params: Params,
     posed: Output,
-    /// Mean reprojection error (pixels) and keypoints used, when fitted.
-    fitted: Option<(f64, usize)>,
+    /// Mean reprojection errors (pixels: body and hands, face) and keypoints used, when fitted.
+    fitted: Option<(f64, Option<f64>, usize)>,
 }
 
 /// The front stage's result.
@@ -373,34 +403,27 @@ impl AvatarBuilder {
         // The photo's focal length in front-view pixels (scaled with the cut). The camera looks through the
         // cut's centre, where the person is: the texture's front frame is a weak perspective of that view.
         let focal = self.focal.map(|f| f * crop.map_or(1.0, |c| c.scale()));
-        let parts = if detected.is_some() {
-            // Face Mesh's points mapped to OpenPose's 68 land 15–20 px from the model's landmarks even in a face
-            // stage of their own: not fitted yet (they are still written out); body and hands only.
-            KeypointParts {
-                hands: true,
-                face: false,
-            }
-        } else {
-            KeypointParts::ALL
-        };
         let body = stages.run(Stage::Body, || {
             body(
                 self.model.clone(),
                 front_image.as_ref(),
                 focal,
                 mask.as_ref(),
-                keypoints.as_ref().map(|k| (k, parts)),
+                keypoints.as_ref(),
                 self.params.as_ref(),
             )
         })?;
         let (front, mask_iou) = stages.run(Stage::Front, || {
             front_view(&body, front_image, mask, keypoints.as_ref())
         })?;
-        let fit = body.fitted.map(|(reprojection_px_mean, used)| FitReport {
-            reprojection_px_mean,
-            mask_iou,
-            keypoints: used,
-        });
+        let fit = body
+            .fitted
+            .map(|(reprojection_px_mean, face_px_mean, used)| FitReport {
+                reprojection_px_mean,
+                face_px_mean,
+                mask_iou,
+                keypoints: used,
+            });
         let hands = stages.run(Stage::Hands, || {
             hands(&body, self.expressions, self.hands.as_ref())
         })?;
@@ -532,7 +555,7 @@ fn body(
     front: Option<&RgbaImage>,
     focal: Option<f32>,
     mask: Option<&RgbaImage>,
-    keypoints: Option<(&Person, KeypointParts)>,
+    keypoints: Option<&Person>,
     params: Option<&Params>,
 ) -> Result<(Body, String)> {
     let model = match model {
@@ -541,9 +564,11 @@ fn body(
     };
     let mut report = None;
     let (params, how) = match (keypoints, params) {
-        (Some((person, parts)), _) => {
+        (Some(person), _) => {
             let front = front.ok_or(Error::KeypointsWithoutFront)?;
-            let targets = openpose_targets(person, parts);
+            // Body, hands and face; the face in a stage of its own, so that its many points cannot inflate the
+            // shape.
+            let targets = openpose_targets(person, KeypointParts::ALL);
             let found = targets.iter().filter(|t| t.weight > 0.0).count();
             if found < MIN_FIT_KEYPOINTS {
                 return Err(Error::TooFewKeypoints {
@@ -554,7 +579,6 @@ fn body(
             let (w, h) = front.dimensions();
             let focal = focal.unwrap_or(DEFAULT_FOCAL * w.max(h) as f32);
             let camera = Camera::for_image(w, h, focal);
-            // The face in a stage of its own, so that its many points cannot inflate the shape.
             let options = FitOptions {
                 face_weight: Some(FACE_WEIGHT_2D),
                 ..FitOptions::for_2d()
@@ -566,13 +590,17 @@ fn body(
             );
             let fit = match mask.map(silhouette_of) {
                 Some(mask) if mask.width == w && mask.height == h => {
-                    // The outline follows the person mask: shape and pose refined against it.
+                    // The outline follows the person mask: shape and pose refined against it, then the face
+                    // in a stage of its own again.
                     let s = model.fit_silhouette(
                         &fit.params,
                         &targets,
                         &camera,
                         &mask,
-                        &SilhouetteOptions::default(),
+                        &SilhouetteOptions {
+                            face_weight: Some(FACE_WEIGHT_2D),
+                            ..SilhouetteOptions::default()
+                        },
                     )?;
                     how = format!(
                         "{how}; outline fitted to the mask: silhouette IoU {:.3} → {:.3}, {:.2} px",
@@ -582,7 +610,12 @@ fn body(
                 }
                 _ => fit,
             };
-            report = Some((fit.mean_error, found));
+            let (body, face) = reprojection_by_part(&model, &fit.params, &targets, &camera)?;
+            how = format!(
+                "{how}; body and hands {body:.2} px{}",
+                face.map_or(String::new(), |f| format!(", face {f:.2} px"))
+            );
+            report = Some((body, face, found));
             (fit.params, how)
         }
         (None, Some(p)) => (p.clone(), "given parameters".to_string()),

@@ -105,6 +105,26 @@ pub const FACE_WEIGHT_2D: f32 = 0.1;
 /// Keypoints from this index on are the face's (the 51 landmarks, then the contour).
 const FIRST_FACE_KEYPOINT: usize = NUM_JOINTS + 21;
 
+/// `targets` with the face keypoints' weights scaled by `scale` (the body's and hands' kept).
+fn face_scaled(targets: &[Target2], scale: f32, model: &Model) -> Vec<Target2> {
+    targets
+        .iter()
+        .map(|t| Target2 {
+            weight: if is_face_keypoint(t.keypoint, model) {
+                t.weight * scale
+            } else {
+                t.weight
+            },
+            ..*t
+        })
+        .collect()
+}
+
+/// Whether output keypoint `keypoint` of `model` is a face landmark (static or contour).
+pub fn is_face_keypoint(keypoint: usize, model: &Model) -> bool {
+    (FIRST_FACE_KEYPOINT..model.num_keypoints()).contains(&keypoint)
+}
+
 /// Settings of a fit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FitOptions {

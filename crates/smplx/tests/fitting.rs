@@ -271,6 +271,95 @@ fn the_outline_follows_the_mask_after_a_silhouette_fit() {
 }
 
 #[test]
+fn the_face_keeps_its_own_last_stage_through_the_outline_fit() {
+    // Synthetic: a body with an expression and a turned head; its joints and 51 face landmarks projected, the
+    // landmarks shifted 2 px the way a detector misses them. Fitted with the face last, then refined to the
+    // silhouette with and without the face's own stage after the outline rounds.
+    use manikin_smplx::fit::{is_face_keypoint, SilhouetteOptions, FACE_WEIGHT_2D};
+    let m = model();
+    let camera = Camera::for_image(512, 512, 900.0);
+    let mut body_pose = builtin::sample_params(m, 8).body_pose;
+    body_pose[14 * 3 + 1] = 0.3; // the head turned
+    let truth_params = Params {
+        transl: [0.0, 0.2, -3.0],
+        expression: vec![1.5, -1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        body_pose,
+        ..builtin::sample_params(m, 8)
+    };
+    let truth = m.forward(&truth_params).unwrap();
+    let mask = m.silhouette(&truth_params, &camera, 512, 512).unwrap();
+    let keypoints = [0usize, 1, 2, 4, 5, 7, 8, 12, 15, 16, 17, 18, 19, 20, 21]
+        .into_iter()
+        .chain(76..127);
+    let targets: Vec<Target2> = keypoints
+        .map(|k| Target2 {
+            keypoint: k,
+            pixel: camera.project(truth.joints[k], glam::Vec3::ZERO)
+                + if k >= 76 {
+                    glam::Vec2::new(2.0, -2.0) * ((k % 3) as f32 - 1.0)
+                } else {
+                    glam::Vec2::ZERO
+                },
+            weight: 1.0,
+        })
+        .collect();
+    let options = FitOptions {
+        face_weight: Some(FACE_WEIGHT_2D),
+        ..FitOptions::for_2d()
+    };
+    let fit = m.fit_2d(&targets, &camera, &options).unwrap();
+    let max_beta = |p: &Params| p.betas.iter().fold(0.0f32, |a, b| a.max(b.abs()));
+    let face_error = |params: &Params| {
+        let out = m.forward(params).unwrap();
+        let e: Vec<f32> = targets
+            .iter()
+            .filter(|t| is_face_keypoint(t.keypoint, m))
+            .map(|t| {
+                camera
+                    .project(out.joints[t.keypoint], glam::Vec3::ZERO)
+                    .distance(t.pixel)
+            })
+            .collect();
+        e.iter().sum::<f32>() / e.len() as f32
+    };
+    let outline = |face_weight| {
+        m.fit_silhouette(
+            &fit.params,
+            &targets,
+            &camera,
+            &mask,
+            &SilhouetteOptions {
+                face_weight,
+                ..SilhouetteOptions::default()
+            },
+        )
+        .unwrap()
+    };
+    let (last, plain) = (outline(Some(FACE_WEIGHT_2D)), outline(None));
+    let (before, with_stage, without) = (
+        face_error(&fit.params),
+        face_error(&last.fit.params),
+        face_error(&plain.fit.params),
+    );
+    println!(
+        "face {before:.2} px after the keypoint fit; after the outline {with_stage:.2} px with its own stage, {without:.2} px without; IoU {:.3} / {:.3}, |β| {:.2} / {:.2}",
+        last.iou_after,
+        plain.iou_after,
+        max_beta(&last.fit.params),
+        max_beta(&plain.fit.params)
+    );
+    assert!(with_stage < before + 0.5, "the outline undid the face");
+    assert!(
+        last.iou_after > last.iou_before,
+        "the outline still improves"
+    );
+    assert!(
+        max_beta(&last.fit.params) <= max_beta(&plain.fit.params) + 0.05,
+        "the face's stage leaves the shape alone"
+    );
+}
+
+#[test]
 fn a_given_start_pose_is_where_a_2d_fit_begins() {
     // A body turned 90° to the side, fitted from a start with that orientation (and the rest pose): the fit
     // begins there, keeps the orientation and reprojects as well as from the default starts (mean pose facing

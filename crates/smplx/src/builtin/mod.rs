@@ -902,7 +902,7 @@ fn landmarks(body: &Body) -> (Vec<(u32, [f64; 3])>, Vec<(u32, [f64; 3])>) {
                 let l1 = ((c.y - a.y) * (x - c.x) + (a.x - c.x) * (y - c.y)) / d;
                 let l2 = 1.0 - l0 - l1;
                 let inside = [l0, l1, l2].iter().all(|&l| l >= -1e-9); // on an edge counts
-                inside.then(|| l0 * a.z + l1 * b.z + l2 * c.z)
+                inside.then_some(l0 * a.z + l1 * b.z + l2 * c.z)
             })
             .fold(f64::NEG_INFINITY, f64::max);
         assert!(z.is_finite(), "landmark ({x}, {y}) lies off the head");

@@ -4,7 +4,9 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{errors, params_of, stage, Camera, Data, FitOptions, Free, Layout, Target2};
+use super::{
+    errors, face_scaled, params_of, stage, Camera, Data, FitOptions, Free, Layout, Target2,
+};
 use crate::error::value_error;
 use crate::{Model, Params, Result};
 
@@ -41,6 +43,10 @@ pub struct SilhouetteOptions {
     pub search: f32,
     /// Outline points matched per round at most.
     pub max_points: usize,
+    /// `Some(w)`: face keypoints stay out of the outline rounds and get a last stage of their own, their
+    /// weights scaled by `w`, moving expression, jaw and pose against the last round's outline (as
+    /// [`FitOptions::face_weight`] does for [`Model::fit_2d`]). `None`: they count in every round like the body's.
+    pub face_weight: Option<f32>,
 }
 
 impl Default for SilhouetteOptions {
@@ -50,6 +56,7 @@ impl Default for SilhouetteOptions {
             weight: 2.0,
             search: 0.05,
             max_points: 400,
+            face_weight: None,
         }
     }
 }
@@ -104,7 +111,15 @@ impl Model {
             shape: true,
             transl: true,
         });
-        let keypoint_weight: f32 = targets.iter().map(|t| t.weight).sum();
+        let face_last = options.face_weight.filter(|_| {
+            targets
+                .iter()
+                .any(|t| t.weight > 0.0 && super::is_face_keypoint(t.keypoint, self))
+        });
+        let rounds_targets =
+            face_scaled(targets, if face_last.is_some() { 0.0 } else { 1.0 }, self);
+        let keypoint_weight: f32 = rounds_targets.iter().map(|t| t.weight).sum();
+        let mut last = Vec::new();
         let iou_before = self.silhouette_iou(&params_of(self, &lay, &x), camera, mask)?;
         let mut matched = 0;
         for _ in 0..options.rounds {
@@ -116,7 +131,7 @@ impl Model {
             }
             let each = options.weight * keypoint_weight / outline.len() as f32;
             let nk = self.num_keypoints();
-            let all: Vec<Target2> = targets
+            let all: Vec<Target2> = rounds_targets
                 .iter()
                 .copied()
                 .chain(outline.iter().map(|&(v, pixel)| Target2 {
@@ -130,6 +145,32 @@ impl Model {
                 &lay,
                 &mut x,
                 &Data::Pixels(&all, *camera),
+                &free,
+                &fit_options,
+                fit_options.final_prior_scale,
+            );
+            last = all;
+        }
+        if let (Some(w), false) = (face_last, last.is_empty()) {
+            // The face's own stage, the body held to the last outline it was matched to.
+            let outline = &last[rounds_targets.len()..];
+            let with_face: Vec<Target2> = face_scaled(targets, w, self)
+                .into_iter()
+                .chain(outline.iter().copied())
+                .collect();
+            let free = lay.free_mask(Free {
+                global: false,
+                body: true,
+                hands: false,
+                face: true,
+                shape: false,
+                transl: false,
+            });
+            stage(
+                self,
+                &lay,
+                &mut x,
+                &Data::Pixels(&with_face, *camera),
                 &free,
                 &fit_options,
                 fit_options.final_prior_scale,
