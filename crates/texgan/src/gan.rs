@@ -785,9 +785,22 @@ mod tests {
             let (fast, slow) = (run(up_conv), run(up_conv_reference));
             // Sums of up to 252 products in another order: f32 rounding, relative to the sums' size.
             let tol = burn::tensor::Tolerance::<f32>::rel_abs(1e-5, 2e-5);
+            // The weight and bias gradients sum x · target over all 2 · 14 · 18 = 504 output positions, signs
+            // mixed: two summation orders differ by up to 2 · n · ε · Σ|terms| (the recursive-summation bound),
+            // Σ|terms| ≤ max|x| · Σ|target|.
+            let values = |t: Tensor<4>| {
+                t.into_data()
+                    .convert::<f32>()
+                    .try_into_vec::<f32>()
+                    .unwrap()
+            };
+            let max_x = values(x.clone()).iter().fold(0.0f32, |m, v| m.max(v.abs()));
+            let sum_t: f32 = values(target.clone()).iter().map(|v| v.abs()).sum();
+            let bound = 2.0 * 504.0 * f32::EPSILON * max_x.max(1.0) * sum_t;
+            let sum_tol = burn::tensor::Tolerance::<f32>::rel_abs(1e-5, bound);
             fast.0.assert_approx_eq(&slow.0, tol);
-            fast.1.assert_approx_eq(&slow.1, tol);
-            fast.2.assert_approx_eq(&slow.2, tol);
+            fast.1.assert_approx_eq(&slow.1, sum_tol);
+            fast.2.assert_approx_eq(&slow.2, sum_tol);
             fast.3.assert_approx_eq(&slow.3, tol);
             assert_eq!(fast.0.shape().to_vec(), vec![2, 6, 14, 18]);
         });
