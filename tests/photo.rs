@@ -106,6 +106,31 @@ fn fitted_joint_errors(
         .collect()
 }
 
+/// Per point of [`BODY25_JOINTS`]: the detected point's offset from the true joint (pixels of the render), the
+/// direction of its bone in the detection (from the neck, shoulder, elbow, hip or knee found).
+fn bone_frame_offsets(
+    avatar: &manikin::pipeline::Avatar,
+    pair: &manikin::texgan::dataset::Pair,
+    truth: &manikin::smplx::Output,
+) -> Vec<(glam::Vec2, glam::Vec2)> {
+    let detected = avatar.detected.as_ref().expect("the front end ran");
+    let body = &avatar.keypoints.as_ref().unwrap().body;
+    let found = |i: usize| {
+        let p = detected.crop.unapply([body[i][0], body[i][1]]);
+        glam::vec2(p[0] - BACKDROP_X as f32, p[1])
+    };
+    // BODY_25: 1 neck, 2–4 right arm, 5–7 left arm, 9–11 right leg, 12–14 left leg.
+    let parent = |i: usize| if i == 2 || i == 5 { 1 } else { i - 1 };
+    BODY25_JOINTS
+        .iter()
+        .map(|&(i, joint)| {
+            let t = pair.frame.project(truth.joints[joint], View::Front);
+            let (p, q) = (found(i), found(parent(i)));
+            (p - glam::vec2(t.x, t.y), (p - q).normalize_or_zero())
+        })
+        .collect()
+}
+
 /// The median of a non-empty list.
 fn median(v: &[f32]) -> f32 {
     assert!(!v.is_empty(), "the median of nothing");
@@ -217,10 +242,12 @@ fn arms_held_out_are_read_facing_the_camera() {
 fn synthetic_bodies_survey() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let (mut relative, mut fitted, mut ious) = (Vec::new(), Vec::new(), Vec::new());
+    let mut offsets = Vec::new();
     for body in 0..8 {
         let (photo, pair, truth) = synthetic_photo(&model, body);
         let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
+        offsets.push((bone_frame_offsets(&avatar, &pair, &truth), height));
         let joints = fitted_joint_errors(&model, &avatar, &pair, &truth);
         let fit = avatar.summary.fit.as_ref().expect("fitted");
         println!(
@@ -239,6 +266,49 @@ fn synthetic_bodies_survey() {
         "all bodies: keypoint error median {:.1} % of the height (fitted joints {:.1} %), fitted outline IoU median {iou:.3}",
         100.0 * kp,
         100.0 * median(&fitted)
+    );
+    // How much of the keypoint error is a fixed difference of convention (BlazePose's surface points against
+    // SMPL-X's joints)? Each point's offset from its joint, in the frame of its bone (along, across), as the
+    // median of the other half of the bodies (even against odd): the error left after taking it away.
+    let mut corrected = Vec::new();
+    for (body, (points, height)) in offsets.iter().enumerate() {
+        for (j, &(offset, along)) in points.iter().enumerate() {
+            let others: Vec<&(glam::Vec2, glam::Vec2)> = offsets
+                .iter()
+                .enumerate()
+                .filter(|(b, _)| b % 2 != body % 2)
+                .map(|(_, (p, _))| &p[j])
+                .collect();
+            let local = |f: &dyn Fn(&(glam::Vec2, glam::Vec2)) -> f32| {
+                median(&others.iter().map(|o| f(o)).collect::<Vec<_>>())
+            };
+            let (m_along, m_across) = (local(&|o| o.0.dot(o.1)), local(&|o| o.0.dot(o.1.perp())));
+            let fix = m_along * along + m_across * along.perp();
+            corrected.push((offset - fix).length() / height);
+        }
+    }
+    let per_joint: Vec<String> = (0..BODY25_JOINTS.len())
+        .map(|j| {
+            let along = median(
+                &offsets
+                    .iter()
+                    .map(|(p, _)| p[j].0.dot(p[j].1))
+                    .collect::<Vec<_>>(),
+            );
+            let across = median(
+                &offsets
+                    .iter()
+                    .map(|(p, _)| p[j].0.dot(p[j].1.perp()))
+                    .collect::<Vec<_>>(),
+            );
+            format!("BODY_25 {}: {along:+.1} / {across:+.1}", BODY25_JOINTS[j].0)
+        })
+        .collect();
+    println!(
+        "the detected points' offsets from the true joints along / across their bones (px, median): {}; \
+         with the other half's median offsets taken away, the keypoint error median is {:.1} % of the height",
+        per_joint.join(", "),
+        100.0 * median(&corrected)
     );
     assert!(iou >= 0.85, "median IoU {iou:.3}");
 }
