@@ -63,20 +63,58 @@ fn keypoint_errors(
     pair: &manikin::texgan::dataset::Pair,
     truth: &manikin::smplx::Output,
 ) -> (Vec<f32>, f32) {
-    let detected = avatar.detected.as_ref().expect("the front end ran");
-    let keypoints = avatar.keypoints.as_ref().unwrap();
-    let errors = BODY25_JOINTS
+    let errors = found_offsets(avatar, pair, truth)
         .iter()
-        .map(|&(body25, joint)| {
-            let k = keypoints.body[body25];
-            let p = detected.crop.unapply([k[0], k[1]]);
-            let t = pair.frame.project(truth.joints[joint], View::Front);
-            (p[0] - BACKDROP_X as f32 - t.x).hypot(p[1] - t.y)
-        })
+        .map(|o| o.offset.length())
         .collect();
     let height =
         512.0 * (truth.joints[15].y - truth.joints[7].y.min(truth.joints[8].y)) / pair.frame.span;
     (errors, height)
+}
+
+/// A found point of [`BODY25_JOINTS`] against its true joint.
+struct FoundOffset {
+    /// Found point minus true joint (pixels of the render).
+    offset: glam::Vec2,
+    /// The direction of its bone as found (from the neck, shoulder, elbow, hip or knee found).
+    bone: glam::Vec2,
+}
+
+impl FoundOffset {
+    /// The offset along the bone and across it.
+    fn in_bone_frame(&self) -> glam::Vec2 {
+        glam::vec2(
+            self.offset.dot(self.bone),
+            self.offset.dot(self.bone.perp()),
+        )
+    }
+}
+
+/// Per point of [`BODY25_JOINTS`], the found point against the true joint.
+fn found_offsets(
+    avatar: &manikin::pipeline::Avatar,
+    pair: &manikin::texgan::dataset::Pair,
+    truth: &manikin::smplx::Output,
+) -> Vec<FoundOffset> {
+    let detected = avatar.detected.as_ref().expect("the front end ran");
+    let body = &avatar.keypoints.as_ref().unwrap().body;
+    let found = |i: usize| {
+        let p = detected.crop.unapply([body[i][0], body[i][1]]);
+        glam::vec2(p[0] - BACKDROP_X as f32, p[1])
+    };
+    // BODY_25: 1 neck, 2–4 right arm, 5–7 left arm, 9–11 right leg, 12–14 left leg.
+    let parent = |i: usize| if i == 2 || i == 5 { 1 } else { i - 1 };
+    BODY25_JOINTS
+        .iter()
+        .map(|&(i, joint)| {
+            let t = pair.frame.project(truth.joints[joint], View::Front);
+            let (p, q) = (found(i), found(parent(i)));
+            FoundOffset {
+                offset: p - glam::vec2(t.x, t.y),
+                bone: (p - q).normalize_or_zero(),
+            }
+        })
+        .collect()
 }
 
 /// The fitted body's joints, drawn with the fit's camera, against the true joints (pixels of the render): what
@@ -102,31 +140,6 @@ fn fitted_joint_errors(
             let p = detected.crop.unapply([q.x, q.y]);
             let t = pair.frame.project(truth.joints[joint], View::Front);
             (p[0] - BACKDROP_X as f32 - t.x).hypot(p[1] - t.y)
-        })
-        .collect()
-}
-
-/// Per point of [`BODY25_JOINTS`]: the detected point's offset from the true joint (pixels of the render), the
-/// direction of its bone in the detection (from the neck, shoulder, elbow, hip or knee found).
-fn bone_frame_offsets(
-    avatar: &manikin::pipeline::Avatar,
-    pair: &manikin::texgan::dataset::Pair,
-    truth: &manikin::smplx::Output,
-) -> Vec<(glam::Vec2, glam::Vec2)> {
-    let detected = avatar.detected.as_ref().expect("the front end ran");
-    let body = &avatar.keypoints.as_ref().unwrap().body;
-    let found = |i: usize| {
-        let p = detected.crop.unapply([body[i][0], body[i][1]]);
-        glam::vec2(p[0] - BACKDROP_X as f32, p[1])
-    };
-    // BODY_25: 1 neck, 2–4 right arm, 5–7 left arm, 9–11 right leg, 12–14 left leg.
-    let parent = |i: usize| if i == 2 || i == 5 { 1 } else { i - 1 };
-    BODY25_JOINTS
-        .iter()
-        .map(|&(i, joint)| {
-            let t = pair.frame.project(truth.joints[joint], View::Front);
-            let (p, q) = (found(i), found(parent(i)));
-            (p - glam::vec2(t.x, t.y), (p - q).normalize_or_zero())
         })
         .collect()
 }
@@ -247,7 +260,7 @@ fn synthetic_bodies_survey() {
         let (photo, pair, truth) = synthetic_photo(&model, body);
         let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
-        offsets.push((bone_frame_offsets(&avatar, &pair, &truth), height));
+        offsets.push((found_offsets(&avatar, &pair, &truth), height));
         let joints = fitted_joint_errors(&model, &avatar, &pair, &truth);
         let fit = avatar.summary.fit.as_ref().expect("fitted");
         println!(
@@ -271,37 +284,29 @@ fn synthetic_bodies_survey() {
     // SMPL-X's joints)? Each point's offset from its joint, in the frame of its bone (along, across), as the
     // median of the other half of the bodies (even against odd): the error left after taking it away.
     let mut corrected = Vec::new();
+    let median_in_bone_frame = |j: usize, from: &dyn Fn(usize) -> bool| {
+        let local: Vec<glam::Vec2> = offsets
+            .iter()
+            .enumerate()
+            .filter(|&(b, _)| from(b))
+            .map(|(_, (p, _))| p[j].in_bone_frame())
+            .collect();
+        glam::vec2(
+            median(&local.iter().map(|v| v.x).collect::<Vec<_>>()),
+            median(&local.iter().map(|v| v.y).collect::<Vec<_>>()),
+        )
+    };
     for (body, (points, height)) in offsets.iter().enumerate() {
-        for (j, &(offset, along)) in points.iter().enumerate() {
-            let others: Vec<&(glam::Vec2, glam::Vec2)> = offsets
-                .iter()
-                .enumerate()
-                .filter(|(b, _)| b % 2 != body % 2)
-                .map(|(_, (p, _))| &p[j])
-                .collect();
-            let local = |f: &dyn Fn(&(glam::Vec2, glam::Vec2)) -> f32| {
-                median(&others.iter().map(|o| f(o)).collect::<Vec<_>>())
-            };
-            let (m_along, m_across) = (local(&|o| o.0.dot(o.1)), local(&|o| o.0.dot(o.1.perp())));
-            let fix = m_along * along + m_across * along.perp();
-            corrected.push((offset - fix).length() / height);
+        for (j, p) in points.iter().enumerate() {
+            let m = median_in_bone_frame(j, &|b| b % 2 != body % 2);
+            let fix = m.x * p.bone + m.y * p.bone.perp();
+            corrected.push((p.offset - fix).length() / height);
         }
     }
     let per_joint: Vec<String> = (0..BODY25_JOINTS.len())
         .map(|j| {
-            let along = median(
-                &offsets
-                    .iter()
-                    .map(|(p, _)| p[j].0.dot(p[j].1))
-                    .collect::<Vec<_>>(),
-            );
-            let across = median(
-                &offsets
-                    .iter()
-                    .map(|(p, _)| p[j].0.dot(p[j].1.perp()))
-                    .collect::<Vec<_>>(),
-            );
-            format!("BODY_25 {}: {along:+.1} / {across:+.1}", BODY25_JOINTS[j].0)
+            let m = median_in_bone_frame(j, &|_| true);
+            format!("BODY_25 {}: {:+.1} / {:+.1}", BODY25_JOINTS[j].0, m.x, m.y)
         })
         .collect();
     println!(
