@@ -879,9 +879,12 @@ mod tests {
         #[test]
         fn derivative_matches_difference_quotient(c in open_curve(), u in 0.05f64..0.95) {
             let h = 1e-6;
+            // A degree-1 curve has a kink at every knot, where the central difference averages two slopes;
+            // higher degrees are C¹ there and need no exclusion.
+            prop_assume!(c.degree() > 1 || c.knots().values().iter().all(|&k| (k - u).abs() > 2.0 * h));
             let d = c.derivatives(u, 1);
             let fd = crate::point::scale(&sub(&c.point(u + h), &c.point(u - h)), 0.5 / h);
-            // Knots may sit inside [u-h, u+h] where C' is only continuous; the tolerance allows for that.
+            // Knots may sit inside [u-h, u+h] where C'' jumps; the tolerance allows for that.
             prop_assert!(dist(&fd, &d[1]) < 1e-3 * (1.0 + norm(&d[1])));
         }
     }
