@@ -2,7 +2,9 @@
 //! surface, each view first moved to where the body's outline best meets its mask, each texel of the UV atlas
 //! taking only the views in which its surface point is the visible surface (z-buffer and triangle visibility),
 //! away from occlusion and mask edges, blended by how squarely each view faces it so the silhouette leaves no
-//! seam. Surface no view sees is filled over the mesh, not across the atlas: a harmonic
+//! seam. Where a view sees a texel but refuses its sample for being at such an edge, the texel takes the
+//! nearest trusted pixel of the same surface in that view. Surface no view sees is filled over the mesh, not
+//! across the atlas: a harmonic
 //! (smooth) continuation of the seen colours along the surface, from the mirrored twin where one was seen, and
 //! within regions (the back of the head, a hand, a foot) when the caller marks them.
 //!
@@ -147,6 +149,9 @@ const FULL_WEIGHT: f32 = 0.09;
 /// island borders show no dark seams.
 const BORDER_RINGS: usize = 8;
 const CONF_FULL: f32 = 0.02;
+/// A refused sample's texel takes the nearest trusted pixel of its surface in proportion to how near it is,
+/// down to nothing this far (pixels of the view, over the surface in 3-D).
+const NEARBY_PX: f32 = 7.0;
 
 /// The 2 × 2 pixels a bilinear sample at `p` reads, with their weights.
 fn footprint(p: Vec2) -> [(i64, i64, f32); 4] {
@@ -187,6 +192,10 @@ struct ViewBuffers {
     /// The triangle seen at each pixel (`u32::MAX` for none).
     hit: Vec<u32>,
     trust: Vec<f32>,
+    /// Per pixel of the body not fully trusted, the nearest fully trusted pixel of the same surface (reached
+    /// without crossing an occlusion edge; `u32::MAX` for none): where a sample is refused, its fill comes from
+    /// there. Empty when every pixel is trusted.
+    source: Vec<u32>,
 }
 
 /// Which surface parts meet on the mesh (share an edge).
@@ -254,6 +263,7 @@ fn view_buffers(
             depth,
             hit,
             trust: vec![1.0; n * n],
+            source: Vec::new(),
         };
     }
     // A jump of more than a few pixels' depth between neighbours is an occlusion edge, not a slope.
@@ -305,8 +315,60 @@ fn view_buffers(
             let inside = if h > erosion.max(0.5) { 1.0 } else { 0.0 };
             band * inside
         })
-        .collect();
-    ViewBuffers { depth, hit, trust }
+        .collect::<Vec<f32>>();
+    let source = same_surface_sources(
+        &depth,
+        &trust,
+        n,
+        (margin + erosion).ceil() as usize + 3,
+        split,
+    );
+    ViewBuffers {
+        depth,
+        hit,
+        trust,
+        source,
+    }
+}
+
+/// For each pixel of the drawn body, the nearest fully trusted pixel (itself if it is one) reached in at most
+/// `reach` steps through body pixels without crossing a `split` (an occlusion edge); `u32::MAX` for none.
+fn same_surface_sources(
+    depth: &[f32],
+    trust: &[f32],
+    n: usize,
+    reach: usize,
+    split: impl Fn(usize, usize) -> bool,
+) -> Vec<u32> {
+    let mut source = vec![u32::MAX; n * n];
+    let mut steps = vec![0u16; n * n];
+    let mut queue = VecDeque::new();
+    for (i, &t) in trust.iter().enumerate() {
+        if t >= 1.0 && depth[i] > f32::NEG_INFINITY {
+            source[i] = i as u32;
+            queue.push_back(i);
+        }
+    }
+    while let Some(i) = queue.pop_front() {
+        if usize::from(steps[i]) >= reach {
+            continue;
+        }
+        let (x, y) = (i % n, i / n);
+        let next = [
+            (x > 0).then(|| i - 1),
+            (x + 1 < n).then(|| i + 1),
+            (y > 0).then(|| i - n),
+            (y + 1 < n).then(|| i + n),
+        ];
+        for j in next.into_iter().flatten() {
+            if source[j] == u32::MAX && depth[j] > f32::NEG_INFINITY && !split(i, j) {
+                source[j] = source[i];
+                steps[j] = steps[i] + 1;
+                queue.push_back(j);
+            }
+        }
+    }
+    source
 }
 
 /// Whether triangles `a` and `b` are one or share a corner (`u32::MAX`, no triangle, touches nothing).
@@ -560,6 +622,11 @@ pub fn bake_with(
     // What the views see of each texel: a colour and how much to trust it.
     let mut colour = vec![Vec3::ZERO; w * h];
     let mut confidence: Vec<Option<f32>> = vec![None; w * h];
+    // Where a view sees a texel but its sample is refused (an occlusion edge, the mask's rim), the colour of
+    // the nearest trusted pixel of the same surface: the fill there, sharper than the one over the mesh.
+    // With it, how much of the fill it takes: all of it at distance 0, falling to none at `NEARBY_PX` (farther
+    // off, a copied pixel of a print is no likelier right than the smooth fill).
+    let mut nearby: Vec<Option<(Vec3, f32)>> = vec![None; w * h];
     for (i, &(t, b, _)) in owner.iter().enumerate() {
         if t == u32::MAX {
             continue;
@@ -577,6 +644,7 @@ pub fn bake_with(
             .sum::<Vec3>()
             .normalize_or_zero();
         let (mut acc, mut wsum, mut trusted) = (Vec3::ZERO, 0.0f32, 0.0f32);
+        let (mut near, mut near_w, mut refused_w) = (Vec3::ZERO, 0.0f32, 0.0f32);
         for (k, (v, buf)) in views.iter().zip(&buffers).enumerate() {
             let facing = match v.view {
                 View::Front => normal.z,
@@ -622,6 +690,32 @@ pub fn bake_with(
                     buf.trust[(y * size + x) as usize]
                 })
                 .fold(1.0f32, f32::min);
+            if trust < 1.0 {
+                refused_w += facing * facing;
+                let from = buf.source.get(pixel).copied().unwrap_or(u32::MAX);
+                if from != u32::MAX {
+                    let (sx, sy) = (from % size as u32, from / size as u32);
+                    let q = v.image.get_pixel(sx, sy).0;
+                    // Near on the surface, not only in the image: at a grazing angle a few pixels inwards
+                    // lie far along the surface.
+                    let per_pixel = v.frame.size as f32 / v.frame.span;
+                    let along = Vec3::new(
+                        sx as f32 + 0.5 - px.x,
+                        sy as f32 + 0.5 - px.y,
+                        (buf.depth[from as usize] - Frame::depth(at, v.view)) * per_pixel,
+                    );
+                    let shown = buf.hit[from as usize];
+                    let kin = meeting.parts.is_empty()
+                        || touch(triangles, shown, t)
+                        || meeting.same(triangles, shown, t);
+                    let close = 1.0 - along.length() / NEARBY_PX;
+                    if q[3] > 0 && kin && close > 0.0 {
+                        let wk = facing * facing * close;
+                        near += Vec3::new(f32::from(q[0]), f32::from(q[1]), f32::from(q[2])) * wk;
+                        near_w += wk;
+                    }
+                }
+            }
             if trust <= 0.0 {
                 continue;
             }
@@ -634,6 +728,9 @@ pub fn bake_with(
         }
         if wsum > 0.0 {
             colour[i] = acc / wsum;
+        }
+        if near_w > 0.0 {
+            nearby[i] = Some((near / near_w, near_w / refused_w));
         }
         confidence[i] = Some(match options.fill {
             Fill::Surface => (trusted / CONF_FULL).min(1.0),
@@ -661,6 +758,10 @@ pub fn bake_with(
                     .map(|(&v, bk)| filled[v as usize] * bk.clamp(0.0, 1.0))
                     .sum::<Vec3>()
                     / b.iter().map(|bk| bk.clamp(0.0, 1.0)).sum::<f32>().max(1e-6);
+                let fill = match nearby[i] {
+                    Some((near, k)) => near * k + fill * (1.0 - k),
+                    None => fill,
+                };
                 colour[i] = colour[i] * c + fill * (1.0 - c);
             }
             let mut known: Vec<bool> = confidence.iter().map(Option::is_some).collect();
@@ -1065,5 +1166,29 @@ mod tests {
             "the plain bake takes the edge's colour"
         );
         assert!(white(&guarded) < 30, "{}", white(&guarded));
+
+        // The front square's own texels at that edge are refused too; they take the nearest trusted pixel of
+        // their surface (a white stripe along the edge), not the smooth fill of a mostly green square.
+        let striped = RgbaImage::from_fn(400, 400, |x, _| match x {
+            0..190 => Rgba([0, 255, 0, 255]),
+            190..201 => Rgba([255, 255, 255, 255]),
+            _ => Rgba([0, 0, 0, 255]),
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &striped,
+            frame,
+        }];
+        let atlas = bake(&p, &t, &vt, &t, &views, 800, 50).unwrap();
+        let i = 25 * 800 + 799;
+        assert!(
+            atlas.confidence[i].unwrap() < 1.0,
+            "the edge texel is refused"
+        );
+        let red = atlas.image.get_pixel(799, 25).0[0];
+        assert!(
+            red > 120,
+            "the stripe's white, not the square's green: {red}"
+        );
     }
 }
