@@ -192,9 +192,9 @@ struct ViewBuffers {
     /// The triangle seen at each pixel (`u32::MAX` for none).
     hit: Vec<u32>,
     trust: Vec<f32>,
-    /// Per pixel of the body not fully trusted, the nearest fully trusted pixel of the same surface (reached
-    /// without crossing an occlusion edge; `u32::MAX` for none): where a sample is refused, its fill comes from
-    /// there. Empty when every pixel is trusted.
+    /// Per pixel of the body, the nearest pixel of the same surface with some trust (itself if it has some;
+    /// reached without crossing an occlusion edge; `u32::MAX` for none): where a sample is refused, its fill
+    /// comes from there. Empty when every pixel is trusted.
     source: Vec<u32>,
 }
 
@@ -316,13 +316,8 @@ fn view_buffers(
             band * inside
         })
         .collect::<Vec<f32>>();
-    let source = same_surface_sources(
-        &depth,
-        &trust,
-        n,
-        (margin + erosion).ceil() as usize + 3,
-        split,
-    );
+    // Farther than `NEARBY_PX` in the image is farther on the surface too: no source is needed there.
+    let source = same_surface_sources(&depth, &trust, n, NEARBY_PX.ceil() as usize, split);
     ViewBuffers {
         depth,
         hit,
@@ -331,8 +326,9 @@ fn view_buffers(
     }
 }
 
-/// For each pixel of the drawn body, the nearest fully trusted pixel (itself if it is one) reached in at most
-/// `reach` steps through body pixels without crossing a `split` (an occlusion edge); `u32::MAX` for none.
+/// For each pixel of the drawn body, the nearest pixel with some trust (itself if it has some) reached in at
+/// most `reach` steps through body pixels without crossing a `split` (an occlusion edge); `u32::MAX` for
+/// none. A pixel trusted enough to give its own texel a sample is trusted enough to lend it to a neighbour.
 fn same_surface_sources(
     depth: &[f32],
     trust: &[f32],
@@ -344,7 +340,7 @@ fn same_surface_sources(
     let mut steps = vec![0u16; n * n];
     let mut queue = VecDeque::new();
     for (i, &t) in trust.iter().enumerate() {
-        if t >= 1.0 && depth[i] > f32::NEG_INFINITY {
+        if t > 0.0 && depth[i] > f32::NEG_INFINITY {
             source[i] = i as u32;
             queue.push_back(i);
         }
