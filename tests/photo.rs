@@ -90,6 +90,18 @@ impl FoundOffset {
     }
 }
 
+/// The person's height in pixels of the render: crown to sole of the shaped body standing at rest. (The
+/// height [`keypoint_errors`] gives, head joint to ankle joint, is about 0.8 of it.)
+fn person_height(pair: &manikin::texgan::dataset::Pair, truth: &manikin::smplx::Output) -> f32 {
+    let (lo, hi) = truth
+        .v_shaped
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(lo, hi), v| {
+            (lo.min(v.y), hi.max(v.y))
+        });
+    512.0 * (hi - lo) / pair.frame.span
+}
+
 /// Per point of [`BODY25_JOINTS`], the found point against the true joint.
 fn found_offsets(
     avatar: &manikin::pipeline::Avatar,
@@ -255,52 +267,60 @@ fn arms_held_out_are_read_facing_the_camera() {
 fn synthetic_bodies_survey() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let (mut relative, mut fitted, mut ious) = (Vec::new(), Vec::new(), Vec::new());
+    let mut of_person = Vec::new();
     let mut offsets = Vec::new();
     for body in 0..8 {
         let (photo, pair, truth) = synthetic_photo(&model, body);
         let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
-        offsets.push((found_offsets(&avatar, &pair, &truth), height));
+        let person = person_height(&pair, &truth);
+        offsets.push((found_offsets(&avatar, &pair, &truth), height, person));
         let joints = fitted_joint_errors(&model, &avatar, &pair, &truth);
         let fit = avatar.summary.fit.as_ref().expect("fitted");
         println!(
-            "body {body}: keypoints median {:.1} px = {:.1} % of {height:.0} px, fitted joints {:.1} %, fitted outline IoU {:.3}",
+            "body {body}: keypoints median {:.1} px = {:.1} % of {height:.0} px (head to ankle joints), {:.1} % of \
+             the person's {person:.0} px; fitted joints {:.1} %, fitted outline IoU {:.3}",
             median(&errors),
             100.0 * median(&errors) / height,
+            100.0 * median(&errors) / person,
             100.0 * median(&joints) / height,
             fit.mask_iou
         );
         relative.extend(errors.iter().map(|e| e / height));
+        of_person.extend(errors.iter().map(|e| e / person));
         fitted.extend(joints.iter().map(|e| e / height));
         ious.push(fit.mask_iou as f32);
     }
     let (kp, iou) = (median(&relative), median(&ious));
     println!(
-        "all bodies: keypoint error median {:.1} % of the height (fitted joints {:.1} %), fitted outline IoU median {iou:.3}",
+        "all bodies: keypoint error median {:.1} % of the head-to-ankle height, {:.1} % of the person's height \
+         (fitted joints {:.1} % of the head-to-ankle height), fitted outline IoU median {iou:.3}",
         100.0 * kp,
+        100.0 * median(&of_person),
         100.0 * median(&fitted)
     );
     // How much of the keypoint error is a fixed difference of convention (BlazePose's surface points against
     // SMPL-X's joints)? Each point's offset from its joint, in the frame of its bone (along, across), as the
     // median of the other half of the bodies (even against odd): the error left after taking it away.
-    let mut corrected = Vec::new();
+    let (mut corrected, mut corrected_of_person) = (Vec::new(), Vec::new());
     let median_in_bone_frame = |j: usize, from: &dyn Fn(usize) -> bool| {
         let local: Vec<glam::Vec2> = offsets
             .iter()
             .enumerate()
             .filter(|&(b, _)| from(b))
-            .map(|(_, (p, _))| p[j].in_bone_frame())
+            .map(|(_, (p, _, _))| p[j].in_bone_frame())
             .collect();
         glam::vec2(
             median(&local.iter().map(|v| v.x).collect::<Vec<_>>()),
             median(&local.iter().map(|v| v.y).collect::<Vec<_>>()),
         )
     };
-    for (body, (points, height)) in offsets.iter().enumerate() {
+    for (body, (points, height, person)) in offsets.iter().enumerate() {
         for (j, p) in points.iter().enumerate() {
             let m = median_in_bone_frame(j, &|b| b % 2 != body % 2);
             let fix = m.x * p.bone + m.y * p.bone.perp();
             corrected.push((p.offset - fix).length() / height);
+            corrected_of_person.push((p.offset - fix).length() / person);
         }
     }
     let per_joint: Vec<String> = (0..BODY25_JOINTS.len())
@@ -311,9 +331,11 @@ fn synthetic_bodies_survey() {
         .collect();
     println!(
         "the detected points' offsets from the true joints along / across their bones (px, median): {}; \
-         with the other half's median offsets taken away, the keypoint error median is {:.1} % of the height",
+         with the other half's median offsets taken away, the keypoint error median is {:.1} % of the \
+         head-to-ankle height, {:.1} % of the person's height",
         per_joint.join(", "),
-        100.0 * median(&corrected)
+        100.0 * median(&corrected),
+        100.0 * median(&corrected_of_person)
     );
     assert!(iou >= 0.85, "median IoU {iou:.3}");
 }
