@@ -377,7 +377,9 @@ fn a_real_photo_alone_makes_an_avatar() {
         .summary
         .front_reprojection
         .expect("a front to compare");
-    assert!(redrawn.psnr > 18.0 && redrawn.ssim > 0.8, "{redrawn:?}");
+    // 26.3 dB / 0.921 since refused samples borrow their surface's nearest trusted pixel and the outline fit
+    // replaced the bake's own shift (24.0 dB / 0.897 before).
+    assert!(redrawn.psnr > 25.0 && redrawn.ssim > 0.91, "{redrawn:?}");
     println!("basketball1.png: {fit:?}");
 }
 

@@ -335,6 +335,8 @@ struct Body {
     posed: Output,
     /// Mean reprojection errors (pixels: body and hands, face) and keypoints used, when fitted.
     fitted: Option<(f64, Option<f64>, usize)>,
+    /// Whether the fit followed the front's mask with its outline, which lays the body on the mask already.
+    outline_fitted: bool,
 }
 
 /// The front stage's result.
@@ -562,7 +564,7 @@ fn body(
         Some(m) => m,
         None => builtin::model(&LoadOptions::default())?,
     };
-    let mut report = None;
+    let (mut report, mut outline_fitted) = (None, false);
     let (params, how) = match (keypoints, params) {
         (Some(person), _) => {
             let front = front.ok_or(Error::KeypointsWithoutFront)?;
@@ -606,6 +608,7 @@ fn body(
                         "{how}; outline fitted to the mask: silhouette IoU {:.3} → {:.3}, {:.2} px",
                         s.iou_before, s.iou_after, s.fit.mean_error
                     );
+                    outline_fitted = true;
                     s.fit
                 }
                 _ => fit,
@@ -640,6 +643,7 @@ fn body(
             params,
             posed,
             fitted: report,
+            outline_fitted,
         },
         how,
     ))
@@ -814,6 +818,12 @@ fn texture(
     let photo_pose = mesh.skin(&skinning_matrices(&body.posed), &body.params.expression);
     // Alpha 0 outside the mask: pixels the atlas must not use.
     let front_rgba = masked(&front.image, &front.mask);
+    let mut options = bake_options(mesh, BackSource::Predicted);
+    if body.outline_fitted {
+        // The outline fit has laid the body on the mask; a further shift of the whole view to the mask moves
+        // the parts the keypoints placed (on fitted photos, real and synthetic, it made the atlas worse).
+        options.align = 0.0;
+    }
     let atlas = bake_with(
         &photo_pose,
         &mesh.triangles,
@@ -833,7 +843,7 @@ fn texture(
         ],
         size,
         size,
-        &bake_options(mesh, BackSource::Predicted),
+        &options,
     )?;
     // From the camera the bake settled on (the keypoints' frame moved to the mask's outline).
     let again = render(
