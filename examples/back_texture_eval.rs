@@ -1,5 +1,6 @@
 //! The back-texture GAN on a few **synthetic** test pairs (garments never seen in training): the shipped
-//! generator predicts each back from its front and mask, scored against the true back and the mirrored front.
+//! generator predicts each back from its front and mask (the mean of its predictions for the front moved by a
+//! pixel each way, as the pipeline does), scored against the true back and the mirrored front.
 //!
 //! ```text
 //! cargo run --release --example back_texture_eval
@@ -10,7 +11,7 @@ use manikin::avatar::demo::synthetic_pair;
 use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::tensor::Device;
 use manikin::texgan::dataset::{masked, mirrored, Split};
-use manikin::texgan::gan::{predict_back, shipped};
+use manikin::texgan::gan::{predict_back_averaged, shipped};
 use manikin::texgan::metrics::{psnr, ssim, Planes};
 
 fn main() -> manikin::Result<()> {
@@ -27,7 +28,7 @@ fn main() -> manikin::Result<()> {
     for pair in test {
         let pair = pair?;
         let p = &pair.pair;
-        let back = predict_back(&generator, &p.front, &p.mask)?;
+        let back = predict_back_averaged(&generator, &p.front, &p.mask)?;
         let mirror = masked(&mirrored(&p.front), &mirrored(&p.mask));
         let (truth, gan, mirror) = (
             Planes::rgb(&p.back),

@@ -43,7 +43,7 @@ use manikin_smplx::fit::{
 use manikin_smplx::{builtin, LoadOptions, Model, Output, Params};
 use manikin_texgan::atlas::{bake_with, lookup, Atlas, Projected};
 use manikin_texgan::dataset::{limit_chroma, masked, mirrored};
-use manikin_texgan::gan::{predict_back, shipped, Backend, Generator};
+use manikin_texgan::gan::{predict_back_averaged, shipped, Backend, Generator};
 use manikin_texgan::render::{render, Frame, Shading, View};
 
 use crate::bake::{bake_options, BackSource};
@@ -788,7 +788,7 @@ fn back_view(
     let small_mask = binary(&small(&front.mask), |p| p.0[0] > 127);
     // The generator learnt on fronts cut by their mask: the photo's background is not shown to it.
     let cut = masked(&front.image, &front.mask);
-    let back_small = predict_back(&generator, &small(&cut), &small_mask)?;
+    let back_small = predict_back_averaged(&generator, &small(&cut), &small_mask)?;
     let back = image::imageops::resize(
         &back_small,
         side,

@@ -1,7 +1,8 @@
 //! Does the mirrored front help where the back-texture generator is unsure? The experiment behind the
 //! "mirrored-front fallback" rows of BENCHMARKS.md, on the validation split of the synthetic data set (clean
-//! and photo-like): the shipped generator alone, its flip average, global blends with the mirrored front, and
-//! per-pixel blends weighted by how much its predictions for the front and the mirrored front disagree.
+//! and photo-like): the shipped generator alone, its flip average, its average over inputs shifted by a
+//! pixel, global blends with the mirrored front, and per-pixel blends weighted by how much its predictions for
+//! the front and the mirrored front disagree.
 //!
 //! `RAYON_NUM_THREADS=1 cargo run --release -p manikin-cli --example back_fallback` (≈ 4 min on one core).
 
@@ -22,6 +23,8 @@ struct Case {
     flipped: RgbaImage,
     /// The mirrored front in the back's silhouette.
     mirror: RgbaImage,
+    /// Its backs for the front and mask shifted by (dx, dy) in −2..=2 (row-major, dy outer), shifted back.
+    shifted: Vec<RgbaImage>,
     /// Per pixel, the 5 × 5 mean of |gan − flipped| (mean over RGB, 0–255).
     unsure: Vec<f32>,
 }
@@ -45,12 +48,26 @@ fn main() -> anyhow::Result<()> {
                     &mirrored(&sample.mask),
                 )?);
                 let mirror = masked(&mirrored(&sample.front), &mirrored(&sample.mask));
+                let mut shifted = Vec::new();
+                for dy in -2..=2 {
+                    for dx in -2..=2 {
+                        let back = predict_back(
+                            &g,
+                            &shift(&sample.front, dx, dy),
+                            &shift(&sample.mask, dx, dy),
+                        )?;
+                        // The back view is mirrored left to right: the front moved by (dx, dy) moves the
+                        // back by (−dx, dy), undone by (dx, −dy).
+                        shifted.push(shift(&back, dx, -dy));
+                    }
+                }
                 let unsure = box_mean(&difference(&gan, &flipped), gan.width() as usize, 2);
                 Ok(Case {
                     sample,
                     gan,
                     flipped,
                     mirror,
+                    shifted,
                     unsure,
                 })
             })
@@ -84,6 +101,45 @@ fn main() -> anyhow::Result<()> {
         };
         row("generator", &|c| c.gan.clone());
         row("flip average", &|c| blend(&c.gan, &c.flipped, |_| 0.5));
+        let at = |c: &Case, dx: i64, dy: i64| c.shifted[((dy + 2) * 5 + dx + 2) as usize].clone();
+        let sets: [(&str, Vec<(i64, i64)>); 4] = [
+            (
+                "one pixel each way, 5",
+                vec![(0, 0), (1, 0), (-1, 0), (0, 1), (0, -1)],
+            ),
+            (
+                "the 3 × 3 square, 9",
+                (-1..=1)
+                    .flat_map(|y| (-1..=1).map(move |x| (x, y)))
+                    .collect(),
+            ),
+            (
+                "two pixels each way along the axes, 9",
+                vec![
+                    (0, 0),
+                    (1, 0),
+                    (-1, 0),
+                    (0, 1),
+                    (0, -1),
+                    (2, 0),
+                    (-2, 0),
+                    (0, 2),
+                    (0, -2),
+                ],
+            ),
+            (
+                "the 5 × 5 square, 25",
+                (-2..=2)
+                    .flat_map(|y| (-2..=2).map(move |x| (x, y)))
+                    .collect(),
+            ),
+        ];
+        for (name, set) in &sets {
+            row(&format!("shift average: {name}"), &|c| {
+                let images: Vec<RgbaImage> = set.iter().map(|&(x, y)| at(c, x, y)).collect();
+                mean_inside(&images, &c.gan)
+            });
+        }
         for a in [0.1f32, 0.2, 0.3] {
             row(&format!("{a} of the mirrored front everywhere"), &|c| {
                 blend(&c.gan, &c.mirror, |_| a)
@@ -107,6 +163,40 @@ fn main() -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// `img` moved by (`dx`, `dy`) pixels, transparent black where nothing moves in.
+fn shift(img: &RgbaImage, dx: i64, dy: i64) -> RgbaImage {
+    let (w, h) = (i64::from(img.width()), i64::from(img.height()));
+    RgbaImage::from_fn(img.width(), img.height(), |x, y| {
+        let (sx, sy) = (i64::from(x) - dx, i64::from(y) - dy);
+        if sx < 0 || sy < 0 || sx >= w || sy >= h {
+            manikin::io::Rgba([0, 0, 0, 0])
+        } else {
+            *img.get_pixel(sx as u32, sy as u32)
+        }
+    })
+}
+
+/// Per pixel, the mean of the `images` that paint it (alpha > 0); `base`'s own pixel where none does, and
+/// `base`'s alpha throughout.
+fn mean_inside(images: &[RgbaImage], base: &RgbaImage) -> RgbaImage {
+    let mut out = base.clone();
+    for (i, o) in out.pixels_mut().enumerate() {
+        let (x, y) = ((i as u32) % base.width(), (i as u32) / base.width());
+        let painted: Vec<_> = images
+            .iter()
+            .map(|im| im.get_pixel(x, y).0)
+            .filter(|p| p[3] > 0)
+            .collect();
+        if o.0[3] > 0 && !painted.is_empty() {
+            for c in 0..3 {
+                let sum: f32 = painted.iter().map(|p| f32::from(p[c])).sum();
+                o.0[c] = (sum / painted.len() as f32).round() as u8;
+            }
+        }
+    }
+    out
 }
 
 /// Per pixel, the mean absolute RGB difference.

@@ -9,7 +9,8 @@ use manikin::smplx::{builtin, LoadOptions};
 use manikin::texgan::burn::tensor::Device;
 use manikin::texgan::dataset::{limit_chroma, masked, mirrored, read_split, Sample, Split};
 use manikin::texgan::gan::{
-    predict_back, shipped, Backend, Generator, GeneratorConfig, Kind, TrainConfig,
+    predict_back, predict_back_averaged, shipped, Backend, Generator, GeneratorConfig, Kind,
+    TrainConfig,
 };
 use manikin::texgan::metrics::{mse, psnr, ssim, vifp, Planes};
 use manikin::texgan::train::{train_baseline, TrainOptions};
@@ -144,12 +145,16 @@ pub fn run(args: Args) -> Result<()> {
             "GAN (ours)",
             Box::new(|s: &Sample| Ok(predict_back(&g, &s.front, &s.mask)?)),
         ),
-        // As the pipeline uses it: no more colourful than the front.
         (
-            "GAN, front's colours",
+            "GAN, five shifts averaged",
+            Box::new(|s: &Sample| Ok(predict_back_averaged(&g, &s.front, &s.mask)?)),
+        ),
+        // As the pipeline uses it: five shifts averaged, no more colourful than the front.
+        (
+            "GAN, averaged, front's colours",
             Box::new(|s: &Sample| {
                 Ok(limit_chroma(
-                    &predict_back(&g, &s.front, &s.mask)?,
+                    &predict_back_averaged(&g, &s.front, &s.mask)?,
                     &s.front,
                     &s.mask,
                 ))
@@ -158,7 +163,7 @@ pub fn run(args: Args) -> Result<()> {
     ];
     for (name, g) in &baselines {
         methods.insert(
-            methods.len() - 2,
+            methods.len() - 3,
             (
                 name,
                 Box::new(move |s: &Sample| Ok(predict_back(g, &s.front, &s.mask)?)),

@@ -464,6 +464,91 @@ pub fn predict_back(
     ))
 }
 
+/// The shifts (pixels, x right and y down) of the front whose backs [`predict_back_averaged`] averages.
+pub const AVERAGED_SHIFTS: [(i32, i32); 5] = [(0, 0), (1, 0), (-1, 0), (0, 1), (0, -1)];
+
+/// The back predicted by `g` as the mean of its predictions for `front` and `mask` moved by each of
+/// [`AVERAGED_SHIFTS`], each moved back: the generator's strided layers see every phase of the pixel grid
+/// differently and leave a pattern of their own in each, which the mean cancels (on the synthetic validation
+/// split: +0.5 to +0.6 dB PSNR and +0.007 to +0.008 SSIM over one prediction). One batch of five; painted inside
+/// the mirrored mask only, as [`predict_back`].
+///
+/// # Errors
+/// As [`predict_back`].
+pub fn predict_back_averaged(
+    g: &Generator,
+    front: &RgbaImage,
+    mask: &RgbaImage,
+) -> crate::Result<RgbaImage> {
+    let side = g.side();
+    if front.dimensions() != (side, side) || mask.dimensions() != (side, side) {
+        return Err(crate::Error::ImageSize {
+            what: "front and mask for the generator".into(),
+            expected: format!("{side}×{side}"),
+            got: format!("{:?} and {:?}", front.dimensions(), mask.dimensions()),
+        });
+    }
+    let fronts: Vec<RgbaImage> = AVERAGED_SHIFTS.iter().map(|&d| moved(front, d)).collect();
+    let masks: Vec<RgbaImage> = AVERAGED_SHIFTS.iter().map(|&d| moved(mask, d)).collect();
+    let g = g.clone().valid();
+    let device = g.devices().into_iter().next().unwrap_or_else(Device::flex);
+    let out = g.forward(
+        to_tensor(&fronts.iter().collect::<Vec<_>>(), false, &device),
+        to_tensor(&masks.iter().collect::<Vec<_>>(), true, &device),
+    );
+    // The back view is mirrored left to right: the front moved by (dx, dy) moved the back by (−dx, dy).
+    let backs: Vec<RgbaImage> = to_images(out)
+        .iter()
+        .zip(&masks)
+        .zip(AVERAGED_SHIFTS)
+        .map(|((b, m), (dx, dy))| {
+            moved(
+                &crate::dataset::masked(b, &crate::dataset::mirrored(m)),
+                (dx, -dy),
+            )
+        })
+        .collect();
+    let mut mean = backs[0].clone();
+    for (i, p) in mean.pixels_mut().enumerate() {
+        let (x, y) = (i as u32 % side, i as u32 / side);
+        let (mut sum, mut n) = ([0.0f32; 3], 0.0f32);
+        for b in &backs {
+            let q = b.get_pixel(x, y).0;
+            if q[3] > 0 {
+                for c in 0..3 {
+                    sum[c] += f32::from(q[c]);
+                }
+                n += 1.0;
+            }
+        }
+        if n > 0.0 {
+            *p = manikin_io::Rgba([
+                (sum[0] / n).round() as u8,
+                (sum[1] / n).round() as u8,
+                (sum[2] / n).round() as u8,
+                255,
+            ]);
+        }
+    }
+    Ok(crate::dataset::masked(
+        &mean,
+        &crate::dataset::mirrored(mask),
+    ))
+}
+
+/// `img` moved by `(dx, dy)` pixels (x right, y down), transparent black where nothing moves in.
+fn moved(img: &RgbaImage, (dx, dy): (i32, i32)) -> RgbaImage {
+    let (w, h) = (img.width() as i32, img.height() as i32);
+    RgbaImage::from_fn(img.width(), img.height(), |x, y| {
+        let (sx, sy) = (x as i32 - dx, y as i32 - dy);
+        if sx < 0 || sy < 0 || sx >= w || sy >= h {
+            manikin_io::Rgba([0, 0, 0, 0])
+        } else {
+            *img.get_pixel(sx as u32, sy as u32)
+        }
+    })
+}
+
 /// Conditional PatchGAN (70×70 receptive field at 3 + 2 layers) on (front, back) pairs, returning its
 /// intermediate features too (for feature matching).
 #[derive(Module, Debug)]
@@ -725,23 +810,25 @@ pub fn to_tensor(images: &[&RgbaImage], mask: bool, device: &Device) -> Tensor<4
 
 /// The first image of a `[B, 3, H, W]` tensor in [−1, 1] as RGBA.
 pub fn to_image(t: Tensor<4>) -> RgbaImage {
-    let dims = t.dims();
-    let (h, w) = (dims[2], dims[3]);
+    to_images(t.narrow(0, 0, 1)).remove(0)
+}
+
+/// Every image of a `[B, 3, H, W]` tensor in [−1, 1] as RGBA.
+pub fn to_images(t: Tensor<4>) -> Vec<RgbaImage> {
+    let [b, _, h, w] = t.dims();
     let v: Vec<f32> = t.into_data().try_to_vec::<f32>().expect("f32 data");
-    let mut img = RgbaImage::new(w as u32, h as u32);
-    for y in 0..h {
-        for x in 0..w {
-            let px = |c: usize| {
-                (((v[c * h * w + y * w + x] + 1.0) * 0.5).clamp(0.0, 1.0) * 255.0).round() as u8
-            };
-            img.put_pixel(
-                x as u32,
-                y as u32,
-                manikin_io::Rgba([px(0), px(1), px(2), 255]),
-            );
-        }
-    }
-    img
+    (0..b)
+        .map(|k| {
+            let v = &v[k * 3 * h * w..(k + 1) * 3 * h * w];
+            RgbaImage::from_fn(w as u32, h as u32, |x, y| {
+                let i = y as usize * w + x as usize;
+                let px = |c: usize| {
+                    (((v[c * h * w + i] + 1.0) * 0.5).clamp(0.0, 1.0) * 255.0).round() as u8
+                };
+                manikin_io::Rgba([px(0), px(1), px(2), 255])
+            })
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -818,6 +905,62 @@ mod tests {
         with_seed(&device, 7, || {
             fit_one_pair(&device, Adversarial::LeastSquares)
         });
+    }
+
+    #[test]
+    fn the_averaged_back_is_the_mean_of_the_backs_of_the_moved_fronts() {
+        let device = Device::flex();
+        let g = with_seed(&device, 11, || Generator::new(4, 4, &device));
+        let side = g.side();
+        // An off-centre figure, so that a shift undone the wrong way would not meet the mirrored mask.
+        let inside = |x: u32, y: u32| (3..9).contains(&x) && (4..13).contains(&y);
+        let front = RgbaImage::from_fn(side, side, |x, y| {
+            if inside(x, y) {
+                manikin_io::Rgba([(x * 20) as u8, (y * 15) as u8, 90, 255])
+            } else {
+                manikin_io::Rgba([0, 0, 0, 0])
+            }
+        });
+        let mask = RgbaImage::from_fn(side, side, |x, y| {
+            manikin_io::Rgba(if inside(x, y) {
+                [255; 4]
+            } else {
+                [0, 0, 0, 255]
+            })
+        });
+        let silhouette = crate::dataset::mirrored(&mask);
+        let mut backs = Vec::new();
+        for d in AVERAGED_SHIFTS {
+            let b = predict_back(&g, &moved(&front, d), &moved(&mask, d)).unwrap();
+            let back = moved(&b, (d.0, -d.1));
+            // Moved back, each prediction paints exactly the mirrored mask.
+            for (p, m) in back.pixels().zip(silhouette.pixels()) {
+                assert_eq!(p.0[3] > 0, m.0[0] > 127, "shift {d:?}");
+            }
+            backs.push(back);
+        }
+        let averaged = predict_back_averaged(&g, &front, &mask).unwrap();
+        for (i, p) in averaged.pixels().enumerate() {
+            let (x, y) = (i as u32 % side, i as u32 / side);
+            if silhouette.get_pixel(x, y).0[0] <= 127 {
+                assert_eq!(p.0, [0, 0, 0, 0]);
+                continue;
+            }
+            for c in 0..3 {
+                let mean = backs
+                    .iter()
+                    .map(|b| f32::from(b.get_pixel(x, y).0[c]))
+                    .sum::<f32>()
+                    / backs.len() as f32;
+                // One batch against five single predictions: the same up to rounding.
+                assert!(
+                    (f32::from(p.0[c]) - mean).abs() <= 1.0,
+                    "({x}, {y}) {c}: {} vs {mean}",
+                    p.0[c]
+                );
+            }
+        }
+        assert!(predict_back_averaged(&g, &moved(&front, (0, 0)), &RgbaImage::new(8, 8)).is_err());
     }
 
     #[test]

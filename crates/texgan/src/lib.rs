@@ -6,7 +6,9 @@
 //!
 //! With the `gan` feature (default): [`gan`] — the pix2pix-style conditional GAN in burn (U-Net generator
 //! G(front, mask) → back, conditional PatchGAN, feature matching + L1 + adversarial loss), shipped 128² weights
-//! trained on the synthetic data set ([`gan::shipped`]), the autoencoder and VAE baselines ([`gan::Kind`]) — and
+//! trained on the synthetic data set ([`gan::shipped`]), a prediction averaged over one-pixel shifts of the
+//! front ([`gan::predict_back_averaged`], +0.5 dB over one prediction), the autoencoder and VAE baselines
+//! ([`gan::Kind`]) — and
 //! [`train`], the seeded training loop whose checkpoints resume to bit-identical weights.
 //!
 //! ```
