@@ -444,14 +444,7 @@ pub fn predict_back(
     front: &RgbaImage,
     mask: &RgbaImage,
 ) -> crate::Result<RgbaImage> {
-    let side = g.side();
-    if front.dimensions() != (side, side) || mask.dimensions() != (side, side) {
-        return Err(crate::Error::ImageSize {
-            what: "front and mask for the generator".into(),
-            expected: format!("{side}×{side}"),
-            got: format!("{:?} and {:?}", front.dimensions(), mask.dimensions()),
-        });
-    }
+    fits(g, front, mask)?;
     let g = g.clone().valid();
     let device = g.devices().into_iter().next().unwrap_or_else(Device::flex);
     let out = to_image(g.forward(
@@ -462,6 +455,19 @@ pub fn predict_back(
         &out,
         &crate::dataset::mirrored(mask),
     ))
+}
+
+/// The generator's side, when `front` and `mask` are that size.
+fn fits(g: &Generator, front: &RgbaImage, mask: &RgbaImage) -> crate::Result<u32> {
+    let side = g.side();
+    if front.dimensions() != (side, side) || mask.dimensions() != (side, side) {
+        return Err(crate::Error::ImageSize {
+            what: "front and mask for the generator".into(),
+            expected: format!("{side}×{side}"),
+            got: format!("{:?} and {:?}", front.dimensions(), mask.dimensions()),
+        });
+    }
+    Ok(side)
 }
 
 /// The shifts (pixels, x right and y down) of the front whose backs [`predict_back_averaged`] averages.
@@ -480,14 +486,7 @@ pub fn predict_back_averaged(
     front: &RgbaImage,
     mask: &RgbaImage,
 ) -> crate::Result<RgbaImage> {
-    let side = g.side();
-    if front.dimensions() != (side, side) || mask.dimensions() != (side, side) {
-        return Err(crate::Error::ImageSize {
-            what: "front and mask for the generator".into(),
-            expected: format!("{side}×{side}"),
-            got: format!("{:?} and {:?}", front.dimensions(), mask.dimensions()),
-        });
-    }
+    let side = fits(g, front, mask)?;
     let fronts: Vec<RgbaImage> = AVERAGED_SHIFTS.iter().map(|&d| moved(front, d)).collect();
     let masks: Vec<RgbaImage> = AVERAGED_SHIFTS.iter().map(|&d| moved(mask, d)).collect();
     let g = g.clone().valid();
