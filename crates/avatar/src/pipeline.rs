@@ -384,6 +384,12 @@ impl AvatarBuilder {
             done: Vec::new(),
         };
         let synthetic_input = self.front.is_none();
+        // The built-in body takes a while to generate: it is made on a thread of its own while the photo is
+        // read (a photo without a person then returns at once and leaves the thread to finish the cache).
+        let builtin_body = self
+            .model
+            .is_none()
+            .then(|| std::thread::spawn(|| builtin::model(&LoadOptions::default())));
         let prepared = stages.run(Stage::Photo, || {
             photo_stage(
                 self.front.as_ref(),
@@ -406,8 +412,15 @@ impl AvatarBuilder {
         // cut's centre, where the person is: the texture's front frame is a weak perspective of that view.
         let focal = self.focal.map(|f| f * crop.map_or(1.0, |c| c.scale()));
         let body = stages.run(Stage::Body, || {
+            let model = match (self.model.clone(), builtin_body) {
+                (Some(m), _) => m,
+                (None, Some(made)) => made
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))?,
+                (None, None) => builtin::model(&LoadOptions::default())?,
+            };
             body(
-                self.model.clone(),
+                model,
                 front_image.as_ref(),
                 focal,
                 mask.as_ref(),
@@ -553,17 +566,13 @@ const DEFAULT_FOCAL: f32 = 1.2;
 /// 1. The body: fitted to `keypoints` (on the `front` image), else `params`, else the demo's (no front image)
 ///    or the rest pose.
 fn body(
-    model: Option<Model>,
+    model: Model,
     front: Option<&RgbaImage>,
     focal: Option<f32>,
     mask: Option<&RgbaImage>,
     keypoints: Option<&Person>,
     params: Option<&Params>,
 ) -> Result<(Body, String)> {
-    let model = match model {
-        Some(m) => m,
-        None => builtin::model(&LoadOptions::default())?,
-    };
     let (mut report, mut outline_fitted) = (None, false);
     let (params, how) = match (keypoints, params) {
         (Some(person), _) => {

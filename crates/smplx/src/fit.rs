@@ -381,15 +381,16 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             }
         }
     }
-    let ancestor = |a: usize, mut j: usize| loop {
-        if j == a {
-            return true;
+    // is_ancestor[a * nj + j]: joint a's rotation moves joint j (a joint moves itself).
+    let mut is_ancestor = vec![false; nj * nj];
+    for j in 0..nj {
+        let mut at = Some(j);
+        while let Some(a) = at {
+            is_ancestor[a * nj + j] = true;
+            at = parents[a];
         }
-        match parents[j] {
-            Some(p) => j = p,
-            None => return false,
-        }
-    };
+    }
+    let ancestor = |a: usize, j: usize| is_ancestor[a * nj + j];
     // Chain from the full axis-angle pose to the optimisation vector's rotation columns.
     let pose_col = |i: usize| -> Vec<(usize, f64)> {
         // Full-pose entry i → list of (x index, coefficient).
@@ -440,7 +441,12 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             }
             if model.pose_correctives {
                 let pd = |i: usize| model.pose_dir(row, i);
-                for jj in 1..nj {
+                for jj in model
+                    .pose_support
+                    .of_vertex(vi)
+                    .iter()
+                    .map(|&j| usize::from(j))
+                {
                     let d = rots[jj] - DMat3::IDENTITY;
                     for r in 0..3 {
                         for cc in 0..3 {
@@ -476,6 +482,16 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
                     jac[col][c] += d[c];
                 }
             };
+            // Bit j: joint j's pose correctives move this vertex (at most 55 joints).
+            let corrected: u64 = if model.pose_correctives {
+                model
+                    .pose_support
+                    .of_vertex(vi)
+                    .iter()
+                    .fold(0, |m, &j| m | 1 << j)
+            } else {
+                0
+            };
             for kk in 0..nj {
                 // Rotation of joint kk: rigid part over the joints it moves, plus the pose-corrective part.
                 let moved: DVec3 = w
@@ -484,21 +500,33 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
                     .filter(|((j, _), _)| ancestor(kk, *j))
                     .map(|(&(_, wj), y)| (*y - world[kk].1) * wj)
                     .sum();
+                // The joint's pose-corrective directions at this vertex (per coordinate, its 3 × 3 block), read
+                // once for the three angles; a vertex far from the joint usually has none.
+                let mut corrective = [[0.0f64; 9]; 3];
+                let has_corrective = corrected >> kk & 1 == 1;
+                if has_corrective {
+                    for (c, block) in corrective.iter_mut().enumerate() {
+                        for (e, v) in block.iter_mut().enumerate() {
+                            *v = f64::from(model.pose_dir(3 * vi + c, 9 * (kk - 1) + e));
+                        }
+                    }
+                }
+                if moved == DVec3::ZERO && !has_corrective {
+                    continue;
+                }
                 for a in 0..3 {
                     let mut d = omega[kk][a].cross(moved);
-                    if kk >= 1 && model.pose_correctives {
-                        let mut dx = DVec3::ZERO;
-                        for c in 0..3 {
-                            let pd = |i: usize| model.pose_dir(3 * vi + c, i);
-                            let dr = rd[kk].1[a];
+                    if has_corrective {
+                        let dr = rd[kk].1[a];
+                        let dx = DVec3::from(corrective.map(|block| {
                             let mut s = 0.0;
                             for r in 0..3 {
                                 for cc in 0..3 {
-                                    s += f64::from(pd(9 * (kk - 1) + 3 * r + cc)) * dr.col(cc)[r];
+                                    s += block[3 * r + cc] * dr.col(cc)[r];
                                 }
                             }
-                            dx[c] = s;
-                        }
+                            s
+                        }));
                         d += blend * dx;
                     }
                     if d != DVec3::ZERO {

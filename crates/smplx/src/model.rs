@@ -179,6 +179,44 @@ pub struct Model {
     pub(crate) vertex_joint_ids: Vec<u32>,
     pub(crate) uv: Option<UvLayout>,
     pub(crate) pose_correctives: bool,
+    pub(crate) pose_support: PoseSupport,
+}
+
+/// Per vertex, the joints whose pose-corrective directions move it: the fitter blends single vertices and
+/// skips the rest (most joints' blocks are zero far from the joint; a dense model lists every joint).
+#[derive(Clone, Debug)]
+pub(crate) struct PoseSupport {
+    /// Vertex `v`'s joints are `joints[offsets[v]..offsets[v + 1]]`.
+    offsets: Vec<u32>,
+    /// Joint indices, 1…J−1 (the root has no pose correctives).
+    joints: Vec<u8>,
+}
+
+impl PoseSupport {
+    /// The support of `posedirs` (`(V, 3, 9(J−1))` row-major) for `nv` vertices and `nj` joints.
+    fn of(posedirs: &[f32], nv: usize, nj: usize) -> Self {
+        let np = 9 * (nj - 1);
+        let mut offsets = Vec::with_capacity(nv + 1);
+        let mut joints = Vec::new();
+        offsets.push(0);
+        for vertex in posedirs.chunks_exact(3 * np.max(1)).take(nv) {
+            for jj in 1..nj {
+                let block = 9 * (jj - 1)..9 * jj;
+                if (0..3).any(|c| vertex[c * np..][block.clone()].iter().any(|&x| x != 0.0)) {
+                    // At most 55 joints (ModelKind).
+                    joints.push(jj as u8);
+                }
+            }
+            offsets.push(joints.len() as u32);
+        }
+        Self { offsets, joints }
+    }
+
+    /// The joints whose pose correctives move vertex `v`.
+    #[inline]
+    pub(crate) fn of_vertex(&self, v: usize) -> &[u8] {
+        &self.joints[self.offsets[v] as usize..self.offsets[v + 1] as usize]
+    }
 }
 
 fn get<'a>(npz: &'a Npz, key: &'static str) -> Result<&'a Array> {
@@ -350,12 +388,10 @@ impl Model {
         let np = 9 * (nj - 1);
         let pd = get(npz, "posedirs")?;
         expect_shape("posedirs", pd, &[nv, 3, np])?;
-        let dirs = Panels::side_by_side(
-            3 * nv,
-            &[(&shape_dirs, k), (&floats("posedirs", pd)?, np)],
-            kernel,
-        );
-        drop(shape_dirs);
+        let posedirs = floats("posedirs", pd)?;
+        let pose_support = PoseSupport::of(&posedirs, nv, nj);
+        let dirs = Panels::side_by_side(3 * nv, &[(&shape_dirs, k), (&posedirs, np)], kernel);
+        drop((shape_dirs, posedirs));
 
         let jr = get(npz, "J_regressor")?;
         expect_shape("J_regressor", jr, &[nj, nv])?;
@@ -488,6 +524,7 @@ impl Model {
             vertex_joint_ids,
             uv,
             pose_correctives: true,
+            pose_support,
         };
         model.precompute_joints();
         Ok(model)
@@ -715,4 +752,24 @@ impl Model {
 
 fn triples(v: &[f32]) -> Vec<[f32; 3]> {
     v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::PoseSupport;
+
+    #[test]
+    fn pose_support_lists_exactly_the_joints_with_nonzero_blocks() {
+        // Three joints (two with correctives), two vertices: vertex 0 moved by joint 2 in its z row only,
+        // vertex 1 by both joints.
+        let (nv, nj) = (2, 3);
+        let np = 9 * (nj - 1);
+        let mut pd = vec![0.0f32; nv * 3 * np];
+        pd[2 * np + 9 + 4] = 0.5;
+        pd[3 * np] = -1.0;
+        pd[5 * np + 17] = 1e-9;
+        let support = PoseSupport::of(&pd, nv, nj);
+        assert_eq!(support.of_vertex(0), &[2]);
+        assert_eq!(support.of_vertex(1), &[1, 2]);
+    }
 }
