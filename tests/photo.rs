@@ -263,7 +263,7 @@ fn arms_held_out_are_read_facing_the_camera() {
 /// keypoint error and the fitted outline's IoU, body by body and their medians. Run with
 /// `cargo test --release --features pipeline --test photo -- --ignored --nocapture`.
 #[test]
-#[ignore = "a survey of eight bodies (about 40 s in release)"]
+#[ignore = "a survey of eight bodies (about 15 s in release)"]
 fn synthetic_bodies_survey() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let (mut relative, mut fitted, mut ious) = (Vec::new(), Vec::new(), Vec::new());
