@@ -384,12 +384,13 @@ impl AvatarBuilder {
             done: Vec::new(),
         };
         let synthetic_input = self.front.is_none();
-        // The built-in body takes a while to generate: it is made on a thread of its own while the photo is
-        // read (a photo without a person then returns at once and leaves the thread to finish the cache).
-        let builtin_body = self
-            .model
-            .is_none()
-            .then(|| std::thread::spawn(|| builtin::model(&LoadOptions::default())));
+        // The built-in body takes a while to generate: the model is made (or the given one handed over) on a
+        // thread of its own while the photo is read (a photo without a person then returns at once and leaves
+        // the thread to finish the cache).
+        let given = self.model.clone();
+        let model = std::thread::spawn(move || {
+            given.map_or_else(|| builtin::model(&LoadOptions::default()), Ok)
+        });
         let prepared = stages.run(Stage::Photo, || {
             photo_stage(
                 self.front.as_ref(),
@@ -412,13 +413,9 @@ impl AvatarBuilder {
         // cut's centre, where the person is: the texture's front frame is a weak perspective of that view.
         let focal = self.focal.map(|f| f * crop.map_or(1.0, |c| c.scale()));
         let body = stages.run(Stage::Body, || {
-            let model = match (self.model.clone(), builtin_body) {
-                (Some(m), _) => m,
-                (None, Some(made)) => made
-                    .join()
-                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))?,
-                (None, None) => builtin::model(&LoadOptions::default())?,
-            };
+            let model = model
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
             body(
                 model,
                 front_image.as_ref(),

@@ -432,6 +432,12 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             return c.clone();
         }
         let vi = v as usize;
+        // The joints whose pose correctives move this vertex (none with the correctives off).
+        let corrective_joints: &[u8] = if model.pose_correctives {
+            model.pose_support.of_vertex(vi)
+        } else {
+            &[]
+        };
         let mut xv = DVec3::ZERO;
         for c in 0..3 {
             let row = 3 * vi + c;
@@ -439,19 +445,12 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
             for (l, &cl) in coeffs64.iter().enumerate() {
                 s += f64::from(model.shape_dir(row, l)) * cl;
             }
-            if model.pose_correctives {
-                let pd = |i: usize| model.pose_dir(row, i);
-                for jj in model
-                    .pose_support
-                    .of_vertex(vi)
-                    .iter()
-                    .map(|&j| usize::from(j))
-                {
-                    let d = rots[jj] - DMat3::IDENTITY;
-                    for r in 0..3 {
-                        for cc in 0..3 {
-                            s += f64::from(pd(9 * (jj - 1) + 3 * r + cc)) * d.col(cc)[r];
-                        }
+            let pd = |i: usize| model.pose_dir(row, i);
+            for jj in corrective_joints.iter().map(|&j| usize::from(j)) {
+                let d = rots[jj] - DMat3::IDENTITY;
+                for r in 0..3 {
+                    for cc in 0..3 {
+                        s += f64::from(pd(9 * (jj - 1) + 3 * r + cc)) * d.col(cc)[r];
                     }
                 }
             }
@@ -483,15 +482,7 @@ fn evaluate(model: &Model, lay: &Layout, x: &[f64], needed: &[usize], with_jac: 
                 }
             };
             // Bit j: joint j's pose correctives move this vertex (at most 55 joints).
-            let corrected: u64 = if model.pose_correctives {
-                model
-                    .pose_support
-                    .of_vertex(vi)
-                    .iter()
-                    .fold(0, |m, &j| m | 1 << j)
-            } else {
-                0
-            };
+            let corrected: u64 = corrective_joints.iter().fold(0, |m, &j| m | 1 << j);
             for kk in 0..nj {
                 // Rotation of joint kk: rigid part over the joints it moves, plus the pose-corrective part.
                 let moved: DVec3 = w
