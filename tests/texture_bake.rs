@@ -151,6 +151,64 @@ impl Scene {
     }
 }
 
+/// How the views relate to the body baked onto.
+#[derive(Clone, Copy, PartialEq)]
+enum Views {
+    /// Drawn from that body.
+    Exact,
+    /// Drawn from the body as a fit leaves it ([`misfit`]).
+    Misfit,
+    /// The same, and with a photo's rim: drawn over a two-colour backdrop, softened (Gaussian, σ 0.7 px) and
+    /// the mask grown by 1 px, so that the pixels along the outline mix in background.
+    MisfitPhotoRim,
+}
+
+impl Views {
+    fn name(self) -> &'static str {
+        match self {
+            Views::Exact => "exact views",
+            Views::Misfit => "views of a misfit body",
+            Views::MisfitPhotoRim => "views of a misfit body with a photo's rim",
+        }
+    }
+}
+
+/// A view as a photo's cut-out has it: the body over a backdrop, softened, with its mask grown by a pixel.
+fn with_photo_rim(view: &RgbaImage) -> RgbaImage {
+    let (w, h) = view.dimensions();
+    let backdrop = |x: u32, y: u32| {
+        if (x / 16 + y / 16).is_multiple_of(2) {
+            [40, 120, 200]
+        } else {
+            [230, 210, 60]
+        }
+    };
+    let over = RgbaImage::from_fn(w, h, |x, y| {
+        let p = view.get_pixel(x, y).0;
+        let c = if p[3] > 0 {
+            [p[0], p[1], p[2]]
+        } else {
+            backdrop(x, y)
+        };
+        image::Rgba([c[0], c[1], c[2], 255])
+    });
+    let soft = image::imageops::blur(&over, 0.7);
+    let inside = |x: i64, y: i64| {
+        x >= 0
+            && y >= 0
+            && x < i64::from(w)
+            && y < i64::from(h)
+            && view.get_pixel(x as u32, y as u32).0[3] > 0
+    };
+    RgbaImage::from_fn(w, h, |x, y| {
+        let (x, y) = (i64::from(x), i64::from(y));
+        let grown = (-1..=1).any(|dy| (-1..=1).any(|dx| inside(x + dx, y + dy)));
+        let mut p = *soft.get_pixel(x as u32, y as u32);
+        p.0[3] = if grown { 255 } else { 0 };
+        p
+    })
+}
+
 /// The same body as a fit would give it: limbs a couple of degrees off and the whole body shifted by about
 /// one and a half pixels.
 fn misfit(params: &Params) -> Params {
@@ -165,31 +223,35 @@ fn misfit(params: &Params) -> Params {
 #[test]
 fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
-    let mut gains = [Vec::new(), Vec::new()];
+    let mut gains = [Vec::new(), Vec::new(), Vec::new()];
+    let mut bounds = [Vec::new(), Vec::new(), Vec::new()];
     for variant in 0..4u32 {
-        for fit_error in [false, true] {
+        for (k, views) in [Views::Exact, Views::Misfit, Views::MisfitPhotoRim]
+            .into_iter()
+            .enumerate()
+        {
             let params = arm_across(&model, variant);
             let scene = Scene::new(&model, &params);
-            let scene = if fit_error {
-                scene.drawn_from(&model, &misfit(&params))
-            } else {
+            let scene = if views == Views::Exact {
                 scene
+            } else {
+                scene.drawn_from(&model, &misfit(&params))
             };
-            let case = format!(
-                "body {variant} ({})",
-                if fit_error {
-                    "views of a misfit body"
+            let case = format!("body {variant} ({})", views.name());
+            let photo_rim = |(f, b): (RgbaImage, RgbaImage)| {
+                if views == Views::MisfitPhotoRim {
+                    (with_photo_rim(&f), with_photo_rim(&b))
                 } else {
-                    "exact views"
+                    (f, b)
                 }
-            );
+            };
             let outfit = Outfit::new(3 + 7 * variant, variant);
             let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
             let truth: Vec<Vec3> = points
                 .iter()
                 .map(|p| p.map_or(Vec3::ZERO, |(at, _)| outfit.paint(at) * 255.0))
                 .collect();
-            let (front, back) = scene.views(&|at, _| outfit.paint(at));
+            let (front, back) = photo_rim(scene.views(&|at, _| outfit.paint(at)));
             let rules = bake_options(&scene.mesh, BackSource::Seen);
             let plain = scene.bake(&front, &back, &BakeOptions::plain());
             let ruled = scene.bake(&front, &back, &rules);
@@ -199,21 +261,36 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
             let conf = |i: usize| ruled.confidence[i].unwrap_or(0.0);
             let (db_seen, _) = psnr_over(&ruled.image, &truth, |i| body(i) && conf(i) >= 1.0);
             let (db_fill, n_fill) = psnr_over(&ruled.image, &truth, |i| body(i) && conf(i) == 0.0);
+            // How far the rules could go with these samples: every filled-only texel given its true colour.
+            let mut perfect_fill = ruled.image.clone();
+            for (i, t) in truth.iter().enumerate() {
+                if body(i) && conf(i) == 0.0 {
+                    let c = t.round().as_uvec3();
+                    let p = image::Rgba([c.x as u8, c.y as u8, c.z as u8, 255]);
+                    perfect_fill.put_pixel(i as u32 % ATLAS, i as u32 / ATLAS, p);
+                }
+            }
+            let (db_perfect, _) = psnr_over(&perfect_fill, &truth, body);
             println!(
                 "{case}: atlas PSNR over {n} body texels {db_plain:.2} dB plain, {db_ruled:.2} dB with the \
-                 body's rules ({:+.2}); seen {:.1} %, filled only {:.1} % at {db_fill:.2} dB vs fully seen \
-                 {db_seen:.2} dB; fill share {:.1} %",
+                 body's rules ({:+.2}; with a perfect fill {db_perfect:.2} dB, {:+.2}); seen {:.1} %, filled \
+                 only {:.1} % at {db_fill:.2} dB vs fully seen {db_seen:.2} dB; fill share {:.1} %",
                 db_ruled - db_plain,
+                db_perfect - db_plain,
                 100.0 * ruled.seen,
                 100.0 * n_fill as f64 / n as f64,
                 100.0 * ruled.fill_share
             );
-            gains[usize::from(fit_error)].push(db_ruled - db_plain);
+            bounds[k].push(db_perfect - db_plain);
+            gains[k].push(db_ruled - db_plain);
             if let Ok(dir) = std::env::var("BAKE_PICTURES") {
-                let tag = format!("{variant}{}", if fit_error { "m" } else { "" });
+                let tag = format!("{variant}{}", ["", "m", "r"][k]);
                 plain.image.save(format!("{dir}/plain{tag}.png")).unwrap();
                 ruled.image.save(format!("{dir}/ruled{tag}.png")).unwrap();
                 front.save(format!("{dir}/front{tag}.png")).unwrap();
+            }
+            if views == Views::MisfitPhotoRim {
+                continue; // the labels' backdrop would read as labels; the misfit views count them
             }
 
             // Label maps: the right arm red, everything else green; which torso texels took the arm's colour?
@@ -244,16 +321,24 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
                 s_plain > 0,
                 "{case}: the label check finds what the plain bake does"
             );
-            if !fit_error {
+            if views == Views::Exact {
                 assert_eq!(s_ruled, 0, "{case}: the arm's colour on the torso");
             }
         }
     }
     let mean = |g: &[f64]| g.iter().sum::<f64>() / g.len() as f64;
     println!(
-        "mean gain of the rules: {:+.2} dB on exact views, {:+.2} dB on views of a misfit body",
+        "mean gain of the rules: {:+.2} dB on exact views, {:+.2} dB on views of a misfit body, {:+.2} dB with a \
+         photo's rim",
         mean(&gains[0]),
-        mean(&gains[1])
+        mean(&gains[1]),
+        mean(&gains[2])
+    );
+    println!(
+        "mean gain with a perfect fill of the texels no trusted sample covers: {:+.2} / {:+.2} / {:+.2} dB",
+        mean(&bounds[0]),
+        mean(&bounds[1]),
+        mean(&bounds[2])
     );
 }
 
