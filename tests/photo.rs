@@ -34,6 +34,9 @@ const BODY25_JOINTS: [(usize, usize); 10] = [
     (14, 7),
 ];
 
+/// The BlazePose landmarks those BODY_25 points come from (`manikin_vision::openpose`), in the same order.
+const BLAZEPOSE_OF_BODY25_JOINTS: [usize; 10] = [12, 14, 16, 11, 13, 15, 26, 28, 25, 27];
+
 /// Where the 512² render sits on the 640 × 512 backdrop: this many pixels from the left.
 const BACKDROP_X: u32 = 64;
 
@@ -253,6 +256,66 @@ fn largest_beta(avatar: &manikin::pipeline::Avatar) -> f32 {
         .fold(0.0f32, |m, b| m.max(b.abs()))
 }
 
+/// MediaPipe's own pipeline on a survey photo, as `scripts/vision/survey_reference.py` recorded it: the points
+/// of [`BODY25_JOINTS`] in pixels of the render, read as a still image and as the second frame of a still video
+/// (`None` where it found nobody). Panics when `photo` is not the photo the script read.
+fn mediapipe_survey_reading(name: &str, photo: &RgbaImage) -> [Option<Vec<glam::Vec2>>; 2] {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/survey_mediapipe.json");
+    let fixture: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let entry = &fixture["photos"][name];
+    let pixels = f64::from(photo.width() * photo.height());
+    for c in 0..3 {
+        let mean = photo.pixels().map(|p| f64::from(p.0[c])).sum::<f64>() / pixels;
+        let theirs = entry["mean_rgb"][c]
+            .as_f64()
+            .expect("a mean colour per photo");
+        assert!(
+            (mean - theirs).abs() < 0.05,
+            "{name} is not the photo the reference read (mean channel {c}: {mean:.3} against {theirs:.3}): \
+             rerun scripts/vision/survey_reference.py"
+        );
+    }
+    ["landmarks", "tracked"].map(|reading| {
+        entry[reading].as_array().map(|points| {
+            BLAZEPOSE_OF_BODY25_JOINTS
+                .iter()
+                .map(|&k| {
+                    let p = &points[k];
+                    // MediaPipe's pixel i has its centre at i, ours at i + ½.
+                    let at = |c: usize| p[c].as_f64().unwrap() as f32 + 0.5;
+                    glam::vec2(at(0) - BACKDROP_X as f32, at(1))
+                })
+                .collect()
+        })
+    })
+}
+
+/// The distances of `points` (in the order of [`BODY25_JOINTS`]) from the true joints, the body taken the way
+/// round that fits it better: MediaPipe's graph does not turn a body read from behind, as the front end does.
+fn errors_either_way_round(
+    points: &[glam::Vec2],
+    pair: &manikin::texgan::dataset::Pair,
+    truth: &manikin::smplx::Output,
+) -> Vec<f32> {
+    // Right arm ↔ left arm, right leg ↔ left leg.
+    const TURNED: [usize; 10] = [3, 4, 5, 0, 1, 2, 8, 9, 6, 7];
+    let errors = |order: &dyn Fn(usize) -> usize| -> Vec<f32> {
+        BODY25_JOINTS
+            .iter()
+            .enumerate()
+            .map(|(k, &(_, joint))| points[order(k)].distance(true_point(pair, truth, joint)))
+            .collect()
+    };
+    let (as_read, turned) = (errors(&|k| k), errors(&|k| TURNED[k]));
+    if median(&turned) < median(&as_read) {
+        turned
+    } else {
+        as_read
+    }
+}
+
 /// The median of a non-empty list.
 fn median(v: &[f32]) -> f32 {
     assert!(!v.is_empty(), "the median of nothing");
@@ -351,7 +414,10 @@ fn arms_held_out_are_read_facing_the_camera() {
 
 /// Eight synthetic bodies of the data set, each rendered and found as in the test above: the front end's
 /// keypoint error and the fitted outline's IoU (with the mask found and with the true silhouette, the target's),
-/// body by body and their medians; then the same bodies made photo-like. Run with `cargo test --release --features pipeline --test photo -- --ignored --nocapture`.
+/// body by body and their medians; then the same bodies made photo-like. Each set's keypoint error is held to
+/// the error of Google's own pipeline on the same photos (`tests/fixtures/survey_mediapipe.json`, from
+/// `scripts/vision/survey_reference.py`; `SURVEY_PHOTOS=DIR` writes the photos it reads). Run with
+/// `cargo test --release --features pipeline --test photo -- --ignored --nocapture`.
 #[test]
 #[ignore = "a survey of eight bodies, clean and photo-like (about 30 s in release)"]
 fn synthetic_bodies_survey() {
@@ -373,13 +439,27 @@ fn survey(model: &manikin::smplx::Model, photo_like: bool) -> f32 {
     let (mut relative, mut fitted, mut ious) = (Vec::new(), Vec::new(), Vec::new());
     let (mut of_person, mut true_ious, mut all_points) = (Vec::new(), Vec::new(), Vec::new());
     let mut fitted_of_person = Vec::new();
+    let mut mediapipe = [Vec::new(), Vec::new()];
     let mut offsets = Vec::new();
     for body in 0..8 {
         let (photo, pair, truth) = synthetic_photo(model, body, photo_like);
+        let name = format!("{}{body}.png", if photo_like { "photo" } else { "clean" });
+        if let Ok(dir) = std::env::var("SURVEY_PHOTOS") {
+            photo.save(std::path::Path::new(&dir).join(&name)).unwrap();
+        }
+        let theirs = mediapipe_survey_reading(&name, &photo);
         let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
         let person = person_height(&pair, &truth);
         offsets.push((found_offsets(&avatar, &pair, &truth), height, person));
+        for (reading, points) in mediapipe.iter_mut().zip(&theirs) {
+            let points = points.as_ref().expect("MediaPipe finds every survey body");
+            reading.extend(
+                errors_either_way_round(points, &pair, &truth)
+                    .iter()
+                    .map(|e| e / person),
+            );
+        }
         let joints = fitted_joint_errors(model, &avatar, &pair, &truth);
         let fit = avatar.summary.fit.as_ref().expect("fitted");
         let true_iou = fitted_iou_with_truth(model, &avatar, &pair);
@@ -421,6 +501,20 @@ fn survey(model: &manikin::smplx::Model, photo_like: bool) -> f32 {
          median {:.2} % of the person's height",
         all_points.len(),
         100.0 * median(&all_points)
+    );
+    let (ours, still, tracked) = (
+        100.0 * median(&of_person),
+        100.0 * median(&mediapipe[0]),
+        100.0 * median(&mediapipe[1]),
+    );
+    println!(
+        "the same points as MediaPipe's own pipeline reads them (each body taken the way round that fits it \
+         better): {still:.2} % of the person's height as a still image, {tracked:.2} % as a still video's \
+         second frame; the front end: {ours:.2} %"
+    );
+    assert!(
+        ours <= still.min(tracked),
+        "the front end reads the bodies worse than Google's runtime: {ours:.2} % against {still:.2} / {tracked:.2} %"
     );
     // How much of the keypoint error is a fixed difference of convention (BlazePose's surface points against
     // SMPL-X's joints)? Each point's offset from its joint, in the frame of its bone (along, across), as the
