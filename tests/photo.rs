@@ -570,8 +570,10 @@ fn a_real_photo_alone_makes_an_avatar() {
     );
     assert!(avatar.front.width() == avatar.front.height() && avatar.front.width() < 640);
     let fit = avatar.summary.fit.as_ref().unwrap();
+    // The fitted body drawn through the fit's own camera covers the mask found at IoU 0.82 (0.78 through one
+    // weak-perspective frame, before 2026-12-22).
     assert!(
-        fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.75,
+        fit.reprojection_px_mean < 3.0 && fit.mask_iou > 0.8,
         "{fit:?}"
     );
     // The face in its own last stage: its landmarks within a few pixels, the shape not inflated by them.
@@ -580,7 +582,8 @@ fn a_real_photo_alone_makes_an_avatar() {
     let beta = largest_beta(&avatar);
     assert!(beta <= 3.0, "|β| {beta}");
     // The bake keeps the predicted back off the back of the head and trusts no view at depth and mask edges:
-    // 0.67 of the layout seen (0.80 with the plain projection, `BakeOptions::plain`).
+    // 0.76 of the layout seen (0.75 through one weak-perspective frame; 0.83 with the plain projection,
+    // `BakeOptions::plain`, of then).
     assert!(
         avatar.summary.texture_seen > 0.6,
         "{}",
@@ -590,10 +593,13 @@ fn a_real_photo_alone_makes_an_avatar() {
         .summary
         .front_reprojection
         .expect("a front to compare");
-    // 26.7 dB / 0.938 since the front end reads MediaPipe's landmarks (26.4 / 0.929 before; 24.0 / 0.897
-    // before refused samples borrowed their surface's nearest trusted pixel and the outline fit replaced the
-    // bake's own shift).
-    assert!(redrawn.psnr > 25.0 && redrawn.ssim > 0.91, "{redrawn:?}");
+    // 24.9 dB / 0.936 since the bake draws the body through the fit's own camera and keeps the rest off the
+    // photo's forearms (2026-12-22). Before, one weak-perspective frame put the forearm held up before the
+    // chest 8–11 px below the photo's; the torso took the photo's forearm there, which redrew the photo well
+    // (26.7 dB / 0.938) while the avatar wore the forearm on its chest. (26.4 / 0.929 before the front end read
+    // MediaPipe's landmarks; 24.0 / 0.897 before refused samples borrowed their surface's nearest trusted pixel
+    // and the outline fit replaced the bake's own shift.)
+    assert!(redrawn.psnr > 24.0 && redrawn.ssim > 0.92, "{redrawn:?}");
     println!("basketball1.png: {fit:?}, |β| {beta:.2}");
 }
 

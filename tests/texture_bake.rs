@@ -4,12 +4,12 @@
 //! face reaches the back of the head.
 
 use glam::{Vec2, Vec3};
-use manikin::avatar::bake::{bake_options, BackSource};
+use manikin::avatar::bake::{bake_options, forearm_limbs, BackSource};
 use manikin::avatar::demo;
 use manikin::avatar::{uv_layout, BodyMesh};
 use manikin::io::RgbaImage;
 use manikin::smplx::{builtin, LoadOptions, Model, Params};
-use manikin::texgan::atlas::{bake_with, Atlas, BakeOptions, Projected};
+use manikin::texgan::atlas::{bake_with, Atlas, BakeOptions, Limb, Projected};
 use manikin::texgan::dataset::{mirrored, Outfit};
 use manikin::texgan::render::{raster, render, Frame, Shading, View};
 
@@ -73,6 +73,8 @@ struct Scene {
     posed: Vec<Vec3>,
     /// The body the views show.
     drawn: Vec<Vec3>,
+    /// Its joints.
+    drawn_joints: Vec<Vec3>,
     vt: Vec<[f32; 2]>,
     ft: Vec<[u32; 3]>,
     frame: Frame,
@@ -81,12 +83,14 @@ struct Scene {
 impl Scene {
     fn new(model: &Model, params: &Params) -> Self {
         let mesh = BodyMesh::of_model(model, &params.betas, 0).unwrap();
-        let posed = model.forward(params).unwrap().vertices;
+        let output = model.forward(params).unwrap();
+        let posed = output.vertices;
         let (vt, ft) = uv_layout(&mesh);
         let frame = Frame::fit(&posed, SIDE, 0.03);
         Self {
             mesh,
             drawn: posed.clone(),
+            drawn_joints: output.joints,
             posed,
             vt,
             ft,
@@ -97,7 +101,9 @@ impl Scene {
     /// The views drawn from the body in `params` instead, as a photo shows a person the fitted body only
     /// approximates (the fit off by a few pixels and degrees).
     fn drawn_from(mut self, model: &Model, params: &Params) -> Self {
-        self.drawn = model.forward(params).unwrap().vertices;
+        let output = model.forward(params).unwrap();
+        self.drawn = output.vertices;
+        self.drawn_joints = output.joints;
         self
     }
 
@@ -209,6 +215,47 @@ fn with_photo_rim(view: &RgbaImage) -> RgbaImage {
     })
 }
 
+impl Scene {
+    /// The front view's forearms and hands where the drawn body has them, as exact keypoints would place them.
+    fn drawn_forearms(&self) -> Vec<Limb> {
+        let at = |j: usize| {
+            Some(
+                self.frame
+                    .project(self.drawn_joints[j], View::Front)
+                    .to_array(),
+            )
+        };
+        forearm_limbs(
+            &self.mesh,
+            &self.frame,
+            // Elbows, wrists and the middle fingers' bases (SMPL-X joints 28 left, 43 right).
+            [[at(18), at(20), at(28)], [at(19), at(21), at(43)]],
+        )
+    }
+
+    /// Label maps (the right arm red, everything else green) baked with `options`: how many torso texels
+    /// (`points` from [`texel_points`]) take the arm's colour.
+    fn arm_on_torso(&self, points: &[Option<(Vec3, u32)>], options: &BakeOptions) -> usize {
+        let arm: Vec<bool> = (0..self.mesh.triangles.len())
+            .map(|t| {
+                self.mesh.triangles[t]
+                    .iter()
+                    .any(|&v| R_ARM.contains(&dominant(&self.mesh, v as usize)))
+            })
+            .collect();
+        let (front, back) = self.views(&|_, t| if arm[t as usize] { Vec3::X } else { Vec3::Y });
+        let atlas = self.bake(&front, &back, options);
+        let torso = |i: usize| {
+            points[i].is_some_and(|(at, t)| {
+                !arm[t as usize] && at.x.abs() < 0.13 && at.y > -0.38 && at.y < 0.15
+            })
+        };
+        (0..points.len())
+            .filter(|&i| torso(i) && rgb(&atlas.image, i).x > 25.0)
+            .count()
+    }
+}
+
 /// The same body as a fit would give it: limbs a couple of degrees off and the whole body shifted by about
 /// one and a half pixels.
 fn misfit(params: &Params) -> Params {
@@ -225,6 +272,7 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let mut gains = [Vec::new(), Vec::new(), Vec::new()];
     let mut bounds = [Vec::new(), Vec::new(), Vec::new()];
+    let mut limb_gains = Vec::new();
     for variant in 0..4u32 {
         for (k, views) in [Views::Exact, Views::Misfit, Views::MisfitPhotoRim]
             .into_iter()
@@ -293,28 +341,9 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
                 continue; // the labels' backdrop would read as labels; the misfit views count them
             }
 
-            // Label maps: the right arm red, everything else green; which torso texels took the arm's colour?
-            let arm: Vec<bool> = (0..scene.mesh.triangles.len())
-                .map(|t| {
-                    scene.mesh.triangles[t]
-                        .iter()
-                        .any(|&v| R_ARM.contains(&dominant(&scene.mesh, v as usize)))
-                })
-                .collect();
-            let (lf, lb) = scene.views(&|_, t| if arm[t as usize] { Vec3::X } else { Vec3::Y });
-            let torso = |i: usize| {
-                points[i].is_some_and(|(at, t)| {
-                    !arm[t as usize] && at.x.abs() < 0.13 && at.y > -0.38 && at.y < 0.15
-                })
-            };
-            let stolen = |a: &Atlas| {
-                (0..truth.len())
-                    .filter(|&i| torso(i) && rgb(&a.image, i).x > 25.0)
-                    .count()
-            };
             let (s_plain, s_ruled) = (
-                stolen(&scene.bake(&lf, &lb, &BakeOptions::plain())),
-                stolen(&scene.bake(&lf, &lb, &rules)),
+                scene.arm_on_torso(&points, &BakeOptions::plain()),
+                scene.arm_on_torso(&points, &rules),
             );
             println!("{case}: torso texels coloured by the arm: {s_plain} plain, {s_ruled} with the rules");
             assert!(
@@ -323,6 +352,25 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
             );
             if views == Views::Exact {
                 assert_eq!(s_ruled, 0, "{case}: the arm's colour on the torso");
+            } else {
+                // The photo's own forearms and hands (here: where the drawn body has them) keep the rest off them.
+                let limbs = BakeOptions {
+                    limbs: vec![scene.drawn_forearms()],
+                    ..rules.clone()
+                };
+                let s_limbs = scene.arm_on_torso(&points, &limbs);
+                let (db_limbs, _) =
+                    psnr_over(&scene.bake(&front, &back, &limbs).image, &truth, body);
+                println!(
+                    "{case}: with the photo's forearms {db_limbs:.2} dB ({:+.2} over plain), torso texels \
+                     coloured by the arm {s_limbs}",
+                    db_limbs - db_plain
+                );
+                assert_eq!(
+                    s_limbs, 0,
+                    "{case}: the arm's colour on the torso, with the photo's forearms"
+                );
+                limb_gains.push(db_limbs - db_plain);
             }
         }
     }
@@ -335,11 +383,91 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
         mean(&gains[2])
     );
     println!(
+        "mean gain with the photo's forearms on misfit views: {:+.2} dB",
+        mean(&limb_gains)
+    );
+    println!(
         "mean gain with a perfect fill of the texels no trusted sample covers: {:+.2} / {:+.2} / {:+.2} dB",
         mean(&bounds[0]),
         mean(&bounds[1]),
         mean(&bounds[2])
     );
+}
+
+/// A near camera (focal length 1.2 × the photo's side, the pipeline's default, the body 2.6 m away): the
+/// forearm across the belly is magnified against the torso behind it. Baked through one weak-perspective frame
+/// fitted to the joints (as before 2026-12-22) the photo's arm lands on the torso; baked with the body drawn as
+/// the camera sees it ([`as_seen_through`]) it does not.
+#[test]
+fn a_near_camera_is_baked_through_its_own_perspective() {
+    use manikin::avatar::camera::as_seen_through;
+    use manikin::avatar::frame_from_keypoints;
+    use manikin::io::openpose::Person;
+    use manikin::smplx::fit::Camera;
+    use manikin::smplx::joints::OPENPOSE_BODY25;
+    let model = builtin::model(&LoadOptions::default()).unwrap();
+    let camera = Camera::for_image(SIDE, SIDE, 1.2 * SIDE as f32);
+    let (mut old, mut new) = (Vec::new(), Vec::new());
+    for variant in 0..4u32 {
+        let mut params = arm_across(&model, variant);
+        let at_rest = model.forward(&params).unwrap();
+        let (lo, hi) = at_rest.vertices.iter().fold(
+            (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+            |(a, b), p| (a.min(*p), b.max(*p)),
+        );
+        let centre = (lo + hi) / 2.0;
+        params.transl = [-centre.x, -centre.y, -2.6];
+        let mut scene = Scene::new(&model, &params);
+        let posed = model.forward(&params).unwrap();
+        let keypoints = Person {
+            body: OPENPOSE_BODY25
+                .iter()
+                .map(|&j| {
+                    let p = camera.project(posed.joints[usize::from(j)], Vec3::ZERO);
+                    [p.x, p.y, 1.0]
+                })
+                .collect(),
+            ..Person::default()
+        };
+        scene.frame = frame_from_keypoints(&posed, &keypoints, SIDE).unwrap();
+        scene.drawn = as_seen_through(&camera, &scene.posed, &scene.frame);
+        let outfit = Outfit::new(3 + 7 * variant, variant);
+        let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
+        let truth: Vec<Vec3> = points
+            .iter()
+            .map(|p| p.map_or(Vec3::ZERO, |(at, _)| outfit.paint(at) * 255.0))
+            .collect();
+        let (front, back) = scene.views(&|at, _| outfit.paint(at));
+        let rules = bake_options(&scene.mesh, BackSource::Seen);
+        let weak = scene.bake(&front, &back, &rules);
+        let arm_weak = scene.arm_on_torso(&points, &rules);
+        let seen_through = Scene {
+            posed: scene.drawn.clone(),
+            ..scene
+        };
+        let through = seen_through.bake(&front, &back, &rules);
+        let arm_through = seen_through.arm_on_torso(&points, &rules);
+        let body = |i: usize| points[i].is_some();
+        let (db_weak, _) = psnr_over(&weak.image, &truth, body);
+        let (db_through, _) = psnr_over(&through.image, &truth, body);
+        println!(
+            "body {variant}, near camera: atlas PSNR {db_weak:.2} dB through one weak-perspective frame, \
+             {db_through:.2} dB through the camera; torso texels coloured by the arm {arm_weak} and {arm_through}"
+        );
+        assert_eq!(
+            arm_through, 0,
+            "body {variant}: the arm's colour on the torso"
+        );
+        old.push(db_weak);
+        new.push(db_through);
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    println!(
+        "near camera: mean atlas PSNR {:.2} dB weak perspective, {:.2} dB through the camera",
+        mean(&old),
+        mean(&new)
+    );
+    assert!(mean(&new) > mean(&old) + 1.0);
 }
 
 #[test]

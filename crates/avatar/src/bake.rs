@@ -3,7 +3,8 @@
 //! predicted back view never paints the back of the head (it would carry the face there).
 
 use glam::Vec3;
-use manikin_texgan::atlas::BakeOptions;
+use manikin_texgan::atlas::{BakeOptions, Limb};
+use manikin_texgan::render::Frame;
 
 use crate::BodyMesh;
 
@@ -170,10 +171,25 @@ pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
     BakeOptions {
         exclude,
         mirror,
-        parts: dominant.iter().map(|&j| j as u16).collect(),
+        parts: dominant.iter().map(|&j| part_of(j)).collect(),
         regions,
         ..BakeOptions::default()
     }
+}
+
+/// The bake part of a vertex whose main joint is `joint`: the joint itself, but one part for each hand with its
+/// wrist. Fingers side by side or over the palm are one surface to the bake: as parts of their own, every gap
+/// between two fingers would be an occlusion edge, and a hand held up to the camera would be refused almost
+/// everywhere.
+fn part_of(joint: usize) -> u16 {
+    let joint = if L_HAND.contains(&joint) {
+        L_WRIST
+    } else if R_HAND.contains(&joint) {
+        R_WRIST
+    } else {
+        joint
+    };
+    joint as u16
 }
 
 /// For each vertex, the vertex nearest its mirror image across x = 0, if one lies within
@@ -209,6 +225,99 @@ fn mirror_twins(template: &[Vec3]) -> Vec<Option<u32>> {
             best.map(|(_, u)| u)
         })
         .collect()
+}
+
+/// Pixels added to a limb's own radius in [`forearm_limbs`]: a photo's edge is a pixel or so soft, and a
+/// bilinear sample reads half a pixel around it.
+const LIMB_MARGIN_PX: f32 = 1.5;
+
+/// How far past the wrist the hand reaches when no knuckle is known, as a share of the forearm's length.
+const HAND_REACH: f32 = 0.4;
+
+/// The forearms and hands where a photo shows them, for the front view's [`BakeOptions::limbs`]: from each
+/// arm's elbow, wrist and middle knuckle (the middle finger's base) as the photo's keypoints place them
+/// (`[left, right]`, pixels of the view; `None` where a keypoint is missing), one limb from the elbow to the
+/// wrist and one from the wrist to the knuckle (without one, 0.4 of the forearm's length on along it), each as
+/// thick as `mesh`'s own forearm or hand drawn with `frame`. Inside them only that arm and its hand take the
+/// photo's colour, wherever the fitted arm lies: a forearm held across the body is what paints the torso.
+/// (The upper arms hang beside the torso, where the same rule took the torso's own side away from it.) A mesh
+/// whose skeleton is not SMPL-X's 55 joints gets none.
+///
+/// ```
+/// use manikin_avatar::bake::forearm_limbs;
+/// use manikin_avatar::BodyMesh;
+/// use manikin_smplx::{builtin, LoadOptions};
+/// use manikin_texgan::render::Frame;
+/// let model = builtin::model(&LoadOptions::default())?;
+/// let mesh = BodyMesh::of_model(&model, &[], 0)?;
+/// let frame = Frame { x0: -1.0, y0: 1.0, span: 2.0, size: 512 };
+/// let right = [Some([300.0, 200.0]), Some([250.0, 180.0]), None];
+/// let limbs = forearm_limbs(&mesh, &frame, [[None; 3], right]);
+/// assert_eq!(limbs.len(), 2, "forearm and hand");
+/// assert!(limbs[0].radius > 5.0 && limbs[0].radius < 15.0, "{} px", limbs[0].radius);
+/// # Ok::<(), manikin_avatar::Error>(())
+/// ```
+pub fn forearm_limbs(
+    mesh: &BodyMesh,
+    frame: &Frame,
+    arms: [[Option<[f32; 2]>; 3]; 2],
+) -> Vec<Limb> {
+    let nv = mesh.positions.len();
+    if mesh.layout.joints != SMPLX_JOINTS || nv == 0 || frame.span <= 0.0 {
+        return Vec::new();
+    }
+    let dominant: Vec<usize> = (0..nv)
+        .map(|v| {
+            let w = mesh.weights(v);
+            (0..w.len()).fold(0, |best, j| if w[j] > w[best] { j } else { best })
+        })
+        .collect();
+    // A bone's radius at rest, where the arms lie along x (SMPL-X's T pose): the median distance of the
+    // vertices it moves from their axis, in pixels of `frame`.
+    let radius = |joint: usize| {
+        let bone: Vec<Vec3> = (0..nv)
+            .filter(|&v| dominant[v] == joint)
+            .map(|v| mesh.template(v))
+            .collect();
+        let centre = bone.iter().sum::<Vec3>() / bone.len().max(1) as f32;
+        let mut radii: Vec<f32> = bone
+            .iter()
+            .map(|p| (p.y - centre.y).hypot(p.z - centre.z))
+            .collect();
+        radii.sort_by(f32::total_cmp);
+        let r = radii.get(radii.len() / 2)?;
+        Some(r * frame.size as f32 / frame.span + LIMB_MARGIN_PX)
+    };
+    let sides = [
+        (L_SHOULDER, L_ELBOW, L_WRIST, L_HAND),
+        (R_SHOULDER, R_ELBOW, R_WRIST, R_HAND),
+    ];
+    let mut limbs = Vec::new();
+    for ((shoulder, elbow, wrist, hand), [e, w, k]) in sides.into_iter().zip(arms) {
+        let (Some(e), Some(w)) = (e, w) else {
+            continue;
+        };
+        let parts: Vec<u16> = [shoulder, elbow, wrist]
+            .into_iter()
+            .chain(hand)
+            .map(|j| j as u16)
+            .collect();
+        let knuckle = k.unwrap_or([
+            w[0] + HAND_REACH * (w[0] - e[0]),
+            w[1] + HAND_REACH * (w[1] - e[1]),
+        ]);
+        for (from, to, bone) in [(e, w, elbow), (w, knuckle, wrist)] {
+            if let Some(radius) = radius(bone) {
+                limbs.push(Limb {
+                    from,
+                    to,
+                    radius,
+                    parts: parts.clone(),
+                });
+            }
+        }
+    }
+    limbs
 }
 
 #[cfg(test)]

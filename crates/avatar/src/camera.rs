@@ -1,7 +1,9 @@
-//! Where the body sits in the photo: the weak-perspective frame that maps the fitted body onto its keypoints.
+//! Where the body sits in the photo: the weak-perspective frame that maps the fitted body onto its keypoints,
+//! and the body moved so that frame draws it as the fit's perspective camera sees it.
 
+use glam::Vec3;
 use manikin_io::openpose::Person;
-use manikin_smplx::fit::{openpose_targets, KeypointParts};
+use manikin_smplx::fit::{openpose_targets, Camera, KeypointParts};
 use manikin_smplx::Output;
 use manikin_texgan::render::Frame;
 
@@ -57,6 +59,36 @@ pub fn frame_from_keypoints(posed: &Output, person: &Person, size: u32) -> Resul
         span: span as f32,
         size,
     })
+}
+
+/// `vertices` moved so that the orthographic `frame` draws each where the perspective `camera` sees it (its
+/// pixel in the same image), their depths kept: baking and redrawing through `frame` then follow the camera
+/// the body was fitted with. A near camera magnifies what is nearer: a forearm before the chest lies pixels
+/// off where one weak-perspective frame ([`frame_from_keypoints`]) puts it.
+///
+/// ```
+/// use glam::Vec3;
+/// use manikin_avatar::camera::as_seen_through;
+/// use manikin_smplx::fit::Camera;
+/// use manikin_texgan::render::{Frame, View};
+/// let camera = Camera::for_image(512, 512, 600.0);
+/// let frame = Frame { x0: -1.0, y0: 1.0, span: 2.0, size: 512 };
+/// let (near, far) = (Vec3::new(0.2, 0.1, -2.0), Vec3::new(0.2, 0.1, -3.0));
+/// let moved = as_seen_through(&camera, &[near, far], &frame);
+/// for (p, q) in [near, far].iter().zip(&moved) {
+///     assert!((frame.project(*q, View::Front) - camera.project(*p, Vec3::ZERO)).length() < 1e-3);
+///     assert_eq!(p.z, q.z);
+/// }
+/// ```
+pub fn as_seen_through(camera: &Camera, vertices: &[Vec3], frame: &Frame) -> Vec<Vec3> {
+    let per_pixel = frame.span / frame.size as f32;
+    vertices
+        .iter()
+        .map(|&p| {
+            let q = camera.project(p, Vec3::ZERO);
+            Vec3::new(frame.x0 + q.x * per_pixel, frame.y0 - q.y * per_pixel, p.z)
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -46,7 +46,8 @@ use manikin_texgan::dataset::{limit_chroma, masked, mirrored};
 use manikin_texgan::gan::{predict_back_averaged, shipped, Backend, Generator};
 use manikin_texgan::render::{render, Frame, Shading, View};
 
-use crate::bake::{bake_options, BackSource};
+use crate::bake::{bake_options, forearm_limbs, BackSource};
+use crate::camera::as_seen_through;
 use crate::camera::frame_from_keypoints;
 use crate::hands::{replace_hands, HandOptions, StitchedBody};
 use crate::photo::{self, Detected, PreparedPhoto};
@@ -337,6 +338,19 @@ struct Body {
     fitted: Option<(f64, Option<f64>, usize)>,
     /// Whether the fit followed the front's mask with its outline, which lays the body on the mask already.
     outline_fitted: bool,
+    /// The camera of the fit (pixels of the front image), when fitted to keypoints.
+    camera: Option<Camera>,
+}
+
+impl Body {
+    /// `vertices` (posed as this body) where the front view's frame draws them as the fit's camera sees them
+    /// ([`as_seen_through`]); unchanged without a fit.
+    fn as_seen(&self, vertices: &[Vec3], frame: &Frame) -> Vec<Vec3> {
+        match &self.camera {
+            Some(camera) => as_seen_through(camera, vertices, frame),
+            None => vertices.to_vec(),
+        }
+    }
 }
 
 /// The front stage's result.
@@ -344,6 +358,8 @@ struct FrontView {
     image: RgbaImage,
     mask: RgbaImage,
     frame: Frame,
+    /// Elbow, wrist and middle knuckle of each arm (`[left, right]`) where the keypoints put them in `image`.
+    arms: [[Option<[f32; 2]>; 3]; 2],
 }
 
 /// Times stages and reports each to the caller.
@@ -570,7 +586,7 @@ fn body(
     keypoints: Option<&Person>,
     params: Option<&Params>,
 ) -> Result<(Body, String)> {
-    let (mut report, mut outline_fitted) = (None, false);
+    let (mut report, mut outline_fitted, mut fit_camera) = (None, false, None);
     let (params, how) = match (keypoints, params) {
         (Some(person), _) => {
             let front = front.ok_or(Error::KeypointsWithoutFront)?;
@@ -625,6 +641,7 @@ fn body(
                 face.map_or(String::new(), |f| format!(", face {f:.2} px"))
             );
             report = Some((body, face, found));
+            fit_camera = Some(camera);
             (fit.params, how)
         }
         (None, Some(p)) => (p.clone(), "given parameters".to_string()),
@@ -650,6 +667,7 @@ fn body(
             posed,
             fitted: report,
             outline_fitted,
+            camera: fit_camera,
         },
         how,
     ))
@@ -678,6 +696,7 @@ fn front_view(
             image: pair.front,
             mask: pair.mask,
             frame: pair.frame,
+            arms: [[None; 3]; 2],
         };
         let iou = silhouette_iou(body, &front);
         return Ok(((front, iou), how));
@@ -708,7 +727,28 @@ fn front_view(
         Some(person) => frame_from_keypoints(&body.posed, person, w)?,
         None => Frame::fit(&body.posed.vertices, w, 0.03),
     };
-    let front = FrontView { image, mask, frame };
+    let arms = keypoints.map_or([[None; 3]; 2], |person| {
+        let sure = |points: &[[f32; 3]], i: usize| {
+            points
+                .get(i)
+                .filter(|p| p[2] > MIN_ARM_CONFIDENCE)
+                .map(|p| [p[0], p[1]])
+        };
+        // BODY_25: left elbow and wrist 6 and 7, right 3 and 4; hand point 9: the middle finger's base.
+        [(6, 7, &person.left_hand), (3, 4, &person.right_hand)].map(|(elbow, wrist, hand)| {
+            [
+                sure(&person.body, elbow),
+                sure(&person.body, wrist),
+                sure(hand, 9),
+            ]
+        })
+    });
+    let front = FrontView {
+        image,
+        mask,
+        frame,
+        arms,
+    };
     let iou = silhouette_iou(body, &front);
     Ok((
         (front, iou),
@@ -719,7 +759,7 @@ fn front_view(
 /// Intersection over union of the posed body's silhouette in the front view's frame and the front's mask.
 fn silhouette_iou(body: &Body, front: &FrontView) -> f64 {
     let drawn = render(
-        &body.posed.vertices,
+        &body.as_seen(&body.posed.vertices, &front.frame),
         body.model.faces(),
         &front.frame,
         View::Front,
@@ -811,6 +851,9 @@ fn back_view(
     ))
 }
 
+/// Keypoints less sure than this do not place an arm for the bake.
+const MIN_ARM_CONFIDENCE: f32 = 0.3;
+
 /// 5. The atlas: front and back projected onto the mesh posed as in the photo, by the body's bake rules (the
 ///    back is predicted), and how well the textured mesh redraws the front.
 fn texture(
@@ -821,10 +864,15 @@ fn texture(
     back: &RgbaImage,
     size: u32,
 ) -> Result<((Atlas, Option<Reprojection>), String)> {
-    let photo_pose = mesh.skin(&skinning_matrices(&body.posed), &body.params.expression);
+    let photo_pose = body.as_seen(
+        &mesh.skin(&skinning_matrices(&body.posed), &body.params.expression),
+        &front.frame,
+    );
     // Alpha 0 outside the mask: pixels the atlas must not use.
     let front_rgba = masked(&front.image, &front.mask);
     let mut options = bake_options(mesh, BackSource::Predicted);
+    // Where the photo shows a forearm or hand, only that arm takes its colour, wherever the fit laid it.
+    options.limbs = vec![forearm_limbs(mesh, &front.frame, front.arms)];
     if body.outline_fitted {
         // The outline fit has laid the body on the mask; a further shift of the whole view to the mask moves
         // the parts the keypoints placed (on fitted photos, real and synthetic, it made the atlas worse).

@@ -56,6 +56,37 @@ pub enum Fill {
     Rings,
 }
 
+/// A limb where the view's image shows it, found from the image itself (its keypoints) rather than from the
+/// body baked onto: a capsule in the view's pixels (x right, y down). Inside it only the parts it names take
+/// the view's colour. A fitted forearm that lies a few pixels off the photo's leaves the photo's forearm over
+/// the torso behind it, and the torso would take the arm's colour there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limb {
+    /// One end of the limb's axis (an elbow), pixels.
+    pub from: [f32; 2],
+    /// The other end (a wrist), pixels.
+    pub to: [f32; 2],
+    /// How far the limb reaches from its axis, pixels.
+    pub radius: f32,
+    /// The parts ([`BakeOptions::parts`]) of the limb itself, which alone take their colour inside it.
+    pub parts: Vec<u16>,
+}
+
+impl Limb {
+    /// Whether pixel point `p` lies inside the capsule.
+    fn covers(&self, p: Vec2) -> bool {
+        let (a, b) = (Vec2::from(self.from), Vec2::from(self.to));
+        let ab = b - a;
+        let t = ((p - a).dot(ab) / ab.length_squared().max(1e-12)).clamp(0.0, 1.0);
+        p.distance(a + ab * t) <= self.radius
+    }
+
+    /// Whether it keeps part `part` (`None`: the mesh has no parts) from taking the colour at `p`.
+    fn keeps_off(&self, part: Option<u16>, p: Vec2) -> bool {
+        part.is_some_and(|q| !self.parts.contains(&q)) && self.covers(p)
+    }
+}
+
 /// What a bake trusts and how it fills the rest. The per-vertex hints (`exclude`, `mirror`, `parts`,
 /// `regions`) are empty by default; the body assembly knows which vertices are heads, hands and limbs and sets
 /// them (`manikin_avatar::bake::bake_options`).
@@ -93,6 +124,9 @@ pub struct BakeOptions {
     /// Per vertex, the region it belongs to: the fill reaches a vertex only from seen vertices of its own
     /// region (a region no view sees is filled from everything around it). Empty: one region.
     pub regions: Vec<u16>,
+    /// Per view (in the order of the views), the limbs its image shows where they are ([`Limb`]); needs
+    /// `parts`. Empty: the body baked onto alone says where its limbs are.
+    pub limbs: Vec<Vec<Limb>>,
 }
 
 impl Default for BakeOptions {
@@ -107,6 +141,7 @@ impl Default for BakeOptions {
             mirror: Vec::new(),
             parts: Vec::new(),
             regions: Vec::new(),
+            limbs: Vec::new(),
         }
     }
 }
@@ -570,10 +605,18 @@ pub fn bake_with(
         || options.mirror.iter().flatten().any(|&t| t as usize >= nv)
         || !per_vertex(options.regions.len())
         || !per_vertex(options.parts.len())
+        || options.limbs.len() > views.len()
     {
         return Err(Error::MeshShape(
             "bake hints (exclude, mirror, parts, regions) and positions",
         ));
+    }
+    if options.limbs.iter().flatten().any(|l| {
+        !(l.from.iter().chain(&l.to).all(|c| c.is_finite())
+            && l.radius.is_finite()
+            && l.radius >= 0.0)
+    }) {
+        return Err(Error::MeshShape("bake limbs: finite ends and a radius ≥ 0"));
     }
     if width == 0 || height == 0 {
         return Err(Error::ImageSize {
@@ -680,6 +723,11 @@ pub fn bake_with(
             {
                 continue; // hidden behind a nearer surface
             }
+            let limbs = options.limbs.get(k).map_or(&[][..], Vec::as_slice);
+            let part = meeting.part(triangles, t);
+            if limbs.iter().any(|l| l.keeps_off(part, px)) {
+                continue; // the image shows a limb there, whatever the body says
+            }
             // The least trusted pixel of the drawn body the sample reads: a bilinear sample beside an edge
             // mixes across it. Pixels past the body's outline hold no other surface (the mask keeps the
             // background out).
@@ -708,7 +756,9 @@ pub fn bake_with(
                         || touch(triangles, shown, t)
                         || meeting.same(triangles, shown, t);
                     let close = 1.0 - along.length() / NEARBY_PX;
-                    if q[3] > 0 && kin && close > 0.0 {
+                    let lent_at = Vec2::new(sx as f32 + 0.5, sy as f32 + 0.5);
+                    let own = !limbs.iter().any(|l| l.keeps_off(part, lent_at));
+                    if q[3] > 0 && kin && close > 0.0 && own {
                         let wk = facing * facing * close;
                         near += Vec3::new(f32::from(q[0]), f32::from(q[1]), f32::from(q[2])) * wk;
                         near_w += wk;
@@ -1189,6 +1239,62 @@ mod tests {
             red > 120,
             "the stripe's white, not the square's green: {red}"
         );
+    }
+
+    #[test]
+    fn a_limb_the_image_shows_keeps_other_parts_off_it() {
+        // A square of part 0 facing the front (pixels 40 to 360 of the view); the image shows a limb of part 1
+        // across its middle (a band 20 px high), which the mesh does not have.
+        let p = [
+            Vec3::new(-1.0, -1.0, 0.0),
+            Vec3::new(1.0, -1.0, 0.0),
+            Vec3::new(1.0, 1.0, 0.0),
+            Vec3::new(-1.0, 1.0, 0.0),
+        ];
+        let t = [[0, 1, 2], [0, 2, 3]];
+        let vt = [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
+        let frame = Frame {
+            x0: -1.25,
+            y0: 1.25,
+            span: 2.5,
+            size: 400,
+        };
+        let image = RgbaImage::from_fn(400, 400, |_, y| {
+            if (190..210).contains(&y) {
+                Rgba([255, 0, 0, 255])
+            } else {
+                Rgba([0, 255, 0, 255])
+            }
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &image,
+            frame,
+        }];
+        let limb = Limb {
+            from: [0.0, 200.0],
+            to: [400.0, 200.0],
+            radius: 11.0,
+            parts: vec![1],
+        };
+        let options = |parts: u16| BakeOptions {
+            parts: vec![parts; 4],
+            limbs: vec![vec![limb.clone()]],
+            ..BakeOptions::default()
+        };
+        let red_texels = |a: &Atlas| a.image.pixels().filter(|q| q.0[0] > 100).count();
+        // The square's own part: the limb's colour is its own there.
+        let own = bake_with(&p, &t, &vt, &t, &views, 200, 200, &options(1)).unwrap();
+        assert!(red_texels(&own) > 1000, "{}", red_texels(&own));
+        // Another part: nothing of the limb, the band filled from the green around it.
+        let other = bake_with(&p, &t, &vt, &t, &views, 200, 200, &options(0)).unwrap();
+        assert_eq!(red_texels(&other), 0);
+        assert_eq!(other.confidence[100 * 200 + 100], Some(0.0));
+        assert_eq!(other.confidence[50 * 200 + 100], Some(1.0));
+        // A limb without a size is refused, not baked.
+        let mut bad = options(0);
+        bad.limbs[0][0].radius = f32::NAN;
+        assert!(bake_with(&p, &t, &vt, &t, &views, 200, 200, &bad).is_err());
     }
 
     #[test]
