@@ -593,14 +593,15 @@ fn a_real_photo_alone_makes_an_avatar() {
         .summary
         .front_reprojection
         .expect("a front to compare");
-    // 24.9 dB / 0.936 since the bake draws the body through the fit's own camera and keeps the rest off the
-    // photo's forearms (2026-12-22). Before, one weak-perspective frame put the forearm held up before the
-    // chest 8–11 px below the photo's; the torso took the photo's forearm there, which redrew the photo well
-    // (26.7 dB / 0.938) while the avatar wore the forearm on its chest. (26.4 / 0.929 before the front end read
-    // MediaPipe's landmarks; 24.0 / 0.897 before refused samples borrowed their surface's nearest trusted pixel
-    // and the outline fit replaced the bake's own shift.)
-    assert!(redrawn.psnr > 24.0 && redrawn.ssim > 0.92, "{redrawn:?}");
-    println!("basketball1.png: {fit:?}, |β| {beta:.2}");
+    // 25.6 dB / 0.944 since the bake draws the body through the fit's own camera, keeps the rest off the
+    // photo's forearms and hands, and the hands have atlas charts of their own (2026-12-22). Before, one
+    // weak-perspective frame put the forearm held up before the chest 8–11 px below the photo's; the torso
+    // took the photo's forearm there, which redrew the photo well (26.7 dB / 0.938) while the avatar wore the
+    // forearm on its chest. (26.4 / 0.929 before the front end read MediaPipe's landmarks; 24.0 / 0.897 before
+    // refused samples borrowed their surface's nearest trusted pixel and the outline fit replaced the bake's
+    // own shift.)
+    assert!(redrawn.psnr > 25.0 && redrawn.ssim > 0.93, "{redrawn:?}");
+    println!("basketball1.png: {fit:?}, |β| {beta:.2}, redrawn front {redrawn:?}");
 }
 
 /// The real-photo targets on a person cut at the waist: reprojection within 3 px and no |β| above 3.

@@ -229,7 +229,10 @@ impl Scene {
             &self.mesh,
             &self.frame,
             // Elbows, wrists and the middle fingers' bases (SMPL-X joints 28 left, 43 right).
-            [[at(18), at(20), at(28)], [at(19), at(21), at(43)]],
+            [
+                [at(16), at(18), at(20), at(28)],
+                [at(17), at(19), at(21), at(43)],
+            ],
         )
     }
 

@@ -234,14 +234,20 @@ const LIMB_MARGIN_PX: f32 = 1.5;
 /// How far past the wrist the hand reaches when no knuckle is known, as a share of the forearm's length.
 const HAND_REACH: f32 = 0.4;
 
+/// Where along the upper arm (shoulder 0, elbow 1) its limb starts: the part next to the elbow, where a
+/// forearm held across the body starts too. The rest of the upper arm hangs beside the torso, and a limb
+/// there took the torso's own side from it (on basketball1, from 0.3 of the way down, 2.2 dB of the redrawn
+/// front, and nothing on the synthetic bodies).
+const UPPER_ARM_FROM: f32 = 0.6;
+
 /// The forearms and hands where a photo shows them, for the front view's [`BakeOptions::limbs`]: from each
-/// arm's elbow, wrist and middle knuckle (the middle finger's base) as the photo's keypoints place them
-/// (`[left, right]`, pixels of the view; `None` where a keypoint is missing), one limb from the elbow to the
-/// wrist and one from the wrist to the knuckle (without one, 0.4 of the forearm's length on along it), each as
-/// thick as `mesh`'s own forearm or hand drawn with `frame`. Inside them only that arm and its hand take the
-/// photo's colour, wherever the fitted arm lies: a forearm held across the body is what paints the torso.
-/// (The upper arms hang beside the torso, where the same rule took the torso's own side away from it.) A mesh
-/// whose skeleton is not SMPL-X's 55 joints gets none.
+/// arm's shoulder, elbow, wrist and middle knuckle (the middle finger's base) as the photo's keypoints place
+/// them (`[left, right]`, pixels of the view; `None` where a keypoint is missing), one limb from the elbow to
+/// the wrist, one from the wrist to the knuckle (without one, 0.4 of the forearm's length on along it) and one
+/// over the upper arm's last 40 % before the elbow, each as thick as `mesh`'s own forearm, hand or upper arm
+/// drawn with `frame`. Inside them only that arm and its hand take the photo's colour, wherever the fitted arm
+/// lies: a forearm held across the body is what paints the torso. A mesh whose skeleton is not SMPL-X's 55
+/// joints gets none.
 ///
 /// ```
 /// use manikin_avatar::bake::forearm_limbs;
@@ -251,16 +257,16 @@ const HAND_REACH: f32 = 0.4;
 /// let model = builtin::model(&LoadOptions::default())?;
 /// let mesh = BodyMesh::of_model(&model, &[], 0)?;
 /// let frame = Frame { x0: -1.0, y0: 1.0, span: 2.0, size: 512 };
-/// let right = [Some([300.0, 200.0]), Some([250.0, 180.0]), None];
-/// let limbs = forearm_limbs(&mesh, &frame, [[None; 3], right]);
-/// assert_eq!(limbs.len(), 2, "forearm and hand");
+/// let right = [Some([220.0, 120.0]), Some([300.0, 200.0]), Some([250.0, 180.0]), None];
+/// let limbs = forearm_limbs(&mesh, &frame, [[None; 4], right]);
+/// assert_eq!(limbs.len(), 3, "forearm, hand and the upper arm next to the elbow");
 /// assert!(limbs[0].radius > 5.0 && limbs[0].radius < 15.0, "{} px", limbs[0].radius);
 /// # Ok::<(), manikin_avatar::Error>(())
 /// ```
 pub fn forearm_limbs(
     mesh: &BodyMesh,
     frame: &Frame,
-    arms: [[Option<[f32; 2]>; 3]; 2],
+    arms: [[Option<[f32; 2]>; 4]; 2],
 ) -> Vec<Limb> {
     let nv = mesh.positions.len();
     if mesh.layout.joints != SMPLX_JOINTS || nv == 0 || frame.span <= 0.0 {
@@ -293,7 +299,7 @@ pub fn forearm_limbs(
         (R_SHOULDER, R_ELBOW, R_WRIST, R_HAND),
     ];
     let mut limbs = Vec::new();
-    for ((shoulder, elbow, wrist, hand), [e, w, k]) in sides.into_iter().zip(arms) {
+    for ((shoulder, elbow, wrist, hand), [sh, e, w, k]) in sides.into_iter().zip(arms) {
         let (Some(e), Some(w)) = (e, w) else {
             continue;
         };
@@ -306,7 +312,15 @@ pub fn forearm_limbs(
             w[0] + HAND_REACH * (w[0] - e[0]),
             w[1] + HAND_REACH * (w[1] - e[1]),
         ]);
-        for (from, to, bone) in [(e, w, elbow), (w, knuckle, wrist)] {
+        let mut bones = vec![(e, w, elbow), (w, knuckle, wrist)];
+        if let Some(s) = sh {
+            let from = [
+                s[0] + UPPER_ARM_FROM * (e[0] - s[0]),
+                s[1] + UPPER_ARM_FROM * (e[1] - s[1]),
+            ];
+            bones.push((from, e, shoulder));
+        }
+        for (from, to, bone) in bones {
             if let Some(radius) = radius(bone) {
                 limbs.push(Limb {
                     from,

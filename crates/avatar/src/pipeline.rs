@@ -358,8 +358,9 @@ struct FrontView {
     image: RgbaImage,
     mask: RgbaImage,
     frame: Frame,
-    /// Elbow, wrist and middle knuckle of each arm (`[left, right]`) where the keypoints put them in `image`.
-    arms: [[Option<[f32; 2]>; 3]; 2],
+    /// Shoulder, elbow, wrist and middle knuckle of each arm (`[left, right]`) where the keypoints put them
+    /// in `image`.
+    arms: [[Option<[f32; 2]>; 4]; 2],
 }
 
 /// Times stages and reports each to the caller.
@@ -696,7 +697,7 @@ fn front_view(
             image: pair.front,
             mask: pair.mask,
             frame: pair.frame,
-            arms: [[None; 3]; 2],
+            arms: [[None; 4]; 2],
         };
         let iou = silhouette_iou(body, &front);
         return Ok(((front, iou), how));
@@ -727,20 +728,22 @@ fn front_view(
         Some(person) => frame_from_keypoints(&body.posed, person, w)?,
         None => Frame::fit(&body.posed.vertices, w, 0.03),
     };
-    let arms = keypoints.map_or([[None; 3]; 2], |person| {
+    let arms = keypoints.map_or([[None; 4]; 2], |person| {
         let sure = |points: &[[f32; 3]], i: usize| {
             points
                 .get(i)
                 .filter(|p| p[2] > MIN_ARM_CONFIDENCE)
                 .map(|p| [p[0], p[1]])
         };
-        // BODY_25: left elbow and wrist 6 and 7, right 3 and 4; hand point 9: the middle finger's base.
-        [(6, 7, &person.left_hand), (3, 4, &person.right_hand)].map(|(elbow, wrist, hand)| {
-            [
-                sure(&person.body, elbow),
-                sure(&person.body, wrist),
-                sure(hand, 9),
-            ]
+        // BODY_25: left shoulder, elbow and wrist 5, 6 and 7, right 2, 3 and 4; hand point 9: the middle
+        // finger's base.
+        [
+            ([5, 6, 7], &person.left_hand),
+            ([2, 3, 4], &person.right_hand),
+        ]
+        .map(|(arm, hand)| {
+            let [s, e, w] = arm.map(|i| sure(&person.body, i));
+            [s, e, w, sure(hand, 9)]
         })
     });
     let front = FrontView {
