@@ -216,6 +216,17 @@ fn with_photo_rim(view: &RgbaImage) -> RgbaImage {
 }
 
 impl Scene {
+    /// Per atlas texel, the rest point and triangle under it ([`texel_points`]) and the true colour there
+    /// (0–255) in `outfit`.
+    fn truth(&self, outfit: &Outfit) -> (Vec<Option<(Vec3, u32)>>, Vec<Vec3>) {
+        let points = texel_points(&self.mesh, &self.vt, &self.ft);
+        let truth = points
+            .iter()
+            .map(|p| p.map_or(Vec3::ZERO, |(at, _)| outfit.paint(at) * 255.0))
+            .collect();
+        (points, truth)
+    }
+
     /// The front view's forearms and hands where the drawn body has them, as exact keypoints would place them.
     fn drawn_forearms(&self) -> Vec<Limb> {
         let at = |j: usize| {
@@ -297,11 +308,7 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
                 }
             };
             let outfit = Outfit::new(3 + 7 * variant, variant);
-            let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
-            let truth: Vec<Vec3> = points
-                .iter()
-                .map(|p| p.map_or(Vec3::ZERO, |(at, _)| outfit.paint(at) * 255.0))
-                .collect();
+            let (points, truth) = scene.truth(&outfit);
             let (front, back) = photo_rim(scene.views(&|at, _| outfit.paint(at)));
             let rules = bake_options(&scene.mesh, BackSource::Seen);
             let plain = scene.bake(&front, &back, &BakeOptions::plain());
@@ -435,11 +442,7 @@ fn a_near_camera_is_baked_through_its_own_perspective() {
         scene.frame = frame_from_keypoints(&posed, &keypoints, SIDE).unwrap();
         scene.drawn = as_seen_through(&camera, &scene.posed, &scene.frame);
         let outfit = Outfit::new(3 + 7 * variant, variant);
-        let points = texel_points(&scene.mesh, &scene.vt, &scene.ft);
-        let truth: Vec<Vec3> = points
-            .iter()
-            .map(|p| p.map_or(Vec3::ZERO, |(at, _)| outfit.paint(at) * 255.0))
-            .collect();
+        let (points, truth) = scene.truth(&outfit);
         let (front, back) = scene.views(&|at, _| outfit.paint(at));
         let rules = bake_options(&scene.mesh, BackSource::Seen);
         let weak = scene.bake(&front, &back, &rules);

@@ -1241,24 +1241,33 @@ mod tests {
         );
     }
 
-    #[test]
-    fn a_limb_the_image_shows_keeps_other_parts_off_it() {
-        // A square of part 0 facing the front (pixels 40 to 360 of the view); the image shows a limb of part 1
-        // across its middle (a band 20 px high), which the mesh does not have.
+    /// Corners, triangles, UVs and the view of [`square_in_view`].
+    type SquareInView = ([Vec3; 4], [[u32; 3]; 2], [[f32; 2]; 4], Frame);
+
+    /// A 2 × 2 square facing the front, its UVs covering the atlas, and a 400² view that shows it at pixels 40
+    /// to 360.
+    fn square_in_view() -> SquareInView {
         let p = [
             Vec3::new(-1.0, -1.0, 0.0),
             Vec3::new(1.0, -1.0, 0.0),
             Vec3::new(1.0, 1.0, 0.0),
             Vec3::new(-1.0, 1.0, 0.0),
         ];
-        let t = [[0, 1, 2], [0, 2, 3]];
-        let vt = [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
         let frame = Frame {
             x0: -1.25,
             y0: 1.25,
             span: 2.5,
             size: 400,
         };
+        let vt = [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
+        (p, [[0, 1, 2], [0, 2, 3]], vt, frame)
+    }
+
+    #[test]
+    fn a_limb_the_image_shows_keeps_other_parts_off_it() {
+        // A square of part 0 facing the front (pixels 40 to 360 of the view); the image shows a limb of part 1
+        // across its middle (a band 20 px high), which the mesh does not have.
+        let (p, t, vt, frame) = square_in_view();
         let image = RgbaImage::from_fn(400, 400, |_, y| {
             if (190..210).contains(&y) {
                 Rgba([255, 0, 0, 255])
@@ -1300,20 +1309,7 @@ mod tests {
     #[test]
     fn the_outline_against_the_background_is_left_to_the_mask() {
         // A square facing the front (pixels 40 to 360 of the view), a red rim of 4 px along its left side.
-        let p = [
-            Vec3::new(-1.0, -1.0, 0.0),
-            Vec3::new(1.0, -1.0, 0.0),
-            Vec3::new(1.0, 1.0, 0.0),
-            Vec3::new(-1.0, 1.0, 0.0),
-        ];
-        let t = [[0, 1, 2], [0, 2, 3]];
-        let vt = [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
-        let frame = Frame {
-            x0: -1.25,
-            y0: 1.25,
-            span: 2.5,
-            size: 400,
-        };
+        let (p, t, vt, frame) = square_in_view();
         let photo = |alpha_outside: u8| {
             RgbaImage::from_fn(400, 400, |x, _| match x {
                 0..40 => Rgba([0, 0, 255, alpha_outside]),
