@@ -47,8 +47,7 @@ use manikin_texgan::gan::{predict_back_averaged, shipped, Backend, Generator};
 use manikin_texgan::render::{render, Frame, Shading, View};
 
 use crate::bake::{bake_options, forearm_limbs, BackSource};
-use crate::camera::as_seen_through;
-use crate::camera::frame_from_keypoints;
+use crate::camera::{as_seen_through, frame_from_keypoints};
 use crate::hands::{replace_hands, HandOptions, StitchedBody};
 use crate::photo::{self, Detected, PreparedPhoto};
 use crate::{demo, uv_layout, BodyMesh, Error, Result};
@@ -84,8 +83,8 @@ pub struct AvatarBuilder {
     pub person: usize,
     /// The photo's focal length in its own pixels, when known (a phone's main camera: about 0.8 × the longer
     /// side; from a 35 mm-equivalent focal length `f35`: `f35 / 36 × width` for a landscape photo). Default:
-    /// 1.2 × the side of the square cut around the person. The camera looks through the cut's centre, as the
-    /// texture's orthographic front frame does (the photo's own centre, tried, fitted worse). Unused without
+    /// 1.2 × the side of the square cut around the person. The camera looks through the cut's centre (the
+    /// photo's own centre, tried, fitted worse), and the texture is baked through it. Unused without
     /// `front`.
     pub focal: Option<f32>,
     /// Body parameters when no keypoints are given.
@@ -427,7 +426,7 @@ impl AvatarBuilder {
             None => (self.front, self.mask, self.keypoints, None, None),
         };
         // The photo's focal length in front-view pixels (scaled with the cut). The camera looks through the
-        // cut's centre, where the person is: the texture's front frame is a weak perspective of that view.
+        // cut's centre, where the person is; the texture is baked through the same camera.
         let focal = self.focal.map(|f| f * crop.map_or(1.0, |c| c.scale()));
         let body = stages.run(Stage::Body, || {
             let model = model
@@ -683,6 +682,9 @@ fn silhouette_of(mask: &RgbaImage) -> Silhouette {
     }
 }
 
+/// Keypoints less sure than this do not place an arm for the bake.
+const MIN_ARM_CONFIDENCE: f32 = 0.3;
+
 /// 2. The front view: the user's image with its mask (or alpha) and the body's frame in it, or the demo front.
 fn front_view(
     body: &Body,
@@ -853,9 +855,6 @@ fn back_view(
         ),
     ))
 }
-
-/// Keypoints less sure than this do not place an arm for the bake.
-const MIN_ARM_CONFIDENCE: f32 = 0.3;
 
 /// 5. The atlas: front and back projected onto the mesh posed as in the photo, by the body's bake rules (the
 ///    back is predicted), and how well the textured mesh redraws the front.

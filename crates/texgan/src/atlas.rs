@@ -608,7 +608,7 @@ pub fn bake_with(
         || options.limbs.len() > views.len()
     {
         return Err(Error::MeshShape(
-            "bake hints (exclude, mirror, parts, regions) and positions",
+            "bake hints (exclude, mirror, parts, regions, limbs) and views or positions",
         ));
     }
     if options.limbs.iter().flatten().any(|l| {
