@@ -256,14 +256,21 @@ fn largest_beta(avatar: &manikin::pipeline::Avatar) -> f32 {
         .fold(0.0f32, |m, b| m.max(b.abs()))
 }
 
-/// MediaPipe's own pipeline on a survey photo, as `scripts/vision/survey_reference.py` recorded it: the points
-/// of [`BODY25_JOINTS`] in pixels of the render, read as a still image and as the second frame of a still video
-/// (`None` where it found nobody). Panics when `photo` is not the photo the script read.
-fn mediapipe_survey_reading(name: &str, photo: &RgbaImage) -> [Option<Vec<glam::Vec2>>; 2] {
+/// What `scripts/vision/survey_reference.py` recorded of MediaPipe's own pipeline on the survey's photos.
+fn mediapipe_survey_fixture() -> serde_json::Value {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/fixtures/survey_mediapipe.json");
-    let fixture: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// MediaPipe's reading of survey photo `name` in `fixture` ([`mediapipe_survey_fixture`]): the points of
+/// [`BODY25_JOINTS`] in pixels of the render, read as a still image and as the second frame of a still video
+/// (`None` where it found nobody). Panics when `photo` is not the photo the script read.
+fn mediapipe_survey_reading(
+    fixture: &serde_json::Value,
+    name: &str,
+    photo: &RgbaImage,
+) -> [Option<Vec<glam::Vec2>>; 2] {
     let entry = &fixture["photos"][name];
     let pixels = f64::from(photo.width() * photo.height());
     for c in 0..3 {
@@ -440,6 +447,7 @@ fn survey(model: &manikin::smplx::Model, photo_like: bool) -> f32 {
     let (mut of_person, mut true_ious, mut all_points) = (Vec::new(), Vec::new(), Vec::new());
     let mut fitted_of_person = Vec::new();
     let mut mediapipe = [Vec::new(), Vec::new()];
+    let fixture = mediapipe_survey_fixture();
     let mut offsets = Vec::new();
     for body in 0..8 {
         let (photo, pair, truth) = synthetic_photo(model, body, photo_like);
@@ -447,7 +455,7 @@ fn survey(model: &manikin::smplx::Model, photo_like: bool) -> f32 {
         if let Ok(dir) = std::env::var("SURVEY_PHOTOS") {
             photo.save(std::path::Path::new(&dir).join(&name)).unwrap();
         }
-        let theirs = mediapipe_survey_reading(&name, &photo);
+        let theirs = mediapipe_survey_reading(&fixture, &name, &photo);
         let avatar = found_in_render(photo);
         let (errors, height) = keypoint_errors(&avatar, &pair, &truth);
         let person = person_height(&pair, &truth);

@@ -27,11 +27,6 @@ fn arm_across(model: &Model, variant: u32) -> Params {
     }
 }
 
-fn dominant(mesh: &BodyMesh, v: usize) -> usize {
-    let w = mesh.weights(v);
-    (0..w.len()).fold(0, |b, j| if w[j] > w[b] { j } else { b })
-}
-
 /// Per atlas texel (row-major) the rest point under it and the triangle, where the layout covers it.
 fn texel_points(mesh: &BodyMesh, vt: &[[f32; 2]], ft: &[[u32; 3]]) -> Vec<Option<(Vec3, u32)>> {
     let n = ATLAS as usize;
@@ -254,7 +249,7 @@ impl Scene {
             .map(|t| {
                 self.mesh.triangles[t]
                     .iter()
-                    .any(|&v| R_ARM.contains(&dominant(&self.mesh, v as usize)))
+                    .any(|&v| R_ARM.contains(&self.mesh.main_joint(v as usize)))
             })
             .collect();
         let (front, back) = self.views(&|_, t| if arm[t as usize] { Vec3::X } else { Vec3::Y });
@@ -481,7 +476,7 @@ fn a_face_in_the_predicted_back_never_reaches_the_back_of_the_head() {
     let model = builtin::model(&LoadOptions::default()).unwrap();
     let scene = Scene::new(&model, &arm_across(&model, 1));
     let head = |v: usize| {
-        let j = dominant(&scene.mesh, v);
+        let j = scene.mesh.main_joint(v);
         j == 15 || (22..=24).contains(&j)
     };
     let head_vertices: Vec<usize> = (0..scene.mesh.positions.len())

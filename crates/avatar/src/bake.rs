@@ -56,13 +56,13 @@ const L_SHOULDER: usize = 16;
 const R_SHOULDER: usize = 17;
 const L_ELBOW: usize = 18;
 const R_ELBOW: usize = 19;
-const L_WRIST: usize = 20;
-const R_WRIST: usize = 21;
+pub(crate) const L_WRIST: usize = 20;
+pub(crate) const R_WRIST: usize = 21;
 const JAW: usize = 22;
 const R_EYE: usize = 24;
-const L_HAND: std::ops::Range<usize> = 25..40;
-const R_HAND: std::ops::Range<usize> = 40..55;
-const SMPLX_JOINTS: usize = 55;
+pub(crate) const L_HAND: std::ops::Range<usize> = 25..40;
+pub(crate) const R_HAND: std::ops::Range<usize> = 40..55;
+pub(crate) const SMPLX_JOINTS: usize = 55;
 
 /// The share of the head's height (chin to crown) above which the front view's head is hair or the top of
 /// the scalp: the colours the back of the head continues.
@@ -95,12 +95,7 @@ pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
         return BakeOptions::default();
     }
     let template: Vec<Vec3> = (0..nv).map(|v| mesh.template(v)).collect();
-    let dominant: Vec<usize> = (0..nv)
-        .map(|v| {
-            let w = mesh.weights(v);
-            (0..w.len()).fold(0, |best, j| if w[j] > w[best] { j } else { best })
-        })
-        .collect();
+    let dominant: Vec<usize> = (0..nv).map(|v| mesh.main_joint(v)).collect();
     let is_head = |j: usize| j == HEAD || (JAW..=R_EYE).contains(&j);
     let head: Vec<usize> = (0..nv).filter(|&v| is_head(dominant[v])).collect();
     let (chin, crown, centre_z) = if head.is_empty() {
@@ -272,12 +267,7 @@ pub fn forearm_limbs(
     if mesh.layout.joints != SMPLX_JOINTS || nv == 0 || frame.span <= 0.0 {
         return Vec::new();
     }
-    let dominant: Vec<usize> = (0..nv)
-        .map(|v| {
-            let w = mesh.weights(v);
-            (0..w.len()).fold(0, |best, j| if w[j] > w[best] { j } else { best })
-        })
-        .collect();
+    let dominant: Vec<usize> = (0..nv).map(|v| mesh.main_joint(v)).collect();
     // A bone's radius at rest, where the arms lie along x (SMPL-X's T pose): the median distance of the
     // vertices it moves from their axis, in pixels of `frame`.
     let radius = |joint: usize| {

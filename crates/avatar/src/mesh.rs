@@ -118,6 +118,12 @@ impl BodyMesh {
         &self.row(v)[self.layout.weights()]
     }
 
+    /// The joint that moves vertex `v` most (its largest skin weight; the first of equals).
+    pub fn main_joint(&self, v: usize) -> usize {
+        let w = self.weights(v);
+        (0..w.len()).fold(0, |best, j| if w[j] > w[best] { j } else { best })
+    }
+
     /// The offset of vertex `v` along expression direction `e`.
     pub fn expression(&self, v: usize, e: usize) -> Vec3 {
         Vec3::from_slice(&self.row(v)[self.layout.expression(e)])

@@ -6,11 +6,11 @@ use std::collections::HashMap;
 use glam::Vec3;
 use manikin_smplx::builtin;
 
+use crate::bake::{L_HAND, L_WRIST, R_HAND, R_WRIST, SMPLX_JOINTS};
 use crate::BodyMesh;
 
 /// SMPL-X's wrists and finger joints, left then right (a mesh of any other skeleton has no hand charts).
-const HANDS: [(usize, std::ops::Range<usize>); 2] = [(20, 25..40), (21, 40..55)];
-const SMPLX_JOINTS: usize = 55;
+const HANDS: [(usize, std::ops::Range<usize>); 2] = [(L_WRIST, L_HAND), (R_WRIST, R_HAND)];
 
 /// Texels per metre of the hand charts, as a share of the atlas's side per metre (the body's own layout has
 /// 0.26 across and 0.53 down).
@@ -118,8 +118,7 @@ fn hand_sides(mesh: &BodyMesh) -> Vec<Option<usize>> {
     }
     (0..n)
         .map(|v| {
-            let w = mesh.weights(v);
-            let main = (0..w.len()).fold(0, |best, j| if w[j] > w[best] { j } else { best });
+            let main = mesh.main_joint(v);
             HANDS
                 .iter()
                 .position(|(wrist, fingers)| main == *wrist || fingers.contains(&main))
