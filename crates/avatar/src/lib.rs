@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | [`mesh`] | the attributed body mesh: positions, triangles and a row of linear attributes per vertex (template position, dense skin weights, expression offsets) that ride through every edit; Loop subdivision, selection, closest-point transfer, skinning | [`BodyMesh`], [`Layout`] |
 //! | [`hands`] | hand replacement: cut at the wrists, refine or take the user's hands, join each with the B-spline bridge | [`replace_hands`], [`HandOptions`], [`HandSource`] |
-//! | [`uv`] | the UV rule: the built-in front/back atlas for any mesh with template positions, with charts of their own for the hands | [`uv_layout`] |
+//! | [`uv`] | the UV rule: the body front and back at one scale, the arms unrolled and the hands on charts of their own, for any mesh with template positions | [`uv_layout`] |
 //! | [`bake`] | the body's rules for baking the texture: fill regions (crown, hands, feet), mirror twins for the limbs, the predicted back kept off the back of the head, the photo's forearms where its keypoints put them | [`bake::bake_options`], [`bake::forearm_limbs`] |
 //! | [`camera`] | where the fitted body sits in the photo (weak perspective from keypoints, and the fit's camera drawn through it) | [`frame_from_keypoints`], [`camera::as_seen_through`] |
 //! | [`demo`] | the **synthetic** demo body and front, and the front/back data set on the built-in body | [`demo::synthetic_pair`] |

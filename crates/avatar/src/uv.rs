@@ -1,43 +1,76 @@
-//! The UV rule: the built-in body's front/back atlas for any mesh that carries template positions, with charts
-//! of their own for the backs and palms of the hands.
+//! The UV rule: an atlas for any mesh that carries template positions. The body is laid out front and back at
+//! one scale in both directions; on an SMPL-X skeleton its arms are unrolled around their own axes and its hands
+//! get charts of their own for their backs, palms and edges.
 
 use std::collections::HashMap;
+use std::f32::consts::{PI, TAU};
 
-use glam::Vec3;
-use manikin_smplx::builtin;
+use glam::{Vec2, Vec3};
 
-use crate::bake::{L_HAND, L_WRIST, R_HAND, R_WRIST, SMPLX_JOINTS};
+use crate::bake::{
+    L_ELBOW, L_HAND, L_SHOULDER, L_WRIST, R_ELBOW, R_HAND, R_SHOULDER, R_WRIST, SMPLX_JOINTS,
+};
 use crate::BodyMesh;
 
 /// SMPL-X's wrists and finger joints, left then right (a mesh of any other skeleton has no hand charts).
 const HANDS: [(usize, std::ops::Range<usize>); 2] = [(L_WRIST, L_HAND), (R_WRIST, R_HAND)];
+/// SMPL-X's upper arm and forearm joints, left then right.
+const ARMS: [[usize; 2]; 2] = [[L_SHOULDER, L_ELBOW], [R_SHOULDER, R_ELBOW]];
 
-/// Texels per metre of the hand charts, as a share of the atlas's side per metre (the body's own layout has
-/// 0.26 across and 0.53 down).
-const HAND_SCALE: f32 = 0.58;
-
-/// Where each hand chart starts (u, v), left hand then right, back of the hand then palm: in the free space
-/// below the arms of the front half, beside the legs, 20 texels of a 512² atlas apart.
-const HAND_CHARTS: [[[f32; 2]; 2]; 2] =
-    [[[0.045, 0.36], [0.045, 0.53]], [[0.37, 0.36], [0.37, 0.53]]];
+/// The body's scale: a share of the atlas's side per metre, the same across and down (a 1.90 m column
+/// fills the atlas's height).
+const BODY_SCALE: f32 = 1.0 / 1.9;
+/// The hands' scale against the body's: fingers are small and the photo shows them large.
+const HAND_DENSITY: f32 = 1.1;
+/// Empty atlas between two charts: 20 texels of a 512² atlas, room for the bake's border rings on both sides.
+const GAP: f32 = 0.04;
+/// Empty atlas around the edge.
+const MARGIN: f32 = 0.02;
 
 /// Which chart a triangle's corners go to.
-#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
 enum Chart {
     /// The front or the back half of the body's layout.
     Body { back: bool },
-    /// The back of a hand (`palm` false) or its palm, left (0) or right (1).
+    /// An arm (0 left, 1 right), unrolled around its axis with the cut along its underside.
+    Arm { side: usize },
+    /// The back of a hand (`palm` false) or its palm.
     Hand { side: usize, palm: bool },
+    /// A hand's edges (thumb, little finger, fingertips) that face forwards (`back` false) or back.
+    HandEdge { side: usize, back: bool },
 }
 
-/// Per-corner UVs `(vt, ft)` of the built-in atlas for `mesh`: each triangle goes to the front or the back half
-/// by its template normal (as the built-in body's own layout does), each corner to the point of that half under
-/// its template position. New vertices (refined hands, seams) get UVs with no extra rule.
+impl Chart {
+    /// Scale against the body's.
+    fn density(self) -> f32 {
+        match self {
+            Chart::Hand { .. } | Chart::HandEdge { .. } => HAND_DENSITY,
+            _ => 1.0,
+        }
+    }
+}
+
+/// What a vertex belongs to for the layout.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Piece {
+    Body,
+    Arm(usize),
+    Hand(usize),
+}
+
+/// Per-corner UVs `(vt, ft)` of the built-in atlas for `mesh`: each corner gets the point of its chart under its
+/// template position, so every body with the same template shares one layout. New vertices (refined hands,
+/// seams) get UVs with no extra rule.
 ///
-/// The hands lie palm down at rest, so the front/back halves see them edge on and give them a sliver of
-/// texels. On an SMPL-X skeleton, the triangles of a hand that face up or down (more than forwards or back) go
-/// instead to charts of their own below the arms, seen from above (the back of the hand) and from below (the
-/// palm), at about twice the body's texels per metre.
+/// The left part of the atlas holds the body seen from the front and, beside it, from the back (mirrored, as
+/// seen from behind), each triangle in the half its template normal faces. The scale is the same across as down,
+/// so a face or a print keeps its proportions.
+///
+/// On an SMPL-X skeleton the arms and hands are charted apart, in the column on the right: each arm unrolled
+/// around its own axis (the top of the arm down the chart's middle, the cut along its underside), so that its
+/// top and underside, which a front view of the rest pose sees edge on, get as many texels as its front; each
+/// hand in four pieces, seen from above (the back of the hand), from below (the palm), from the front and from
+/// behind (its edges), at a little more than the body's texels per metre.
 ///
 /// ```
 /// use manikin_avatar::{uv_layout, BodyMesh};
@@ -53,19 +86,55 @@ pub fn uv_layout(mesh: &BodyMesh) -> (Vec<[f32; 2]>, Vec<[u32; 3]>) {
     (vt, ft)
 }
 
+/// A layout's UVs, per-corner UV indices and each triangle's chart.
+type Charted = (Vec<[f32; 2]>, Vec<[u32; 3]>, Vec<Chart>);
+
 /// [`uv_layout`] with each triangle's chart.
-fn charted(mesh: &BodyMesh) -> (Vec<[f32; 2]>, Vec<[u32; 3]>, Vec<Chart>) {
+fn charted(mesh: &BodyMesh) -> Charted {
     let template = |v: u32| mesh.template(v as usize);
-    let hand_of = hand_sides(mesh);
-    // Each hand's extent at rest across x (along the hand) and z (across it).
-    let mut extent = [(Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)); 2];
-    for (v, side) in hand_of.iter().enumerate() {
-        if let Some(s) = side {
+    let pieces = pieces(mesh);
+    let arms = [0, 1].map(|side| {
+        let points: Vec<Vec3> = (0..pieces.len())
+            .filter(|&v| pieces[v] == Piece::Arm(side))
+            .map(|v| mesh.template(v))
+            .collect();
+        Axis::fit(&points, if side == 0 { Vec3::X } else { Vec3::NEG_X })
+    });
+    // Each hand's extent at rest: x along the hand, y through it, z across it.
+    let mut hand = [(Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)); 2];
+    for (v, piece) in pieces.iter().enumerate() {
+        if let Piece::Hand(s) = *piece {
             let p = mesh.template(v);
-            extent[*s] = (extent[*s].0.min(p), extent[*s].1.max(p));
+            hand[s] = (hand[s].0.min(p), hand[s].1.max(p));
         }
     }
-    let mut vt = Vec::new();
+    // Each corner's point on its chart, in metres: across the chart, then down it.
+    let local = |chart: Chart, p: Vec3, turn: f32| -> Vec2 {
+        match chart {
+            Chart::Body { back } => Vec2::new(if back { -p.x } else { p.x }, -p.y),
+            Chart::Arm { side } => arms[side].unrolled(p, turn),
+            Chart::Hand { side, palm } => {
+                let (lo, hi) = hand[side];
+                // Along the hand down the chart, across it (front to back) across; the palm mirrored, so that
+                // both read as seen from outside.
+                let across = if palm { hi.z - p.z } else { p.z - lo.z };
+                let along = if side == 0 { p.x - lo.x } else { hi.x - p.x };
+                Vec2::new(across, along)
+            }
+            Chart::HandEdge { side, back } => {
+                let (lo, hi) = hand[side];
+                let along = if (side == 0) != back {
+                    p.x - lo.x
+                } else {
+                    hi.x - p.x
+                };
+                Vec2::new(along, hi.y - p.y)
+            }
+        }
+    };
+
+    // Corners keyed by vertex, chart and the turn an arm's angle was moved by to stay beside its triangle.
+    let mut points: Vec<(Chart, Vec2)> = Vec::new();
     // Lookups only: the numbering follows the triangles' order, never the map's.
     let mut index = HashMap::new();
     let mut charts = Vec::with_capacity(mesh.triangles.len());
@@ -73,63 +142,225 @@ fn charted(mesh: &BodyMesh) -> (Vec<[f32; 2]>, Vec<[u32; 3]>, Vec<Chart>) {
         .triangles
         .iter()
         .map(|t| {
-            let [a, b, c] = t.map(template);
-            let normal = (b - a).cross(c - a);
-            let side = hand_of[t[0] as usize]
-                .filter(|&s| t.iter().all(|&v| hand_of[v as usize] == Some(s)));
-            let chart = match side {
-                Some(side) if normal.y.abs() > normal.z.abs() => Chart::Hand {
-                    side,
-                    palm: normal.y < 0.0,
-                },
-                _ => Chart::Body {
-                    back: normal.z < 0.0,
-                },
-            };
+            let corners = t.map(template);
+            let chart = chart_of(t.map(|v| pieces[v as usize]), corners);
             charts.push(chart);
-            t.map(|v| {
-                *index.entry((v, chart)).or_insert_with(|| {
-                    let p = template(v);
-                    vt.push(match chart {
-                        Chart::Body { back } => builtin::uv_of_point(p.to_array(), back),
-                        Chart::Hand { side, palm } => {
-                            let (lo, hi) = extent[side];
-                            let [u0, v0] = HAND_CHARTS[side][usize::from(palm)];
-                            // Along the hand down the chart, across it (front to back) across; the palm
-                            // mirrored, so that both read as seen from outside.
-                            let across = if palm { hi.z - p.z } else { p.z - lo.z };
-                            let along = if side == 0 { p.x - lo.x } else { hi.x - p.x };
-                            [u0 + across * HAND_SCALE, v0 + along * HAND_SCALE]
-                        }
-                    });
-                    (vt.len() - 1) as u32
+            // An arm's triangle across the cut: each corner's angle within half a turn of the triangle's.
+            let centre = corners.iter().sum::<Vec3>() / 3.0;
+            let turns = match chart {
+                Chart::Arm { side } => {
+                    let mid = arms[side].angle(centre);
+                    corners.map(|p| ((mid - arms[side].angle(p)) / TAU).round() as i32)
+                }
+                _ => [0; 3],
+            };
+            [0, 1, 2].map(|k| {
+                let v = t[k];
+                *index.entry((v, chart, turns[k])).or_insert_with(|| {
+                    points.push((chart, local(chart, template(v), turns[k] as f32)));
+                    (points.len() - 1) as u32
                 })
             })
+        })
+        .collect();
+
+    let placed = place(&points);
+    let vt = points
+        .iter()
+        .map(|(chart, p)| {
+            let (origin, scale) = placed[chart];
+            (origin + *p * scale).to_array()
         })
         .collect();
     (vt, ft, charts)
 }
 
-/// Per vertex, the hand it belongs to (0 left, 1 right): its main joint is that wrist or one of its fingers.
-fn hand_sides(mesh: &BodyMesh) -> Vec<Option<usize>> {
+/// The chart of a triangle whose corners belong to `pieces` and lie at `corners` in the template.
+fn chart_of(pieces: [Piece; 3], corners: [Vec3; 3]) -> Chart {
+    let [a, b, c] = corners;
+    let normal = (b - a).cross(c - a);
+    let body = Chart::Body {
+        back: normal.z < 0.0,
+    };
+    if pieces.contains(&Piece::Body) {
+        return body;
+    }
+    let arm = pieces.iter().find_map(|p| match p {
+        Piece::Arm(s) => Some(*s),
+        _ => None,
+    });
+    match (arm, pieces[0]) {
+        // Arm and wrist meet on the arm's chart.
+        (Some(side), _)
+            if pieces
+                .iter()
+                .all(|&p| p == Piece::Arm(side) || p == Piece::Hand(side)) =>
+        {
+            Chart::Arm { side }
+        }
+        (None, Piece::Hand(side)) if pieces.iter().all(|&p| p == pieces[0]) => {
+            if normal.y.abs() > normal.z.abs() {
+                Chart::Hand {
+                    side,
+                    palm: normal.y < 0.0,
+                }
+            } else {
+                Chart::HandEdge {
+                    side,
+                    back: normal.z < 0.0,
+                }
+            }
+        }
+        // The two sides meet (they never do on a body at rest).
+        _ => body,
+    }
+}
+
+/// Where each chart's local metres go in the atlas: its origin and its scale (share of the atlas per metre).
+/// The body's halves stand side by side on the left; the arms and hands fill the column beside them in rows,
+/// all of them smaller alike when they would not fit.
+fn place(points: &[(Chart, Vec2)]) -> HashMap<Chart, (Vec2, f32)> {
+    let mut bounds: HashMap<Chart, (Vec2, Vec2)> = HashMap::new();
+    for &(chart, p) in points {
+        let b = bounds.entry(chart).or_insert((p, p));
+        *b = (b.0.min(p), b.1.max(p));
+    }
+    let size = |c: &Chart| bounds[c].1 - bounds[c].0;
+    let mut placed = HashMap::new();
+    let halves = [false, true].map(|back| Chart::Body { back });
+    let body_size = halves
+        .iter()
+        .filter(|c| bounds.contains_key(c))
+        .fold(Vec2::ZERO, |m, c| m.max(size(c)));
+    // The body's scale: its height fills the atlas at most, its two halves leave room for the column beside them.
+    let others: Vec<Chart> = {
+        let mut v: Vec<Chart> = bounds
+            .keys()
+            .copied()
+            .filter(|c| !halves.contains(c))
+            .collect();
+        v.sort();
+        v
+    };
+    let column_share = if others.is_empty() { 0.0 } else { 0.36 };
+    let s = BODY_SCALE
+        .min((1.0 - 2.0 * MARGIN) / body_size.y.max(1e-6))
+        .min((1.0 - 2.0 * MARGIN - GAP - column_share) / (2.0 * body_size.x).max(1e-6));
+    let mut x = MARGIN;
+    for c in halves {
+        if let Some(&(lo, _)) = bounds.get(&c) {
+            placed.insert(c, (Vec2::new(x, MARGIN) - lo * s, s));
+        }
+        x += body_size.x * s + GAP;
+    }
+    // The column, packed in rows; shrunk until it fits.
+    let left = x;
+    let mut shrink = 1.0f32;
+    loop {
+        let (mut cx, mut cy, mut row) = (left, MARGIN, 0.0f32);
+        let mut column = HashMap::new();
+        for &c in &others {
+            let k = s * c.density() * shrink;
+            let extent = size(&c) * k;
+            if cx + extent.x > 1.0 - MARGIN && cx > left {
+                (cx, cy, row) = (left, cy + row + GAP, 0.0);
+            }
+            column.insert(c, (Vec2::new(cx, cy) - bounds[&c].0 * k, k));
+            cx += extent.x + GAP;
+            row = row.max(extent.y);
+        }
+        if cy + row <= 1.0 - MARGIN || shrink < 0.05 {
+            placed.extend(column);
+            return placed;
+        }
+        shrink *= 0.95;
+    }
+}
+
+/// Per vertex, what it belongs to: an arm or a hand by its main joint, on an SMPL-X skeleton.
+fn pieces(mesh: &BodyMesh) -> Vec<Piece> {
     let n = mesh.positions.len();
     if mesh.layout.joints != SMPLX_JOINTS {
-        return vec![None; n];
+        return vec![Piece::Body; n];
     }
     (0..n)
         .map(|v| {
             let main = mesh.main_joint(v);
-            HANDS
+            if let Some(side) = HANDS
                 .iter()
                 .position(|(wrist, fingers)| main == *wrist || fingers.contains(&main))
+            {
+                Piece::Hand(side)
+            } else if let Some(side) = ARMS.iter().position(|a| a.contains(&main)) {
+                Piece::Arm(side)
+            } else {
+                Piece::Body
+            }
         })
         .collect()
+}
+
+/// A limb's axis at rest and the frame around it that unrolls it.
+struct Axis {
+    centre: Vec3,
+    along: Vec3,
+    up: Vec3,
+    forward: Vec3,
+}
+
+impl Axis {
+    /// The line that best fits `points` (their main direction, pointing like `out`).
+    fn fit(points: &[Vec3], out: Vec3) -> Self {
+        let centre = points.iter().sum::<Vec3>() / points.len().max(1) as f32;
+        // Power iteration on the scatter matrix, from the expected direction.
+        let mut along = out;
+        for _ in 0..16 {
+            let next = points.iter().fold(Vec3::ZERO, |acc, &p| {
+                let d = p - centre;
+                acc + d * d.dot(along)
+            });
+            along = next.try_normalize().unwrap_or(out);
+        }
+        if along.dot(out) < 0.0 {
+            along = -along;
+        }
+        let up = (Vec3::Y - along * along.y)
+            .try_normalize()
+            .unwrap_or(Vec3::Y);
+        let mut forward = along.cross(up);
+        if forward.z < 0.0 {
+            forward = -forward;
+        }
+        Self {
+            centre,
+            along,
+            up,
+            forward,
+        }
+    }
+
+    /// The angle of `p` around the axis: 0 on top, a quarter turn in front, half a turn underneath.
+    fn angle(&self, p: Vec3) -> f32 {
+        let d = p - self.centre;
+        d.dot(self.forward).atan2(d.dot(self.up))
+    }
+
+    /// `p` unrolled, in metres: across by its angle (moved by `turn` turns) times its distance from the axis, down
+    /// by how far along the axis it lies.
+    fn unrolled(&self, p: Vec3, turn: f32) -> Vec2 {
+        let d = p - self.centre;
+        let along = d.dot(self.along);
+        let radius = (d - self.along * along).length();
+        let angle = self.angle(p) + turn * TAU;
+        debug_assert!(angle.abs() <= 2.0 * PI + 1e-3);
+        Vec2::new(angle * radius, along)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use manikin_smplx::LoadOptions;
+    use manikin_smplx::{builtin, LoadOptions};
 
     /// Which chart covers each texel of a `n`² atlas (`usize::MAX` for none; triangles' own texels only).
     fn coverage(
@@ -151,25 +382,29 @@ mod tests {
         covered
     }
 
-    #[test]
-    fn the_hands_get_charts_of_their_own_apart_from_the_body() {
+    fn layout() -> (BodyMesh, Charted) {
         let model = builtin::model(&LoadOptions::default()).unwrap();
         let mesh = BodyMesh::of_model(&model, &[], 0).unwrap();
-        let (vt, ft, charts) = charted(&mesh);
+        let charted = charted(&mesh);
+        (mesh, charted)
+    }
+
+    #[test]
+    fn every_chart_lies_apart_from_the_others() {
+        let (_, (vt, ft, charts)) = layout();
         assert!(vt.iter().flatten().all(|c| (0.0..=1.0).contains(c)));
-        let chart_of = |t: usize| match charts[t] {
-            Chart::Hand { side, palm } => 2 * side + usize::from(palm),
-            Chart::Body { .. } => 4,
-        };
+        let mut kinds: Vec<Chart> = charts.clone();
+        kinds.sort();
+        kinds.dedup();
+        // Front, back, two arms, four hand charts and four hand edges.
+        assert_eq!(kinds.len(), 12, "{kinds:?}");
+        let id = |t: usize| kinds.binary_search(&charts[t]).unwrap();
         let n = 512;
-        let covered = coverage(&vt, &ft, chart_of, n);
-        // No texel is covered by two charts, and none of the body's lies within 8 texels of a hand chart (the
-        // bake's border rings).
+        let covered = coverage(&vt, &ft, id, n);
+        // No texel is covered by two charts, and none of a chart's lies within 16 texels of another chart (the
+        // bake's border rings on either side).
         assert!(covered.iter().all(|c| c.len() <= 1));
-        let hand_texels: Vec<usize> = (0..n * n)
-            .filter(|&i| covered[i].first().is_some_and(|&c| c < 4))
-            .collect();
-        for &i in &hand_texels {
+        for i in (0..n * n).filter(|&i| !covered[i].is_empty()) {
             let (x, y) = ((i % n) as i64, (i / n) as i64);
             for dy in -16..=16 {
                 for dx in -16..=16 {
@@ -178,18 +413,78 @@ mod tests {
                         let c = &covered[v as usize * n + u as usize];
                         assert!(
                             c.is_empty() || *c == covered[i],
-                            "charts {c:?} and {:?} meet at ({u}, {v})",
-                            covered[i]
+                            "charts {:?} and {:?} meet at ({u}, {v})",
+                            c.iter().map(|&k| kinds[k]).collect::<Vec<_>>(),
+                            kinds[covered[i][0]]
                         );
                     }
                 }
             }
         }
-        // Each hand chart holds about as many texels as that side of the hand has area: far more than the
-        // sliver the front/back halves gave it.
-        for chart in 0..4 {
-            let texels = covered.iter().filter(|c| **c == [chart]).count();
-            assert!(texels > 600, "hand chart {chart}: {texels} texels");
+        // Each hand chart holds a patch of texels, not a sliver.
+        for (k, chart) in kinds.iter().enumerate() {
+            let texels = covered.iter().filter(|c| **c == [k]).count();
+            let least = match chart {
+                Chart::HandEdge { .. } => 150,
+                _ => 600,
+            };
+            assert!(texels > least, "{chart:?}: {texels} texels");
         }
+    }
+
+    #[test]
+    fn arms_and_hands_get_as_many_texels_per_area_as_the_body() {
+        let (mesh, (vt, ft, charts)) = layout();
+        // Atlas area per square metre of surface, summed over each kind of chart.
+        let mut density: HashMap<&str, (f32, f32)> = HashMap::new();
+        for (t, tri) in mesh.triangles.iter().enumerate() {
+            let [a, b, c] = tri.map(|v| mesh.template(v as usize));
+            let [p, q, r] = ft[t].map(|i| Vec2::from(vt[i as usize]));
+            let kind = match charts[t] {
+                Chart::Body { .. } => "body",
+                Chart::Arm { .. } => "arm",
+                _ => "hand",
+            };
+            let d = density.entry(kind).or_default();
+            d.0 += 0.5 * (q - p).perp_dot(r - p).abs();
+            d.1 += 0.5 * (b - a).cross(c - a).length();
+        }
+        let ratio = |k: &str| density[k].0 / density[k].1 / (BODY_SCALE * BODY_SCALE);
+        // The body's own halves lose what their sides, seen edge on, leave out; the unrolled arms lose little.
+        assert!(
+            (0.6..1.0).contains(&ratio("body")),
+            "body {}",
+            ratio("body")
+        );
+        assert!((0.8..1.2).contains(&ratio("arm")), "arms {}", ratio("arm"));
+        assert!(ratio("hand") > 0.8, "hands {}", ratio("hand"));
+    }
+
+    #[test]
+    fn the_face_keeps_its_proportions() {
+        let (mesh, (vt, ft, charts)) = layout();
+        let (mut uv, mut rest) = ((Vec2::MAX, Vec2::MIN), (Vec3::MAX, Vec3::MIN));
+        for (t, tri) in mesh.triangles.iter().enumerate() {
+            if charts[t] != (Chart::Body { back: false }) {
+                continue;
+            }
+            for k in 0..3 {
+                let v = tri[k] as usize;
+                let p = mesh.template(v);
+                if mesh.main_joint(v) == crate::bake::HEAD && p.z > 0.0 {
+                    let q = Vec2::from(vt[ft[t][k] as usize]);
+                    uv = (uv.0.min(q), uv.1.max(q));
+                    rest = (rest.0.min(p), rest.1.max(p));
+                }
+            }
+        }
+        let (w, h) = (uv.1 - uv.0).into();
+        let (rw, rh) = ((rest.1 - rest.0).x, (rest.1 - rest.0).y);
+        assert!(
+            ((w / h) / (rw / rh) - 1.0).abs() < 0.01,
+            "{w}×{h} for {rw}×{rh}"
+        );
+        // At 512² the face is about as many texels wide as a photo at 512 px person height shows it.
+        assert!(w * 512.0 > 40.0, "{} texels", w * 512.0);
     }
 }

@@ -668,6 +668,9 @@ pub fn bake_with(
     // With it, how much of the fill it takes: all of it at distance 0, falling to none at `NEARBY_PX` (farther
     // off, a copied pixel of a print is no likelier right than the smooth fill).
     let mut nearby: Vec<Option<(Vec3, f32)>> = vec![None; w * h];
+    // Which views each texel's colour came from (one bit per view), so the fill keeps a view off the vertices
+    // it is excluded from.
+    let mut used = vec![0u64; w * h];
     for (i, &(t, b, _)) in owner.iter().enumerate() {
         if t == u32::MAX {
             continue;
@@ -772,6 +775,7 @@ pub fn bake_with(
                 let weight = facing * facing * trust;
                 acc += c * weight;
                 wsum += weight;
+                used[i] |= 1 << k.min(63);
                 trusted += (facing * facing / FULL_WEIGHT).min(1.0) * trust;
             }
         }
@@ -796,7 +800,14 @@ pub fn bake_with(
         .sum::<f64>();
     match options.fill {
         Fill::Surface => {
-            let filled = surface_fill(nv, triangles, &owner, &colour, &confidence, options);
+            let filled = surface_fill(
+                nv,
+                triangles,
+                &owner,
+                (&colour, &used),
+                &confidence,
+                options,
+            );
             for (i, &(t, b, _)) in owner.iter().enumerate() {
                 let Some(c) = confidence[i].filter(|&c| c < 1.0) else {
                     continue;
@@ -904,15 +915,24 @@ fn grow_rings(colour: &mut [Vec3], known: &mut [bool], w: usize, h: usize, rings
 
 /// The fill over the mesh: per-vertex colours where the views saw enough of a vertex's texels, the mirror
 /// twin's colour where that one was seen, then a smooth (harmonic) continuation along the mesh edges within
-/// each region, and across regions for a region nothing in it was seen.
+/// each region, and across regions for a region nothing in it was seen. A vertex takes no colour from a view
+/// [`BakeOptions::exclude`] keeps off it, even where a texel beside it took that view.
 fn surface_fill(
     nv: usize,
     triangles: &[[u32; 3]],
     owner: &[(u32, [f32; 3], f32)],
-    colour: &[Vec3],
+    (colour, used): (&[Vec3], &[u64]),
     confidence: &[Option<f32>],
     options: &BakeOptions,
 ) -> Vec<Vec3> {
+    // A view excluded from vertex `v` (the texel took it where its other corners allow it).
+    let kept_off = |v: usize, used: u64| {
+        options
+            .exclude
+            .iter()
+            .enumerate()
+            .any(|(k, ex)| used & (1 << k.min(63)) != 0 && ex.get(v).copied().unwrap_or(false))
+    };
     // Seen colour per vertex from the texels around it.
     let mut acc = vec![Vec3::ZERO; nv];
     let mut weight = vec![0.0f32; nv];
@@ -921,6 +941,9 @@ fn surface_fill(
             continue;
         };
         for (&v, bk) in triangles[t as usize].iter().zip(b) {
+            if kept_off(v as usize, used[i]) {
+                continue;
+            }
             let wk = c * bk.max(0.0);
             acc[v as usize] += colour[i] * wk;
             weight[v as usize] += wk;
