@@ -74,7 +74,8 @@ const TWIN_DISTANCE: f32 = 0.01;
 
 /// The [`BakeOptions`] for `mesh` baked from the views `[front, back]` in that order: the default trust and
 /// surface fill, with each vertex's main joint as its part (so a limb across the body is an occlusion edge),
-/// regions for the crown, hands and feet, mirror twins for the arms and legs, and (for a
+/// regions for the crown, hands and feet (the unseen surface of a hand or a foot of one colour, the median of what
+/// the views saw of it), mirror twins for the arms and legs, and (for a
 /// [`BackSource::Predicted`] back) the back view kept off the back of the head. A mesh whose skeleton is not
 /// SMPL-X's 55 joints gets the defaults alone.
 ///
@@ -168,6 +169,12 @@ pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
         mirror,
         parts: dominant.iter().map(|&j| part_of(j)).collect(),
         regions,
+        uniform: vec![
+            region::LEFT_HAND,
+            region::RIGHT_HAND,
+            region::LEFT_FOOT,
+            region::RIGHT_FOOT,
+        ],
         ..BakeOptions::default()
     }
 }

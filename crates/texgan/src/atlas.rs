@@ -124,6 +124,10 @@ pub struct BakeOptions {
     /// Per vertex, the region it belongs to: the fill reaches a vertex only from seen vertices of its own
     /// region (a region no view sees is filled from everything around it). Empty: one region.
     pub regions: Vec<u16>,
+    /// Regions (values of `regions`) whose unseen surface takes one colour, the median of what the views saw of
+    /// the region, instead of the smooth fill: a hand or a shoe is of one colour where it is not seen, and a
+    /// few wrong samples on it (a ball held in the hand) must not spread over it.
+    pub uniform: Vec<u16>,
     /// Per view (in the order of the views), the limbs its image shows where they are ([`Limb`]); needs
     /// `parts`. Empty: the body baked onto alone says where its limbs are.
     pub limbs: Vec<Vec<Limb>>,
@@ -141,6 +145,7 @@ impl Default for BakeOptions {
             mirror: Vec::new(),
             parts: Vec::new(),
             regions: Vec::new(),
+            uniform: Vec::new(),
             limbs: Vec::new(),
         }
     }
@@ -1034,6 +1039,25 @@ fn surface_fill(
             break;
         }
     }
+    // Uniform regions: the median of their seen vertices' colours (per channel) wherever they were not seen.
+    for &r in &options.uniform {
+        let mut seen_colours: Vec<Vec3> = (0..nv)
+            .filter(|&v| seen[v] && region(v) == r)
+            .map(|v| value[v])
+            .collect();
+        if seen_colours.is_empty() {
+            continue;
+        }
+        let median = Vec3::from_array([0, 1, 2].map(|c| {
+            let mid = seen_colours.len() / 2;
+            seen_colours
+                .select_nth_unstable_by(mid, |a, b| a[c].total_cmp(&b[c]))
+                .1[c]
+        }));
+        for v in (0..nv).filter(|&v| !fixed[v] && region(v) == r) {
+            value[v] = median;
+        }
+    }
     value
 }
 
@@ -1100,6 +1124,47 @@ mod tests {
             "the fill runs red to blue"
         );
         assert!(atlas.seen < 0.8 && atlas.fill_share > 0.2);
+    }
+
+    #[test]
+    fn a_uniform_region_takes_the_median_of_what_was_seen_of_it() {
+        // The left third seen: mostly skin, a stripe of something held in the hand at the unseen side's edge.
+        let (p, t, uv) = strip(30);
+        let frame = Frame {
+            x0: -1.2,
+            y0: 1.2,
+            span: 2.4,
+            size: 120,
+        };
+        let img = RgbaImage::from_fn(120, 120, |x, _| match x {
+            0..30 => Rgba([220, 170, 140, 255]),
+            30..43 => Rgba([40, 30, 20, 255]),
+            _ => Rgba([0, 0, 0, 0]),
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &img,
+            frame,
+        }];
+        let bake_at = |uniform: Vec<u16>| {
+            let options = BakeOptions {
+                uniform,
+                ..BakeOptions::default()
+            };
+            bake_with(&p, &t, &uv, &t, &views, 60, 8, &options).unwrap()
+        };
+        let smooth = bake_at(Vec::new());
+        let uniform = bake_at(vec![0]);
+        let red = |a: &Atlas, x: u32| i32::from(a.image.get_pixel(x, 4).0[0]);
+        // The smooth fill continues the dark stripe over the unseen part; the uniform region is skin there.
+        assert!(red(&smooth, 50) < 100, "{}", red(&smooth, 50));
+        assert!(
+            (red(&uniform, 50) - 220).abs() <= 2,
+            "{}",
+            red(&uniform, 50)
+        );
+        // What was seen is kept.
+        assert!((red(&uniform, 5) - 220).abs() <= 2 && red(&uniform, 18) < 60);
     }
 
     #[test]
