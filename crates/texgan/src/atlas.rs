@@ -100,7 +100,8 @@ pub struct BakeOptions {
     /// surface, and what the photo shows there is the mask's business ([`BakeOptions::mask_erosion`]).
     pub edge_margin: f32,
     /// How far the view's mask (alpha > 0) is eroded, as a fraction of the view's side: pixels this close to
-    /// the background are not used (a mask edge holds some background). 0 turns it off.
+    /// the background are not used (a mask edge holds some background), unless their colour is the colour two
+    /// pixels further in (then they show the surface, not a blend with the background). 0 turns it off.
     pub mask_erosion: f32,
     /// Each view is shifted by up to this (fraction of its side) to where the body's outline best meets the
     /// view's mask (largest intersection over union, to a tenth of a pixel): a fitted body sits a pixel or two
@@ -193,6 +194,10 @@ const CONF_FULL: f32 = 0.02;
 /// A refused sample's texel takes the nearest trusted pixel of its surface in proportion to how near it is,
 /// down to nothing this far (pixels of the view, over the surface in 3-D).
 const NEARBY_PX: f32 = 7.0;
+/// How many pixels inwards a mask's rim pixel is compared with what lies inside it, and how close (0–255, each
+/// channel) its colour must be to count as the surface rather than a blend with the background.
+const RIM_LOOK: usize = 2;
+const RIM_AGREE: f32 = 12.0;
 
 /// The 2 × 2 pixels a bilinear sample at `p` reads, with their weights.
 fn footprint(p: Vec2) -> [(i64, i64, f32); 4] {
@@ -344,17 +349,50 @@ fn view_buffers(
     }
     chamfer(&mut to_edge, n);
     chamfer(&mut to_hole, n);
-    let trust = to_edge
-        .iter()
-        .zip(&to_hole)
-        .map(|(&e, &h)| {
+    let colour = |i: usize| {
+        let (x, y) = ((i % n) as u32, (i / n) as u32);
+        if x < v.image.width() && y < v.image.height() {
+            let [r, g, b, _] = v.image.get_pixel(x, y).0;
+            Vec3::new(f32::from(r), f32::from(g), f32::from(b))
+        } else {
+            Vec3::ZERO
+        }
+    };
+    // A rim pixel whose colour continues the surface just inside it holds no background: the pixel
+    // `RIM_LOOK` steps inwards (up the distance to the background) shows the same colour.
+    let continues_inside = |i: usize| {
+        let mut j = i;
+        for _ in 0..RIM_LOOK {
+            let (x, y) = ((j % n) as i64, (j / n) as i64);
+            let next = (-1..=1)
+                .flat_map(|dy| (-1..=1).map(move |dx| (x + dx, y + dy)))
+                .filter(|&(a, b)| a >= 0 && b >= 0 && a < n as i64 && b < n as i64)
+                .map(|(a, b)| b as usize * n + a as usize)
+                .max_by(|&a, &b| to_hole[a].total_cmp(&to_hole[b]));
+            match next {
+                Some(k) if to_hole[k] > to_hole[j] => j = k,
+                _ => break,
+            }
+        }
+        j != i
+            && to_hole[j] > erosion.max(0.5)
+            && (colour(i) - colour(j)).abs().max_element() <= RIM_AGREE
+    };
+    let trust = (0..n * n)
+        .map(|i| {
+            let (e, h) = (to_edge[i], to_hole[i]);
             let band = if margin < 0.5 {
                 1.0
             } else {
                 (e / margin).min(1.0)
             };
-            // The pixels next to the background are 1 px from it: erosion by k pixels drops those up to k.
-            let inside = if h > erosion.max(0.5) { 1.0 } else { 0.0 };
+            // The pixels next to the background are 1 px from it: erosion by k pixels drops those up to k,
+            // unless they show what lies inside them.
+            let inside = if h > erosion.max(0.5) || (h > 0.0 && continues_inside(i)) {
+                1.0
+            } else {
+                0.0
+            };
             band * inside
         })
         .collect::<Vec<f32>>();
@@ -1396,18 +1434,20 @@ mod tests {
 
     #[test]
     fn the_outline_against_the_background_is_left_to_the_mask() {
-        // A square facing the front (pixels 40 to 360 of the view), a red rim of 4 px along its left side.
+        // A square facing the front (pixels 40 to 360 of the view), a red rim of 4 px along its left side; its
+        // outermost pixel column either red too or, as in a photo, blended with the blue background.
         let (p, t, vt, frame) = square_in_view();
-        let photo = |alpha_outside: u8| {
+        let photo = |alpha_outside: u8, blended: bool| {
             RgbaImage::from_fn(400, 400, |x, _| match x {
                 0..40 => Rgba([0, 0, 255, alpha_outside]),
+                40 if blended => Rgba([128, 0, 128, 255]),
                 40..44 => Rgba([255, 0, 0, 255]),
                 _ => Rgba([0, 255, 0, 255]),
             })
         };
         // The photo's person reaches past the square's outline (a fit a little thin): the outline's texels
         // take their own pixels, with full trust, and nothing of the blue beyond.
-        let wide = photo(255);
+        let wide = photo(255, false);
         let views = [Projected {
             view: View::Front,
             image: &wide,
@@ -1418,21 +1458,33 @@ mod tests {
         assert_eq!(atlas.confidence[i], Some(1.0));
         let [r, g, _, _] = atlas.image.get_pixel(0, 100).0;
         assert!(r > 200 && g < 40, "{:?}", atlas.image.get_pixel(0, 100).0);
-        // The mask ends at the outline: its eroded rim (1.5 px here) gives nothing.
-        let tight = photo(0);
-        let views = [Projected {
-            view: View::Front,
-            image: &tight,
-            frame,
-        }];
+        // The mask ends at the outline: its eroded rim (1.5 px here) gives nothing where it blends in the
+        // background, and its own colour where it shows what lies inside it.
         let eroded = BakeOptions {
             mask_erosion: 1.5 / 400.0,
             ..BakeOptions::default()
         };
-        let atlas = bake_with(&p, &t, &vt, &t, &views, 200, 200, &eroded).unwrap();
+        let bake_tight = |blended: bool| {
+            let tight = photo(0, blended);
+            let views = [Projected {
+                view: View::Front,
+                image: &tight,
+                frame,
+            }];
+            bake_with(&p, &t, &vt, &t, &views, 200, 200, &eroded).unwrap()
+        };
+        let atlas = bake_tight(true);
         assert!(
             atlas.confidence[i].unwrap() < 1.0,
-            "the mask's rim is refused"
+            "the mask's blended rim is refused"
         );
+        let atlas = bake_tight(false);
+        assert_eq!(
+            atlas.confidence[i],
+            Some(1.0),
+            "a rim that continues inside is kept"
+        );
+        let [r, g, b, _] = atlas.image.get_pixel(0, 100).0;
+        assert!(r > 250 && g < 5 && b < 5, "{:?}", [r, g, b]);
     }
 }
