@@ -96,8 +96,10 @@ pub fn decode(
 }
 
 /// The squares the detector looks at: the whole photo letterboxed (centred in a square of its longer side),
-/// and for a photo wider or taller than 1.2 : 1 also squares of its shorter side stepping half a side along
-/// the longer one, so that people in a group photo are not too small for the detector.
+/// and for a photo wider or taller than 3 : 2 also squares of its shorter side stepping half a side along
+/// the longer one, so that people in a group photo are not too small for the detector. A 4 : 3 photo gets the
+/// letterbox alone, as in MediaPipe: its squares would show people only a third larger, for three times the
+/// detector's work.
 pub fn windows(width: u32, height: u32) -> Vec<Roi> {
     let (w, h) = (width as f32, height as f32);
     let (long, short) = (w.max(h), w.min(h));
@@ -106,7 +108,7 @@ pub fn windows(width: u32, height: u32) -> Vec<Roi> {
         side: long,
         rotation: 0.0,
     }];
-    if long > 1.2 * short {
+    if long > 1.5 * short {
         let steps = ((long - short) / (short / 2.0)).ceil() as usize;
         for i in 0..=steps {
             let c = short / 2.0 + (long - short) * i as f32 / steps as f32;
@@ -208,6 +210,8 @@ mod tests {
     #[test]
     fn a_wide_photo_gets_square_windows_across_it() {
         assert_eq!(windows(500, 500).len(), 1);
+        assert_eq!(windows(1024, 768).len(), 1);
+        assert_eq!(windows(3024, 4032).len(), 1);
         let w = windows(1000, 400);
         assert_eq!(w.len(), 5);
         assert_eq!((w[1].center, w[1].side), ([200.0, 200.0], 400.0));
