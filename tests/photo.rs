@@ -590,8 +590,8 @@ fn a_real_photo_alone_makes_an_avatar() {
     let beta = largest_beta(&avatar);
     assert!(beta <= 3.0, "|β| {beta}");
     // The bake keeps the predicted back off the back of the head and trusts no view at depth and mask edges:
-    // 0.76 of the layout seen (0.75 through one weak-perspective frame; 0.83 with the plain projection,
-    // `BakeOptions::plain`, of then).
+    // 0.73 of the layout seen since the arms are unrolled, their top and underside no longer slivers (0.76
+    // before; 0.81 with the plain projection, `BakeOptions::plain`).
     assert!(
         avatar.summary.texture_seen > 0.6,
         "{}",
@@ -601,14 +601,16 @@ fn a_real_photo_alone_makes_an_avatar() {
         .summary
         .front_reprojection
         .expect("a front to compare");
-    // 25.6 dB / 0.944 since the bake draws the body through the fit's own camera, keeps the rest off the
-    // photo's forearms and hands, and the hands have atlas charts of their own (2026-12-22). Before, one
+    // 27.5 dB / 0.967 since the atlas has one scale across and down (twice the face's texels across) with the
+    // arms unrolled, and the hands' unseen surface takes the median of what was seen of them (2026-12-22; 25.6 /
+    // 0.944 before). Since the same day the bake draws the body through the fit's own camera, keeps the rest off
+    // the photo's forearms and hands, and the hands have atlas charts of their own. Before, one
     // weak-perspective frame put the forearm held up before the chest 8–11 px below the photo's; the torso
     // took the photo's forearm there, which redrew the photo well (26.7 dB / 0.938) while the avatar wore the
     // forearm on its chest. (26.4 / 0.929 before the front end read MediaPipe's landmarks; 24.0 / 0.897 before
     // refused samples borrowed their surface's nearest trusted pixel and the outline fit replaced the bake's
     // own shift.)
-    assert!(redrawn.psnr > 25.0 && redrawn.ssim > 0.93, "{redrawn:?}");
+    assert!(redrawn.psnr > 27.0 && redrawn.ssim > 0.96, "{redrawn:?}");
     println!("basketball1.png: {fit:?}, |β| {beta:.2}, redrawn front {redrawn:?}");
 }
 
