@@ -341,6 +341,16 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
                 plain.image.save(format!("{dir}/plain{tag}.png")).unwrap();
                 ruled.image.save(format!("{dir}/ruled{tag}.png")).unwrap();
                 front.save(format!("{dir}/front{tag}.png")).unwrap();
+                let mut truth_image = RgbaImage::new(ATLAS, ATLAS);
+                for (i, t) in truth.iter().enumerate() {
+                    let c = t.round().as_uvec3();
+                    truth_image.put_pixel(
+                        i as u32 % ATLAS,
+                        i as u32 / ATLAS,
+                        image::Rgba([c.x as u8, c.y as u8, c.z as u8, 255]),
+                    );
+                }
+                truth_image.save(format!("{dir}/truth{tag}.png")).unwrap();
             }
             if views == Views::MisfitPhotoRim {
                 continue; // the labels' backdrop would read as labels; the misfit views count them
