@@ -591,7 +591,7 @@ fn a_real_photo_alone_makes_an_avatar() {
     assert!(beta <= 3.0, "|β| {beta}");
     // The bake keeps the predicted back off the back of the head and trusts no view at depth and mask edges:
     // 0.73 of the layout seen since the arms are unrolled, their top and underside no longer slivers (0.76
-    // before; 0.81 with the plain projection, `BakeOptions::plain`).
+    // before; 0.81 with the plain projection, `BakeOptions::plain`, on the unrolled layout).
     assert!(
         avatar.summary.texture_seen > 0.6,
         "{}",
@@ -602,9 +602,9 @@ fn a_real_photo_alone_makes_an_avatar() {
         .front_reprojection
         .expect("a front to compare");
     // 27.5 dB / 0.967 since the atlas has one scale across and down (twice the face's texels across) with the
-    // arms unrolled, and the hands' unseen surface takes the median of what was seen of them (2026-12-22; 25.6 /
-    // 0.944 before). Since the same day the bake draws the body through the fit's own camera, keeps the rest off
-    // the photo's forearms and hands, and the hands have atlas charts of their own. Before, one
+    // arms unrolled, and the hands' unseen surface takes the median of what was seen of them. 25.6 / 0.944
+    // before that, with the bake drawing the body through the fit's own camera, keeping the rest off the photo's
+    // forearms and hands, and the hands on charts of their own (all of it 2026-12-22). Before, one
     // weak-perspective frame put the forearm held up before the chest 8–11 px below the photo's; the torso
     // took the photo's forearm there, which redrew the photo well (26.7 dB / 0.938) while the avatar wore the
     // forearm on its chest. (26.4 / 0.929 before the front end read MediaPipe's landmarks; 24.0 / 0.897 before

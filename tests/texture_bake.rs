@@ -44,6 +44,12 @@ fn texel_points(mesh: &BodyMesh, vt: &[[f32; 2]], ft: &[[u32; 3]]) -> Vec<Option
     out
 }
 
+/// An opaque pixel of an RGB colour (0–255).
+fn rgba(c: Vec3) -> image::Rgba<u8> {
+    let c = c.round().clamp(Vec3::ZERO, Vec3::splat(255.0));
+    image::Rgba([c.x as u8, c.y as u8, c.z as u8, 255])
+}
+
 fn rgb(img: &RgbaImage, i: usize) -> Vec3 {
     let p = img.get_pixel(i as u32 % ATLAS, i as u32 / ATLAS).0;
     Vec3::new(f32::from(p[0]), f32::from(p[1]), f32::from(p[2]))
@@ -318,9 +324,7 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
             let mut perfect_fill = ruled.image.clone();
             for (i, t) in truth.iter().enumerate() {
                 if body(i) && conf(i) == 0.0 {
-                    let c = t.round().as_uvec3();
-                    let p = image::Rgba([c.x as u8, c.y as u8, c.z as u8, 255]);
-                    perfect_fill.put_pixel(i as u32 % ATLAS, i as u32 / ATLAS, p);
+                    perfect_fill.put_pixel(i as u32 % ATLAS, i as u32 / ATLAS, rgba(*t));
                 }
             }
             let (db_perfect, _) = psnr_over(&perfect_fill, &truth, body);
@@ -343,12 +347,7 @@ fn the_body_rules_bake_what_is_seen_and_fill_the_rest_over_the_surface() {
                 front.save(format!("{dir}/front{tag}.png")).unwrap();
                 let mut truth_image = RgbaImage::new(ATLAS, ATLAS);
                 for (i, t) in truth.iter().enumerate() {
-                    let c = t.round().as_uvec3();
-                    truth_image.put_pixel(
-                        i as u32 % ATLAS,
-                        i as u32 / ATLAS,
-                        image::Rgba([c.x as u8, c.y as u8, c.z as u8, 255]),
-                    );
+                    truth_image.put_pixel(i as u32 % ATLAS, i as u32 / ATLAS, rgba(*t));
                 }
                 truth_image.save(format!("{dir}/truth{tag}.png")).unwrap();
             }

@@ -3,7 +3,7 @@
 //! get charts of their own for their backs, palms and edges.
 
 use std::collections::HashMap;
-use std::f32::consts::{PI, TAU};
+use std::f32::consts::TAU;
 
 use glam::{Vec2, Vec3};
 
@@ -12,16 +12,18 @@ use crate::bake::{
 };
 use crate::BodyMesh;
 
-/// SMPL-X's wrists and finger joints, left then right (a mesh of any other skeleton has no hand charts).
+/// SMPL-X's wrists and finger joints, left then right (a mesh of any other skeleton has no arm or hand charts).
 const HANDS: [(usize, std::ops::Range<usize>); 2] = [(L_WRIST, L_HAND), (R_WRIST, R_HAND)];
 /// SMPL-X's upper arm and forearm joints, left then right.
 const ARMS: [[usize; 2]; 2] = [[L_SHOULDER, L_ELBOW], [R_SHOULDER, R_ELBOW]];
 
-/// The body's scale: a share of the atlas's side per metre, the same across and down (a 1.90 m column
-/// fills the atlas's height).
+/// The body's scale at most: a share of the atlas's side per metre, the same across and down (a taller body, or
+/// one too wide for its halves beside the column, is laid out smaller).
 const BODY_SCALE: f32 = 1.0 / 1.9;
-/// The hands' scale against the body's: fingers are small and the photo shows them large.
+/// The hands' scale against the body's: a little finer, for fingers a few texels thick.
 const HAND_DENSITY: f32 = 1.1;
+/// The share of the atlas's width kept for the column of arm and hand charts beside the body's halves.
+const COLUMN: f32 = 0.36;
 /// Empty atlas between two charts: 20 texels of a 512² atlas, room for the bake's border rings on both sides.
 const GAP: f32 = 0.04;
 /// Empty atlas around the edge.
@@ -34,7 +36,7 @@ enum Chart {
     Body { back: bool },
     /// An arm (0 left, 1 right), unrolled around its axis with the cut along its underside.
     Arm { side: usize },
-    /// The back of a hand (`palm` false) or its palm.
+    /// The back of a hand (`palm` false) or its palm, left (0) or right (1).
     Hand { side: usize, palm: bool },
     /// A hand's edges (thumb, little finger, fingertips) that face forwards (`back` false) or back.
     HandEdge { side: usize, back: bool },
@@ -115,8 +117,8 @@ fn charted(mesh: &BodyMesh) -> Charted {
             Chart::Arm { side } => arms[side].unrolled(p, turn),
             Chart::Hand { side, palm } => {
                 let (lo, hi) = hand[side];
-                // Along the hand down the chart, across it (front to back) across; the palm mirrored, so that
-                // both read as seen from outside.
+                // Along the hand down the chart, across it (front to back) across; the palm mirrored against
+                // the back of the hand.
                 let across = if palm { hi.z - p.z } else { p.z - lo.z };
                 let along = if side == 0 { p.x - lo.x } else { hi.x - p.x };
                 Vec2::new(across, along)
@@ -133,9 +135,10 @@ fn charted(mesh: &BodyMesh) -> Charted {
         }
     };
 
-    // Corners keyed by vertex, chart and the turn an arm's angle was moved by to stay beside its triangle.
+    // Each UV's chart and point on it, in metres.
     let mut points: Vec<(Chart, Vec2)> = Vec::new();
-    // Lookups only: the numbering follows the triangles' order, never the map's.
+    // A UV per vertex, chart and the turns an arm's angle was moved by to stay beside its triangle. Lookups only:
+    // the numbering follows the triangles' order, never the map's.
     let mut index = HashMap::new();
     let mut charts = Vec::with_capacity(mesh.triangles.len());
     let ft = mesh
@@ -242,7 +245,7 @@ fn place(points: &[(Chart, Vec2)]) -> HashMap<Chart, (Vec2, f32)> {
         v.sort();
         v
     };
-    let column_share = if others.is_empty() { 0.0 } else { 0.36 };
+    let column_share = if others.is_empty() { 0.0 } else { COLUMN };
     let s = BODY_SCALE
         .min((1.0 - 2.0 * MARGIN) / body_size.y.max(1e-6))
         .min((1.0 - 2.0 * MARGIN - GAP - column_share) / (2.0 * body_size.x).max(1e-6));
@@ -253,11 +256,11 @@ fn place(points: &[(Chart, Vec2)]) -> HashMap<Chart, (Vec2, f32)> {
         }
         x += body_size.x * s + GAP;
     }
-    // The column, packed in rows; shrunk until it fits.
+    // The column, packed in rows; shrunk until it fits in height and width.
     let left = x;
     let mut shrink = 1.0f32;
     loop {
-        let (mut cx, mut cy, mut row) = (left, MARGIN, 0.0f32);
+        let (mut cx, mut cy, mut row, mut right) = (left, MARGIN, 0.0f32, left);
         let mut column = HashMap::new();
         for &c in &others {
             let k = s * c.density() * shrink;
@@ -266,10 +269,13 @@ fn place(points: &[(Chart, Vec2)]) -> HashMap<Chart, (Vec2, f32)> {
                 (cx, cy, row) = (left, cy + row + GAP, 0.0);
             }
             column.insert(c, (Vec2::new(cx, cy) - bounds[&c].0 * k, k));
+            right = right.max(cx + extent.x);
             cx += extent.x + GAP;
             row = row.max(extent.y);
         }
-        if cy + row <= 1.0 - MARGIN || shrink < 0.05 {
+        let fits = cy + row <= 1.0 - MARGIN && right <= 1.0 - MARGIN;
+        // Past a hundredfold shrink the charts are degenerate (nothing but zero-sized ones is left to place).
+        if fits || shrink < 0.01 {
             placed.extend(column);
             return placed;
         }
@@ -300,12 +306,15 @@ fn pieces(mesh: &BodyMesh) -> Vec<Piece> {
         .collect()
 }
 
-/// A limb's axis at rest and the frame around it that unrolls it.
+/// A limb's axis at rest and the cylinder around it that unrolls it.
 struct Axis {
     centre: Vec3,
     along: Vec3,
     up: Vec3,
     forward: Vec3,
+    /// The limb's median distance from the axis: one radius for the whole cylinder, so the unrolled chart never
+    /// folds where the limb narrows.
+    radius: f32,
 }
 
 impl Axis {
@@ -326,16 +335,31 @@ impl Axis {
         }
         let up = (Vec3::Y - along * along.y)
             .try_normalize()
-            .unwrap_or(Vec3::Y);
+            .unwrap_or_else(|| along.any_orthonormal_vector());
         let mut forward = along.cross(up);
         if forward.z < 0.0 {
             forward = -forward;
         }
+        let mut radii: Vec<f32> = points
+            .iter()
+            .map(|&p| {
+                let d = p - centre;
+                (d - along * d.dot(along)).length()
+            })
+            .filter(|r| r.is_finite())
+            .collect();
+        let radius = if radii.is_empty() {
+            0.0
+        } else {
+            let mid = radii.len() / 2;
+            *radii.select_nth_unstable_by(mid, f32::total_cmp).1
+        };
         Self {
             centre,
             along,
             up,
             forward,
+            radius,
         }
     }
 
@@ -345,15 +369,11 @@ impl Axis {
         d.dot(self.forward).atan2(d.dot(self.up))
     }
 
-    /// `p` unrolled, in metres: across by its angle (moved by `turn` turns) times its distance from the axis, down
-    /// by how far along the axis it lies.
+    /// `p` unrolled, in metres: across by its angle (moved by `turn` turns) on the cylinder, down by how far along
+    /// the axis it lies.
     fn unrolled(&self, p: Vec3, turn: f32) -> Vec2 {
-        let d = p - self.centre;
-        let along = d.dot(self.along);
-        let radius = (d - self.along * along).length();
-        let angle = self.angle(p) + turn * TAU;
-        debug_assert!(angle.abs() <= 2.0 * PI + 1e-3);
-        Vec2::new(angle * radius, along)
+        let along = (p - self.centre).dot(self.along);
+        Vec2::new((self.angle(p) + turn * TAU) * self.radius, along)
     }
 }
 
@@ -421,7 +441,7 @@ mod tests {
                 }
             }
         }
-        // Each hand chart holds a patch of texels, not a sliver.
+        // Each chart holds a patch of texels, not a sliver.
         for (k, chart) in kinds.iter().enumerate() {
             let texels = covered.iter().filter(|c| **c == [k]).count();
             let least = match chart {
@@ -429,6 +449,34 @@ mod tests {
                 _ => 600,
             };
             assert!(texels > least, "{chart:?}: {texels} texels");
+        }
+    }
+
+    #[test]
+    fn the_body_and_arm_charts_never_fold_over_themselves() {
+        let (mesh, (vt, ft, charts)) = layout();
+        // Within one chart every triangle keeps its turning sense (a fold flips some); the halves of the body
+        // and the arms, whose charts are maps of their surface, have none flipped.
+        let mut senses: HashMap<Chart, [usize; 2]> = HashMap::new();
+        for (t, uv) in ft.iter().enumerate() {
+            if matches!(charts[t], Chart::Hand { .. } | Chart::HandEdge { .. }) {
+                continue;
+            }
+            let [p, q, r] = uv.map(|i| Vec2::from(vt[i as usize]));
+            let area = (q - p).perp_dot(r - p);
+            let [a, b, c] = mesh.triangles[t].map(|v| mesh.template(v as usize));
+            // Slivers seen edge on at the halves' rims have no sense to speak of.
+            if area.abs() < 1e-9 || (b - a).cross(c - a).length() < 1e-9 {
+                continue;
+            }
+            senses.entry(charts[t]).or_default()[usize::from(area > 0.0)] += 1;
+        }
+        assert_eq!(senses.len(), 4, "{senses:?}");
+        for (chart, [negative, positive]) in senses {
+            assert!(
+                negative.min(positive) == 0,
+                "{chart:?}: {negative} one way, {positive} the other"
+            );
         }
     }
 

@@ -88,7 +88,7 @@ impl Limb {
 }
 
 /// What a bake trusts and how it fills the rest. The per-vertex hints (`exclude`, `mirror`, `parts`,
-/// `regions`) are empty by default; the body assembly knows which vertices are heads, hands and limbs and sets
+/// `regions`, with `uniform` naming regions) are empty by default; the body assembly knows which vertices are heads, hands and limbs and sets
 /// them (`manikin_avatar::bake::bake_options`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct BakeOptions {
@@ -101,7 +101,8 @@ pub struct BakeOptions {
     pub edge_margin: f32,
     /// How far the view's mask (alpha > 0) is eroded, as a fraction of the view's side: pixels this close to
     /// the background are not used (a mask edge holds some background), unless their colour is the colour two
-    /// pixels further in (then they show the surface, not a blend with the background). 0 turns it off.
+    /// pixels further in and beyond the erosion (then they show the surface, not a blend with the background).
+    /// 0 turns it off.
     pub mask_erosion: f32,
     /// Each view is shifted by up to this (fraction of its side) to where the body's outline best meets the
     /// view's mask (largest intersection over union, to a tenth of a pixel): a fitted body sits a pixel or two
@@ -127,7 +128,8 @@ pub struct BakeOptions {
     pub regions: Vec<u16>,
     /// Regions (values of `regions`) whose unseen surface takes one colour, the median of what the views saw of
     /// the region, instead of the smooth fill: a hand or a shoe is of one colour where it is not seen, and a
-    /// few wrong samples on it (a ball held in the hand) must not spread over it.
+    /// few wrong samples on it (a ball held in the hand) must not spread over it. A vertex that took its mirror
+    /// twin's colour keeps it; a region nothing saw keeps the smooth fill.
     pub uniform: Vec<u16>,
     /// Per view (in the order of the views), the limbs its image shows where they are ([`Limb`]); needs
     /// `parts`. Empty: the body baked onto alone says where its limbs are.
@@ -198,6 +200,14 @@ const NEARBY_PX: f32 = 7.0;
 /// channel) its colour must be to count as the surface rather than a blend with the background.
 const RIM_LOOK: usize = 2;
 const RIM_AGREE: f32 = 12.0;
+
+/// Views one bake takes: each texel records which views coloured it in one bit apiece.
+const MAX_VIEWS: usize = 64;
+
+/// View `k`'s bit in a texel's record of the views that coloured it.
+fn view_bit(k: usize) -> u64 {
+    1 << k
+}
 
 /// The 2 × 2 pixels a bilinear sample at `p` reads, with their weights.
 fn footprint(p: Vec2) -> [(i64, i64, f32); 4] {
@@ -642,6 +652,9 @@ pub fn bake_with(
         return Err(Error::MeshShape("atlas triangles, UV triangles and UVs"));
     }
     let per_vertex = |len: usize| len == 0 || len == nv;
+    if views.len() > MAX_VIEWS {
+        return Err(Error::MeshShape("at most 64 views"));
+    }
     if options.exclude.len() > views.len()
         || options.exclude.iter().any(|e| !per_vertex(e.len()))
         || !per_vertex(options.mirror.len())
@@ -818,7 +831,7 @@ pub fn bake_with(
                 let weight = facing * facing * trust;
                 acc += c * weight;
                 wsum += weight;
-                used[i] |= 1 << k.min(63);
+                used[i] |= view_bit(k);
                 trusted += (facing * facing / FULL_WEIGHT).min(1.0) * trust;
             }
         }
@@ -974,7 +987,7 @@ fn surface_fill(
             .exclude
             .iter()
             .enumerate()
-            .any(|(k, ex)| used & (1 << k.min(63)) != 0 && ex.get(v).copied().unwrap_or(false))
+            .any(|(k, ex)| used & view_bit(k) != 0 && ex.get(v).copied().unwrap_or(false))
     };
     // Seen colour per vertex from the texels around it.
     let mut acc = vec![Vec3::ZERO; nv];
@@ -1008,6 +1021,30 @@ fn surface_fill(
             }
         }
     }
+    let region = |v: usize| options.regions.get(v).copied().unwrap_or(0);
+    // Uniform regions: the median of their seen vertices' colours (per channel) wherever they were not seen,
+    // fixed before the smooth fill so that the regions around them continue the median.
+    for &r in &options.uniform {
+        let mut seen_colours: Vec<Vec3> = (0..nv)
+            .filter(|&v| seen[v] && region(v) == r)
+            .map(|v| value[v])
+            .collect();
+        if seen_colours.is_empty() {
+            continue;
+        }
+        let mid = seen_colours.len() / 2;
+        let median = Vec3::from_array([0, 1, 2].map(|c| {
+            seen_colours
+                .select_nth_unstable_by(mid, |a, b| a[c].total_cmp(&b[c]))
+                .1[c]
+        }));
+        for v in 0..nv {
+            if !fixed[v] && region(v) == r {
+                value[v] = median;
+                fixed[v] = true;
+            }
+        }
+    }
     // The mesh's edge graph (compressed rows).
     let mut degree = vec![0usize; nv + 1];
     for t in triangles {
@@ -1030,7 +1067,6 @@ fn surface_fill(
         }
     }
     let around = |v: usize| &neighbours[degree[v]..degree[v + 1]];
-    let region = |v: usize| options.regions.get(v).copied().unwrap_or(0);
 
     // Start values: the nearest fixed vertex by edges, within the region first, then across regions.
     let mut assigned = fixed.clone();
@@ -1075,25 +1111,6 @@ fn surface_fill(
         }
         if change < 0.05 {
             break;
-        }
-    }
-    // Uniform regions: the median of their seen vertices' colours (per channel) wherever they were not seen.
-    for &r in &options.uniform {
-        let mut seen_colours: Vec<Vec3> = (0..nv)
-            .filter(|&v| seen[v] && region(v) == r)
-            .map(|v| value[v])
-            .collect();
-        if seen_colours.is_empty() {
-            continue;
-        }
-        let median = Vec3::from_array([0, 1, 2].map(|c| {
-            let mid = seen_colours.len() / 2;
-            seen_colours
-                .select_nth_unstable_by(mid, |a, b| a[c].total_cmp(&b[c]))
-                .1[c]
-        }));
-        for v in (0..nv).filter(|&v| !fixed[v] && region(v) == r) {
-            value[v] = median;
         }
     }
     value
