@@ -110,26 +110,31 @@ fn charted(mesh: &BodyMesh) -> Charted {
             hand[s] = (hand[s].0.min(p), hand[s].1.max(p));
         }
     }
-    // Each corner's point on its chart, in metres: across the chart, then down it.
+    // Each corner's point on its chart, in metres: across the chart, then down it. Every chart shows its surface
+    // as seen from outside, as the front half shows the front (never its mirror image).
     let local = |chart: Chart, p: Vec3, turn: f32| -> Vec2 {
         match chart {
             Chart::Body { back } => Vec2::new(if back { -p.x } else { p.x }, -p.y),
-            Chart::Arm { side } => arms[side].unrolled(p, turn),
+            Chart::Arm { side } => {
+                let q = arms[side].unrolled(p, turn);
+                // Out along the arm down the chart; the front towards the body's middle on the right arm and
+                // away from it on the left.
+                Vec2::new(if side == 0 { -q.x } else { q.x }, q.y)
+            }
             Chart::Hand { side, palm } => {
                 let (lo, hi) = hand[side];
-                // Along the hand down the chart, across it (front to back) across; the palm mirrored against
-                // the back of the hand.
-                let across = if palm { hi.z - p.z } else { p.z - lo.z };
+                // Out along the hand down the chart, across it (front to back) across.
+                let across = if palm == (side == 0) {
+                    p.z - lo.z
+                } else {
+                    hi.z - p.z
+                };
                 let along = if side == 0 { p.x - lo.x } else { hi.x - p.x };
                 Vec2::new(across, along)
             }
             Chart::HandEdge { side, back } => {
                 let (lo, hi) = hand[side];
-                let along = if (side == 0) != back {
-                    p.x - lo.x
-                } else {
-                    hi.x - p.x
-                };
+                let along = if back { hi.x - p.x } else { p.x - lo.x };
                 Vec2::new(along, hi.y - p.y)
             }
         }
@@ -453,15 +458,12 @@ mod tests {
     }
 
     #[test]
-    fn the_body_and_arm_charts_never_fold_over_themselves() {
+    fn every_chart_shows_its_surface_from_outside_and_never_folds() {
         let (mesh, (vt, ft, charts)) = layout();
-        // Within one chart every triangle keeps its turning sense (a fold flips some); the halves of the body
-        // and the arms, whose charts are maps of their surface, have none flipped.
+        // Every triangle keeps the turning sense the front half gives it: a chart seen from inside (a mirror
+        // image) would flip all of its triangles, a fold some of them.
         let mut senses: HashMap<Chart, [usize; 2]> = HashMap::new();
         for (t, uv) in ft.iter().enumerate() {
-            if matches!(charts[t], Chart::Hand { .. } | Chart::HandEdge { .. }) {
-                continue;
-            }
             let [p, q, r] = uv.map(|i| Vec2::from(vt[i as usize]));
             let area = (q - p).perp_dot(r - p);
             let [a, b, c] = mesh.triangles[t].map(|v| mesh.template(v as usize));
@@ -471,11 +473,12 @@ mod tests {
             }
             senses.entry(charts[t]).or_default()[usize::from(area > 0.0)] += 1;
         }
-        assert_eq!(senses.len(), 4, "{senses:?}");
-        for (chart, [negative, positive]) in senses {
+        assert_eq!(senses.len(), 12, "{senses:?}");
+        // With v down the atlas, a surface seen from outside turns clockwise.
+        for (chart, [clockwise, anticlockwise]) in senses {
             assert!(
-                negative.min(positive) == 0,
-                "{chart:?}: {negative} one way, {positive} the other"
+                anticlockwise == 0 && clockwise > 0,
+                "{chart:?}: {clockwise} as seen from outside, {anticlockwise} mirrored or folded"
             );
         }
     }
