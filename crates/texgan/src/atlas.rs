@@ -1120,6 +1120,14 @@ fn surface_fill(
 mod tests {
     use super::*;
 
+    /// The front view of [`strip`]'s strip: 120 px across 2.4 m, the strip in its middle.
+    const STRIP_VIEW: Frame = Frame {
+        x0: -1.2,
+        y0: 1.2,
+        span: 2.4,
+        size: 120,
+    };
+
     /// A strip of quads along x at z = 0 facing the front, with UVs spread over the atlas.
     fn strip(n: usize) -> (Vec<Vec3>, Vec<[u32; 3]>, Vec<[f32; 2]>) {
         let mut p = Vec::new();
@@ -1144,12 +1152,6 @@ mod tests {
     fn unseen_surface_is_filled_smoothly_between_what_was_seen() {
         // Left end red, right end blue, the middle third of the strip hidden (alpha 0) in the view.
         let (p, t, uv) = strip(30);
-        let frame = Frame {
-            x0: -1.2,
-            y0: 1.2,
-            span: 2.4,
-            size: 120,
-        };
         let img = RgbaImage::from_fn(120, 120, |x, _| {
             if x < 43 {
                 Rgba([255, 0, 0, 255])
@@ -1162,7 +1164,7 @@ mod tests {
         let views = [Projected {
             view: View::Front,
             image: &img,
-            frame,
+            frame: STRIP_VIEW,
         }];
         let atlas = bake(&p, &t, &uv, &t, &views, 60, 8).unwrap();
         let red = |x: u32| f32::from(atlas.image.get_pixel(x, 4).0[0]);
@@ -1185,12 +1187,6 @@ mod tests {
     fn a_uniform_region_takes_the_median_of_what_was_seen_of_it() {
         // The left third seen: mostly skin, a stripe of something held in the hand at the unseen side's edge.
         let (p, t, uv) = strip(30);
-        let frame = Frame {
-            x0: -1.2,
-            y0: 1.2,
-            span: 2.4,
-            size: 120,
-        };
         let img = RgbaImage::from_fn(120, 120, |x, _| match x {
             0..30 => Rgba([220, 170, 140, 255]),
             30..43 => Rgba([40, 30, 20, 255]),
@@ -1199,7 +1195,7 @@ mod tests {
         let views = [Projected {
             view: View::Front,
             image: &img,
-            frame,
+            frame: STRIP_VIEW,
         }];
         let bake_at = |uniform: Vec<u16>| {
             let options = BakeOptions {
@@ -1225,12 +1221,6 @@ mod tests {
     #[test]
     fn regions_and_mirror_twins_choose_where_the_fill_comes_from() {
         let (p, t, uv) = strip(20);
-        let frame = Frame {
-            x0: -1.2,
-            y0: 1.2,
-            span: 2.4,
-            size: 120,
-        };
         // Only the leftmost quarter is seen, green.
         let img = RgbaImage::from_fn(120, 120, |x, _| {
             if x < 40 {
@@ -1242,7 +1232,7 @@ mod tests {
         let views = [Projected {
             view: View::Front,
             image: &img,
-            frame,
+            frame: STRIP_VIEW,
         }];
         let nv = p.len();
         // The right half is its own region, with no seen vertex in it except through its twins.
@@ -1261,11 +1251,11 @@ mod tests {
         // A region with nothing seen still takes the colour around it.
         assert!(atlas.image.get_pixel(36, 4).0[1] > 200);
         let blank = RgbaImage::from_pixel(120, 120, Rgba([0, 0, 0, 0]));
-        fn both(img: &RgbaImage, frame: Frame) -> Vec<Projected<'_>> {
+        fn both(img: &RgbaImage) -> Vec<Projected<'_>> {
             vec![Projected {
                 view: View::Front,
                 image: img,
-                frame,
+                frame: STRIP_VIEW,
             }]
         }
         // Red seen on the right end: the left end's unseen vertices take their twins' red.
@@ -1280,10 +1270,10 @@ mod tests {
             mirror,
             ..BakeOptions::default()
         };
-        let atlas = bake_with(&p, &t, &uv, &t, &both(&right, frame), 40, 8, &opts).unwrap();
+        let atlas = bake_with(&p, &t, &uv, &t, &both(&right), 40, 8, &opts).unwrap();
         assert!(atlas.image.get_pixel(1, 4).0[0] > 200, "the twin's colour");
         // Nothing seen at all: no panic, everything from the (black) fill.
-        let atlas = bake_with(&p, &t, &uv, &t, &both(&blank, frame), 40, 8, &opts).unwrap();
+        let atlas = bake_with(&p, &t, &uv, &t, &both(&blank), 40, 8, &opts).unwrap();
         assert_eq!(atlas.seen, 0.0);
         // Hints of the wrong length are refused.
         let bad = BakeOptions {
@@ -1291,7 +1281,7 @@ mod tests {
             ..BakeOptions::default()
         };
         assert!(matches!(
-            bake_with(&p, &t, &uv, &t, &both(&blank, frame), 40, 8, &bad),
+            bake_with(&p, &t, &uv, &t, &both(&blank), 40, 8, &bad),
             Err(Error::MeshShape(_))
         ));
     }
