@@ -3,9 +3,10 @@
 //! predicted back view never paints the back of the head (it would carry the face there).
 
 use glam::Vec3;
-use manikin_texgan::atlas::{BakeOptions, Limb};
+use manikin_texgan::atlas::{Around, BakeOptions, Limb};
 use manikin_texgan::render::Frame;
 
+use crate::uv::Axis;
 use crate::BodyMesh;
 
 /// Where the back view comes from, which decides how far the bake trusts it.
@@ -75,8 +76,8 @@ const TWIN_DISTANCE: f32 = 0.01;
 /// The [`BakeOptions`] for `mesh` baked from the views `[front, back]` in that order: the default trust and
 /// surface fill, with each vertex's main joint as its part (so a limb across the body is an occlusion edge),
 /// regions for the crown, hands and feet (the unseen surface of a hand or a foot of one colour, the median of what
-/// the views saw of it), mirror twins for the arms and legs, and (for a
-/// [`BackSource::Predicted`] back) the back view kept off the back of the head. A mesh whose skeleton is not
+/// the views saw of it), mirror twins for the arms and legs, each arm's, leg's and the torso's vertices placed
+/// around its axis (the fill carries a print on round them), and (for a [`BackSource::Predicted`] back) the back view kept off the back of the head. A mesh whose skeleton is not
 /// SMPL-X's 55 joints gets the defaults alone.
 ///
 /// ```
@@ -88,6 +89,7 @@ const TWIN_DISTANCE: f32 = 0.01;
 /// let options = bake_options(&mesh, BackSource::Predicted);
 /// assert!(options.regions.contains(&region::CROWN) && options.regions.contains(&region::LEFT_HAND));
 /// assert!(options.exclude[1].iter().any(|&e| e), "the back view is kept off the back of the head");
+/// assert!(options.around.iter().any(|a| a.is_some_and(|a| a.axis == 1)), "the left arm has its axis");
 /// # Ok::<(), manikin_avatar::Error>(())
 /// ```
 pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
@@ -109,7 +111,7 @@ pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
     };
     let floor = template.iter().map(|p| p.y).fold(f32::MAX, f32::min);
     let back_of_head = |v: usize| is_head(dominant[v]) && template[v].z < centre_z;
-    let regions = (0..nv)
+    let regions: Vec<u16> = (0..nv)
         .map(|v| {
             let (j, p) = (dominant[v], template[v]);
             let sole = p.y < floor + SOLE_HEIGHT;
@@ -164,9 +166,11 @@ pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
         BackSource::Seen => Vec::new(),
         BackSource::Predicted => vec![Vec::new(), (0..nv).map(back_of_head).collect()],
     };
+    let around = around_axes(&template, &regions, &dominant);
     BakeOptions {
         exclude,
         mirror,
+        around,
         parts: dominant.iter().map(|&j| part_of(j)).collect(),
         regions,
         uniform: vec![
@@ -177,6 +181,46 @@ pub fn bake_options(mesh: &BodyMesh, back: BackSource) -> BakeOptions {
         ],
         ..BakeOptions::default()
     }
+}
+
+/// Per vertex, where it lies around the axis of its limb or of the torso (for the fill around it,
+/// [`BakeOptions::around`]): each arm and leg around its own fitted axis, the torso from the hips to the neck
+/// around the upright; the head, hands and feet around none. Axis 0 is the torso's, 1 and 2 the left and right
+/// arm's, 3 and 4 the left and right leg's.
+fn around_axes(template: &[Vec3], regions: &[u16], dominant: &[usize]) -> Vec<Option<Around>> {
+    const TORSO: [usize; 7] = [0, 3, 6, 9, 12, 13, 14];
+    let pieces: [(u16, Vec3); 5] = [
+        (region::BODY, Vec3::NEG_Y),
+        (region::LEFT_ARM, Vec3::X),
+        (region::RIGHT_ARM, Vec3::NEG_X),
+        (region::LEFT_LEG, Vec3::NEG_Y),
+        (region::RIGHT_LEG, Vec3::NEG_Y),
+    ];
+    let piece = |v: usize| {
+        pieces.iter().position(|&(r, _)| {
+            regions[v] == r && (r != region::BODY || TORSO.contains(&dominant[v]))
+        })
+    };
+    let axes: Vec<Axis> = pieces
+        .iter()
+        .enumerate()
+        .map(|(k, &(_, out))| {
+            let points: Vec<Vec3> = (0..template.len())
+                .filter(|&v| piece(v) == Some(k))
+                .map(|v| template[v])
+                .collect();
+            Axis::fit(&points, out)
+        })
+        .collect();
+    (0..template.len())
+        .map(|v| {
+            piece(v).map(|k| Around {
+                axis: k as u16,
+                along: axes[k].along(template[v]),
+                angle: axes[k].angle(template[v]),
+            })
+        })
+        .collect()
 }
 
 /// The bake part of a vertex whose main joint is `joint`: the joint itself, but one part for each hand with its
@@ -365,6 +409,41 @@ mod tests {
             .filter(|p| p.z > 0.05 && p.y < top - 0.12)
             .count();
         assert_eq!(front_low, 0, "no face vertex in the crown region");
+        // Each arm and leg, and the torso, around an axis of its own: the left arm's runs out to the hand and
+        // goes all the way round; the head and the hands lie around none.
+        let left_arm: Vec<(Vec3, Around)> = (0..mesh.positions.len())
+            .filter_map(|v| {
+                o.around[v]
+                    .filter(|a| a.axis == 1)
+                    .map(|a| (mesh.template(v), a))
+            })
+            .collect();
+        assert!(left_arm.len() > 100 && left_arm.iter().all(|(p, _)| p.x > 0.1));
+        let by_along =
+            |(_, a): &&(Vec3, Around), (_, b): &&(Vec3, Around)| a.along.total_cmp(&b.along);
+        let (first, last) = (
+            left_arm.iter().min_by(by_along).unwrap(),
+            left_arm.iter().max_by(by_along).unwrap(),
+        );
+        assert!(
+            last.0.x - first.0.x > 0.3 && last.1.along - first.1.along > 0.3,
+            "along runs out to the hand: {first:?} to {last:?}"
+        );
+        let quarters = left_arm.iter().fold([false; 4], |mut q, (_, a)| {
+            q[((a.angle + std::f32::consts::PI) / std::f32::consts::FRAC_PI_2).floor() as usize
+                % 4] = true;
+            q
+        });
+        assert_eq!(quarters, [true; 4], "round the whole arm");
+        let axes: std::collections::BTreeSet<u16> =
+            o.around.iter().flatten().map(|a| a.axis).collect();
+        assert_eq!(axes.into_iter().collect::<Vec<_>>(), [0, 1, 2, 3, 4]);
+        for v in 0..mesh.positions.len() {
+            let j = mesh.main_joint(v);
+            if j == HEAD || L_HAND.contains(&j) || R_HAND.contains(&j) {
+                assert_eq!(o.around[v], None, "vertex {v} of joint {j}");
+            }
+        }
         // Other skeletons: the defaults.
         let mut other = mesh.clone();
         other.layout.joints = 24;

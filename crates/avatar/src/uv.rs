@@ -312,7 +312,7 @@ fn pieces(mesh: &BodyMesh) -> Vec<Piece> {
 }
 
 /// A limb's axis at rest and the cylinder around it that unrolls it.
-struct Axis {
+pub(crate) struct Axis {
     centre: Vec3,
     along: Vec3,
     up: Vec3,
@@ -324,7 +324,7 @@ struct Axis {
 
 impl Axis {
     /// The line that best fits `points` (their main direction, pointing like `out`).
-    fn fit(points: &[Vec3], out: Vec3) -> Self {
+    pub(crate) fn fit(points: &[Vec3], out: Vec3) -> Self {
         let centre = points.iter().sum::<Vec3>() / points.len().max(1) as f32;
         // Power iteration on the scatter matrix, from the expected direction.
         let mut along = out;
@@ -369,15 +369,20 @@ impl Axis {
     }
 
     /// The angle of `p` around the axis: 0 on top, a quarter turn in front, half a turn underneath.
-    fn angle(&self, p: Vec3) -> f32 {
+    pub(crate) fn angle(&self, p: Vec3) -> f32 {
         let d = p - self.centre;
         d.dot(self.forward).atan2(d.dot(self.up))
+    }
+
+    /// How far along the axis `p` lies from the limb's middle, metres.
+    pub(crate) fn along(&self, p: Vec3) -> f32 {
+        (p - self.centre).dot(self.along)
     }
 
     /// `p` unrolled, in metres: across by its angle (moved by `turn` turns) on the cylinder, down by how far along
     /// the axis it lies.
     fn unrolled(&self, p: Vec3, turn: f32) -> Vec2 {
-        let along = (p - self.centre).dot(self.along);
+        let along = self.along(p);
         Vec2::new((self.angle(p) + turn * TAU) * self.radius, along)
     }
 }

@@ -6,7 +6,10 @@
 //! nearest trusted pixel of the same surface in that view. Surface no view sees is filled over the mesh, not
 //! across the atlas: a harmonic
 //! (smooth) continuation of the seen colours along the surface, from the mirrored twin where one was seen, and
-//! within regions (the back of the head, a hand, a foot) when the caller marks them.
+//! within regions (the back of the head, a hand, a foot) when the caller marks them. Where the caller places the
+//! surface around axes (a limb's, the torso's), an unseen texel there takes the seen texels nearest it on the
+//! surface unrolled around its axis instead, so a stripe or a check carries on round a sleeve where one colour per
+//! vertex would blur it.
 //!
 //! ```
 //! use glam::Vec3;
@@ -26,7 +29,8 @@
 //! # Ok::<(), manikin_texgan::Error>(())
 //! ```
 
-use std::collections::VecDeque;
+use std::collections::{HashMap, VecDeque};
+use std::f32::consts::{PI, TAU};
 
 use glam::{Vec2, Vec3};
 use manikin_io::{Rgba, RgbaImage};
@@ -87,6 +91,18 @@ impl Limb {
     }
 }
 
+/// Where a vertex lies around an axis (a limb's or the torso's, in the body's rest frame), for the fill around
+/// it ([`BakeOptions::around`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Around {
+    /// Which axis (the vertices of one limb share one).
+    pub axis: u16,
+    /// How far along the axis, metres.
+    pub along: f32,
+    /// The angle around it, radians.
+    pub angle: f32,
+}
+
 /// What a bake trusts and how it fills the rest. The per-vertex hints (`exclude`, `mirror`, `parts`,
 /// `regions`, with `uniform` naming regions) are empty by default; the body assembly knows which vertices are heads, hands and limbs and sets
 /// them (`manikin_avatar::bake::bake_options`).
@@ -134,6 +150,12 @@ pub struct BakeOptions {
     /// Per view (in the order of the views), the limbs its image shows where they are ([`Limb`]); needs
     /// `parts`. Empty: the body baked onto alone says where its limbs are.
     pub limbs: Vec<Vec<Limb>>,
+    /// Per vertex, where it lies around an axis ([`Around`]); empty, or `None` for a vertex, for none. An unseen
+    /// texel whose corners share an axis is filled around it, texel by texel: from the texels seen on its own
+    /// ring (the same distance along the axis), between the nearest ones on either side. A stripe or a check
+    /// carries on around a sleeve, a trouser leg or the waist, where the fill over the mesh, one colour per
+    /// vertex, blurs it. Texels whose ring saw nothing keep the fill over the mesh.
+    pub around: Vec<Option<Around>>,
 }
 
 impl Default for BakeOptions {
@@ -150,6 +172,7 @@ impl Default for BakeOptions {
             regions: Vec::new(),
             uniform: Vec::new(),
             limbs: Vec::new(),
+            around: Vec::new(),
         }
     }
 }
@@ -661,6 +684,7 @@ pub fn bake_with(
         || options.mirror.iter().flatten().any(|&t| t as usize >= nv)
         || !per_vertex(options.regions.len())
         || !per_vertex(options.parts.len())
+        || !per_vertex(options.around.len())
         || options.limbs.len() > views.len()
     {
         return Err(Error::MeshShape(
@@ -673,6 +697,14 @@ pub fn bake_with(
             && l.radius >= 0.0)
     }) {
         return Err(Error::MeshShape("bake limbs: finite ends and a radius ≥ 0"));
+    }
+    if options
+        .around
+        .iter()
+        .flatten()
+        .any(|a| !(a.along.is_finite() && a.angle.is_finite()))
+    {
+        return Err(Error::MeshShape("bake axes: finite distances and angles"));
     }
     if width == 0 || height == 0 {
         return Err(Error::ImageSize {
@@ -856,6 +888,14 @@ pub fn bake_with(
         .sum::<f64>();
     match options.fill {
         Fill::Surface => {
+            let rings = Rings::new(
+                &owner,
+                (triangles, positions),
+                &options.around,
+                &colour,
+                &confidence,
+                texel_pitch(positions, triangles, vt, ft, w, h),
+            );
             let filled = surface_fill(
                 nv,
                 triangles,
@@ -868,12 +908,16 @@ pub fn bake_with(
                 let Some(c) = confidence[i].filter(|&c| c < 1.0) else {
                     continue;
                 };
-                let fill = triangles[t as usize]
-                    .iter()
-                    .zip(b)
-                    .map(|(&v, bk)| filled[v as usize] * bk.clamp(0.0, 1.0))
-                    .sum::<Vec3>()
-                    / b.iter().map(|bk| bk.clamp(0.0, 1.0)).sum::<f32>().max(1e-6);
+                let fill = rings
+                    .colour(texel_around(&options.around, triangles[t as usize], b))
+                    .unwrap_or_else(|| {
+                        triangles[t as usize]
+                            .iter()
+                            .zip(b)
+                            .map(|(&v, bk)| filled[v as usize] * bk.clamp(0.0, 1.0))
+                            .sum::<Vec3>()
+                            / b.iter().map(|bk| bk.clamp(0.0, 1.0)).sum::<f32>().max(1e-6)
+                    });
                 let fill = match nearby[i] {
                     Some((near, k)) => near * k + fill * (1.0 - k),
                     None => fill,
@@ -908,6 +952,219 @@ pub fn bake_with(
         confidence,
         shifts: shifts.iter().map(|d| d.to_array()).collect(),
     })
+}
+
+/// Where the point `b` (barycentrics) of triangle `tri` lies around its axis: `(axis, along, angle)`, when all
+/// three corners lie around the same one (angles taken the short way round from the first corner's).
+fn texel_around(around: &[Option<Around>], tri: [u32; 3], b: [f32; 3]) -> Option<(u16, f32, f32)> {
+    let corners = tri.map(|v| around.get(v as usize).copied().flatten());
+    let first = corners[0]?;
+    let (mut along, mut angle) = (0.0, 0.0);
+    for (corner, bk) in corners.iter().zip(b) {
+        let a = corner.filter(|a| a.axis == first.axis)?;
+        along += a.along * bk;
+        angle += (first.angle + wrap_angle(a.angle - first.angle)) * bk;
+    }
+    Some((first.axis, along, wrap_angle(angle)))
+}
+
+/// An angle in [−π, π).
+fn wrap_angle(a: f32) -> f32 {
+    (a + PI).rem_euclid(TAU) - PI
+}
+
+/// The median side of a texel on the surface, metres.
+fn texel_pitch(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    vt: &[[f32; 2]],
+    ft: &[[u32; 3]],
+    w: usize,
+    h: usize,
+) -> f32 {
+    let mut ratios: Vec<f32> = triangles
+        .iter()
+        .zip(ft)
+        .filter_map(|(t, uv)| {
+            let [a, b, c] = t.map(|v| positions[v as usize]);
+            let [p, q, r] =
+                uv.map(|i| Vec2::new(vt[i as usize][0] * w as f32, vt[i as usize][1] * h as f32));
+            let texels = 0.5 * (q - p).perp_dot(r - p).abs();
+            let metres = 0.5 * (b - a).cross(c - a).length();
+            (texels > 1e-6 && metres.is_finite()).then(|| (metres / texels).sqrt())
+        })
+        .collect();
+    if ratios.is_empty() {
+        return 0.0;
+    }
+    let mid = ratios.len() / 2;
+    *ratios.select_nth_unstable_by(mid, f32::total_cmp).1
+}
+
+/// The seen texels around each axis ([`BakeOptions::around`]), on its surface unrolled: by ring (a slice of one
+/// texel's pitch along the axis) sorted by angle, and by column (a slice of about one texel's pitch around it)
+/// sorted by distance along it.
+struct Rings {
+    pitch: f32,
+    /// Per axis and slice: the ring's radius (metres) and its seen texels' angles and colours.
+    rings: HashMap<(u16, i64), (f32, Vec<(f32, Vec3)>)>,
+    /// Per axis, how many columns go round it.
+    columns_round: HashMap<u16, usize>,
+    /// Per axis and column: its seen texels' distances along the axis and colours.
+    columns: HashMap<(u16, i64), Vec<(f32, Vec3)>>,
+}
+
+impl Rings {
+    /// How many seen texels on either side of an unseen one each of its neighbours' colours is the mean of.
+    const EACH_SIDE: usize = 2;
+
+    fn new(
+        owner: &[(u32, [f32; 3], f32)],
+        (triangles, positions): (&[[u32; 3]], &[Vec3]),
+        around: &[Option<Around>],
+        colour: &[Vec3],
+        confidence: &[Option<f32>],
+        pitch: f32,
+    ) -> Self {
+        let mut rings = HashMap::new();
+        let mut columns_round = HashMap::new();
+        let mut columns: HashMap<(u16, i64), Vec<(f32, Vec3)>> = HashMap::new();
+        if around.is_empty() || pitch <= 0.0 {
+            return Self {
+                pitch,
+                rings,
+                columns_round,
+                columns,
+            };
+        }
+        // Every texel around an axis: its place, where it lies on the body, and whether it was seen.
+        let placed: Vec<(u16, f32, f32, Vec3, Option<Vec3>)> = owner
+            .iter()
+            .zip(confidence)
+            .zip(colour)
+            .filter_map(|((&(t, b, _), c), &rgb)| {
+                c.as_ref()?;
+                let (axis, along, angle) = texel_around(around, triangles[t as usize], b)?;
+                let at = triangles[t as usize]
+                    .iter()
+                    .zip(b)
+                    .map(|(&v, bk)| positions[v as usize] * bk)
+                    .sum::<Vec3>();
+                let seen = c.is_some_and(|c| c >= 1.0).then_some(rgb);
+                Some((axis, along, angle, at, seen))
+            })
+            .collect();
+        // A ring's radius: the mean distance of its texels from their middle.
+        let mut middles: HashMap<(u16, i64), (Vec3, usize)> = HashMap::new();
+        for &(axis, along, _, at, _) in &placed {
+            let m = middles
+                .entry((axis, (along / pitch).floor() as i64))
+                .or_default();
+            m.0 += at;
+            m.1 += 1;
+        }
+        let mut spread: HashMap<(u16, i64), f32> = HashMap::new();
+        for &(axis, along, _, at, _) in &placed {
+            let key = (axis, (along / pitch).floor() as i64);
+            let (sum, n) = middles[&key];
+            *spread.entry(key).or_default() += at.distance(sum / n as f32) / n as f32;
+        }
+        for &(axis, along, angle, _, seen) in &placed {
+            let key = (axis, (along / pitch).floor() as i64);
+            let ring = rings
+                .entry(key)
+                .or_insert_with(|| (spread[&key], Vec::new()));
+            if let Some(rgb) = seen {
+                ring.1.push((angle, rgb));
+            }
+        }
+        for (_, ring) in rings.values_mut() {
+            ring.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        // Columns about one pitch wide at the axis's typical radius.
+        let mut radii: HashMap<u16, Vec<f32>> = HashMap::new();
+        for (&(axis, _), &(r, _)) in &rings {
+            radii.entry(axis).or_default().push(r);
+        }
+        for (axis, mut r) in radii {
+            let mid = r.len() / 2;
+            let radius = *r.select_nth_unstable_by(mid, f32::total_cmp).1;
+            columns_round.insert(axis, ((TAU * radius / pitch).round() as usize).max(1));
+        }
+        for &(axis, along, angle, _, seen) in &placed {
+            if let Some(rgb) = seen {
+                let column = Self::column(columns_round[&axis], angle);
+                columns
+                    .entry((axis, column))
+                    .or_default()
+                    .push((along, rgb));
+            }
+        }
+        for column in columns.values_mut() {
+            column.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        Self {
+            pitch,
+            rings,
+            columns_round,
+            columns,
+        }
+    }
+
+    /// The column of `angle` among `round` going round.
+    fn column(round: usize, angle: f32) -> i64 {
+        ((wrap_angle(angle) + PI) / TAU * round as f32).floor() as i64 % round as i64
+    }
+
+    /// The colour at `(axis, along, angle)` from the seen texels nearest it on the unrolled surface: on its ring
+    /// either side (round the axis) and in its column either side (along it), each the mean of a few, weighted
+    /// by how near each lies; `None` where neither saw enough.
+    fn colour(&self, at: Option<(u16, f32, f32)>) -> Option<Vec3> {
+        let (axis, along, angle) = at?;
+        let mut sides: Vec<(Vec3, f32)> = Vec::with_capacity(4);
+        let mean = |texels: &mut dyn Iterator<Item = Vec3>| {
+            texels.take(Self::EACH_SIDE).sum::<Vec3>() / Self::EACH_SIDE as f32
+        };
+        if let Some((radius, ring)) = self.rings.get(&(axis, (along / self.pitch).floor() as i64)) {
+            let n = ring.len();
+            if n >= 2 * Self::EACH_SIDE {
+                let k = ring.partition_point(|&(a, _)| a < angle);
+                let before = mean(&mut (0..n).map(|j| ring[(k + 2 * n - 1 - j) % n].1));
+                let after = mean(&mut (0..n).map(|j| ring[(k + j) % n].1));
+                let gap_before = (angle - ring[(k + n - 1) % n].0).rem_euclid(TAU) * radius;
+                let gap_after = (ring[k % n].0 - angle).rem_euclid(TAU) * radius;
+                sides.push((before, gap_before));
+                sides.push((after, gap_after));
+            }
+        }
+        let round = self.columns_round.get(&axis).copied().unwrap_or(1);
+        if let Some(column) = self.columns.get(&(axis, Self::column(round, angle))) {
+            let k = column.partition_point(|&(a, _)| a < along);
+            if k >= Self::EACH_SIDE {
+                let below = mean(&mut column[..k].iter().rev().map(|t| t.1));
+                sides.push((below, along - column[k - 1].0));
+            }
+            if column.len() - k >= Self::EACH_SIDE {
+                let above = mean(&mut column[k..].iter().map(|t| t.1));
+                sides.push((above, column[k].0 - along));
+            }
+        }
+        if sides.is_empty() {
+            return None;
+        }
+        // Inverse distances: between two sides, the linear blend across the gap.
+        let floor = 0.5 * self.pitch;
+        let weights = sides.iter().map(|&(_, d)| 1.0 / d.max(floor));
+        let total: f32 = weights.clone().sum();
+        Some(
+            sides
+                .iter()
+                .zip(weights)
+                .map(|(&(c, _), wk)| c * wk)
+                .sum::<Vec3>()
+                / total,
+        )
+    }
 }
 
 /// The colour (RGB, 0–1) of `texture` at the point `bary` (barycentrics) of triangle `triangle` of a UV
@@ -1181,6 +1438,204 @@ mod tests {
             "the fill runs red to blue"
         );
         assert!(atlas.seen < 0.8 && atlas.fill_share > 0.2);
+    }
+
+    /// A cylinder of radius 0.3 m around the y axis from y = −0.5 to 0.5 (48 segments around, rows 0.25 m apart),
+    /// unrolled onto the atlas (angle across, height down), with each vertex's place around its axis.
+    #[allow(clippy::type_complexity)]
+    fn cylinder() -> (
+        Vec<Vec3>,
+        Vec<[u32; 3]>,
+        Vec<[f32; 2]>,
+        Vec<[u32; 3]>,
+        Vec<Option<Around>>,
+    ) {
+        const AROUND: usize = 48;
+        const ROWS: usize = 4;
+        let (mut p, mut around, mut vt) = (Vec::new(), Vec::new(), Vec::new());
+        for j in 0..=ROWS {
+            let y = -0.5 + j as f32 / ROWS as f32;
+            for i in 0..=AROUND {
+                let angle = TAU * i as f32 / AROUND as f32;
+                vt.push([i as f32 / AROUND as f32, 1.0 - j as f32 / ROWS as f32]);
+                if i < AROUND {
+                    p.push(Vec3::new(0.3 * angle.sin(), y, 0.3 * angle.cos()));
+                    around.push(Some(Around {
+                        axis: 0,
+                        along: y,
+                        angle: wrap_angle(angle),
+                    }));
+                }
+            }
+        }
+        let (mut t, mut ft) = (Vec::new(), Vec::new());
+        for j in 0..ROWS {
+            for i in 0..AROUND {
+                let v = |di: usize, dj: usize| ((j + dj) * AROUND + (i + di) % AROUND) as u32;
+                let uv = |di: usize, dj: usize| ((j + dj) * (AROUND + 1) + i + di) as u32;
+                t.push([v(0, 0), v(1, 0), v(1, 1)]);
+                t.push([v(0, 0), v(1, 1), v(0, 1)]);
+                ft.push([uv(0, 0), uv(1, 0), uv(1, 1)]);
+                ft.push([uv(0, 0), uv(1, 1), uv(0, 1)]);
+            }
+        }
+        (p, t, vt, ft, around)
+    }
+
+    #[test]
+    fn stripes_carry_on_around_an_axis_where_no_view_sees_them() {
+        // Horizontal stripes 5 cm wide; each view shows the cylinder's middle only (|x| < 0.18 m), so four bands
+        // of 106° down its sides are unseen. The rows of vertices lie 0.25 m apart: one colour per vertex cannot
+        // hold the stripes.
+        let (p, t, vt, ft, around) = cylinder();
+        let stripe = |y: f32| {
+            if (y / 0.1).rem_euclid(1.0) < 0.5 {
+                Vec3::new(230.0, 40.0, 40.0)
+            } else {
+                Vec3::new(30.0, 60.0, 220.0)
+            }
+        };
+        let frame = Frame {
+            x0: -0.6,
+            y0: 0.6,
+            span: 1.2,
+            size: 120,
+        };
+        let img = RgbaImage::from_fn(120, 120, |x, y| {
+            let (wx, wy) = (
+                -0.6 + (x as f32 + 0.5) * 0.01,
+                0.6 - (y as f32 + 0.5) * 0.01,
+            );
+            if wx.abs() < 0.18 && wy.abs() < 0.5 {
+                let c = stripe(wy);
+                Rgba([c.x as u8, c.y as u8, c.z as u8, 255])
+            } else {
+                Rgba([0, 0, 0, 0])
+            }
+        });
+        let views = [View::Front, View::Back].map(|view| Projected {
+            view,
+            image: &img,
+            frame,
+        });
+        let (w, h) = (192u32, 80u32);
+        let bake_around = |around: Vec<Option<Around>>| {
+            let options = BakeOptions {
+                around,
+                ..BakeOptions::default()
+            };
+            bake_with(&p, &t, &vt, &ft, &views, w, h, &options).unwrap()
+        };
+        // The error (RMS, 0–255) over the texels no view saw, against the true stripe at each texel's height.
+        let unseen_error = |atlas: &Atlas| {
+            let (mut sq, mut n) = (0.0f32, 0usize);
+            for (i, c) in atlas.confidence.iter().enumerate() {
+                let (x, y) = (i as u32 % w, i as u32 / w);
+                let angle = TAU * (x as f32 + 0.5) / w as f32;
+                let height = 0.5 - (y as f32 + 0.5) / h as f32;
+                // Away from the stripes' edges, where a texel straddles two.
+                let off_edge = ((height / 0.05).rem_euclid(1.0) - 0.5).abs() < 0.3;
+                if *c == Some(0.0) && angle.sin().abs() > 0.7 && off_edge {
+                    let q = atlas.image.get_pixel(x, y).0;
+                    let got = Vec3::new(f32::from(q[0]), f32::from(q[1]), f32::from(q[2]));
+                    sq += (got - stripe(height)).length_squared() / 3.0;
+                    n += 1;
+                }
+            }
+            assert!(n > 1000, "{n} unseen texels");
+            (sq / n as f32).sqrt()
+        };
+        let (with, without) = (
+            unseen_error(&bake_around(around)),
+            unseen_error(&bake_around(Vec::new())),
+        );
+        println!("unseen stripes: RMS error {with:.1} around the axis, {without:.1} over the mesh");
+        assert!(
+            without > 50.0,
+            "the fill over the mesh blurs the stripes: {without:.1}"
+        );
+        assert!(
+            with < 10.0,
+            "the stripes carry on around the axis: {with:.1}"
+        );
+    }
+
+    #[test]
+    fn stripes_carry_on_along_an_axis_across_a_band_no_view_sees() {
+        // Upright stripes 5 cm wide across the front, and a band 20 cm high round the middle that no view shows
+        // (as an arm across the belly hides it): the band takes its colours from above and below it, where the
+        // ring round it saw nothing. The vertices lie 3.9 cm apart round the cylinder: too far for the stripes.
+        let (p, t, vt, ft, around) = cylinder();
+        let stripe = |x: f32| {
+            if (x / 0.1).rem_euclid(1.0) < 0.5 {
+                Vec3::new(230.0, 40.0, 40.0)
+            } else {
+                Vec3::new(30.0, 60.0, 220.0)
+            }
+        };
+        let frame = Frame {
+            x0: -0.6,
+            y0: 0.6,
+            span: 1.2,
+            size: 120,
+        };
+        let img = RgbaImage::from_fn(120, 120, |x, y| {
+            let (wx, wy) = (
+                -0.6 + (x as f32 + 0.5) * 0.01,
+                0.6 - (y as f32 + 0.5) * 0.01,
+            );
+            if wx.abs() < 0.18 && wy.abs() < 0.5 && wy.abs() > 0.1 {
+                let c = stripe(wx);
+                Rgba([c.x as u8, c.y as u8, c.z as u8, 255])
+            } else {
+                Rgba([0, 0, 0, 0])
+            }
+        });
+        let views = [Projected {
+            view: View::Front,
+            image: &img,
+            frame,
+        }];
+        let (w, h) = (192u32, 80u32);
+        let bake_around = |around: Vec<Option<Around>>| {
+            let options = BakeOptions {
+                around,
+                ..BakeOptions::default()
+            };
+            bake_with(&p, &t, &vt, &ft, &views, w, h, &options).unwrap()
+        };
+        // The error (RMS, 0–255) over the band's front, against the true stripe at each texel's place across.
+        let band_error = |atlas: &Atlas| {
+            let (mut sq, mut n) = (0.0f32, 0usize);
+            for (i, c) in atlas.confidence.iter().enumerate() {
+                let (x, y) = (i as u32 % w, i as u32 / w);
+                let angle = TAU * (x as f32 + 0.5) / w as f32;
+                let height = 0.5 - (y as f32 + 0.5) / h as f32;
+                let across = 0.3 * angle.sin();
+                let off_edge = ((across / 0.05).rem_euclid(1.0) - 0.5).abs() < 0.3;
+                if *c == Some(0.0) && angle.cos() > 0.85 && height.abs() < 0.08 && off_edge {
+                    let q = atlas.image.get_pixel(x, y).0;
+                    let got = Vec3::new(f32::from(q[0]), f32::from(q[1]), f32::from(q[2]));
+                    sq += (got - stripe(across)).length_squared() / 3.0;
+                    n += 1;
+                }
+            }
+            assert!(n > 100, "{n} unseen texels");
+            (sq / n as f32).sqrt()
+        };
+        let (with, without) = (
+            band_error(&bake_around(around)),
+            band_error(&bake_around(Vec::new())),
+        );
+        println!("a band unseen: RMS error {with:.1} along the axis, {without:.1} over the mesh");
+        assert!(
+            without > 30.0,
+            "the fill over the mesh blurs the stripes: {without:.1}"
+        );
+        assert!(
+            with < 10.0,
+            "the stripes carry on along the axis: {with:.1}"
+        );
     }
 
     #[test]
