@@ -405,7 +405,7 @@ impl AvatarBuilder {
         // the thread to finish the cache).
         let given = self.model;
         let model = std::thread::spawn(move || {
-            given.map_or_else(|| builtin::model(&LoadOptions::default()), Ok)
+            given.map_or_else(|| builtin::model(&builtin_options()), Ok)
         });
         let prepared = stages.run(Stage::Photo, || {
             photo_stage(
@@ -572,6 +572,17 @@ fn photo_stage(
 
 /// Body keypoints a fit needs at the least.
 const MIN_FIT_KEYPOINTS: usize = 6;
+
+/// How the pipeline loads the built-in body: with the plain blend kernels, so that a photo gives the same avatar
+/// on every CPU. The fit to a photo is sensitive to the last bits of its forward passes: through the AVX-512
+/// kernels basketball1's fit lands in another minimum (|β| 3.05 against 2.31, the redrawn front 27.40 against
+/// 27.55 dB), and the photo tests run no slower with the plain kernels (`BENCHMARKS.md`).
+fn builtin_options() -> LoadOptions {
+    LoadOptions {
+        simd: manikin_smplx::Simd::Plain,
+        ..LoadOptions::default()
+    }
+}
 
 /// The fit's focal length when the photo's is not given, in units of the front view's side.
 const DEFAULT_FOCAL: f32 = 1.2;

@@ -1007,12 +1007,16 @@ fn texel_pitch(
 struct Rings {
     pitch: f32,
     /// Per axis and slice: the ring's radius (metres) and its seen texels' angles and colours.
-    rings: HashMap<(u16, i64), (f32, Vec<(f32, Vec3)>)>,
+    rings: HashMap<(u16, i64), (f32, Line)>,
     /// Per axis, how many columns go round it.
     columns_round: HashMap<u16, usize>,
     /// Per axis and column: its seen texels' distances along the axis and colours.
-    columns: HashMap<(u16, i64), Vec<(f32, Vec3)>>,
+    columns: HashMap<(u16, i64), Line>,
 }
+
+/// The seen texels of a ring or a column: where each lies on it (the angle, or the distance along the axis) and
+/// its colour, in order.
+type Line = Vec<(f32, Vec3)>;
 
 impl Rings {
     /// How many seen texels on either side of an unseen one each of its neighbours' colours is the mean of.
@@ -1028,7 +1032,7 @@ impl Rings {
     ) -> Self {
         let mut rings = HashMap::new();
         let mut columns_round = HashMap::new();
-        let mut columns: HashMap<(u16, i64), Vec<(f32, Vec3)>> = HashMap::new();
+        let mut columns: HashMap<(u16, i64), Line> = HashMap::new();
         if around.is_empty() || pitch <= 0.0 {
             return Self {
                 pitch,
