@@ -196,17 +196,19 @@ fn around_axes(template: &[Vec3], regions: &[u16], dominant: &[usize]) -> Vec<Op
         (region::LEFT_LEG, Vec3::NEG_Y),
         (region::RIGHT_LEG, Vec3::NEG_Y),
     ];
-    let piece = |v: usize| {
-        pieces.iter().position(|&(r, _)| {
-            regions[v] == r && (r != region::BODY || TORSO.contains(&dominant[v]))
+    let piece: Vec<Option<usize>> = (0..template.len())
+        .map(|v| {
+            pieces.iter().position(|&(r, _)| {
+                regions[v] == r && (r != region::BODY || TORSO.contains(&dominant[v]))
+            })
         })
-    };
+        .collect();
     let axes: Vec<Axis> = pieces
         .iter()
         .enumerate()
         .map(|(k, &(_, out))| {
             let points: Vec<Vec3> = (0..template.len())
-                .filter(|&v| piece(v) == Some(k))
+                .filter(|&v| piece[v] == Some(k))
                 .map(|v| template[v])
                 .collect();
             Axis::fit(&points, out)
@@ -214,7 +216,7 @@ fn around_axes(template: &[Vec3], regions: &[u16], dominant: &[usize]) -> Vec<Op
         .collect();
     (0..template.len())
         .map(|v| {
-            piece(v).map(|k| Around {
+            piece[v].map(|k| Around {
                 axis: k as u16,
                 along: axes[k].along(template[v]),
                 angle: axes[k].angle(template[v]),

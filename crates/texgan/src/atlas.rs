@@ -151,10 +151,11 @@ pub struct BakeOptions {
     /// `parts`. Empty: the body baked onto alone says where its limbs are.
     pub limbs: Vec<Vec<Limb>>,
     /// Per vertex, where it lies around an axis ([`Around`]); empty, or `None` for a vertex, for none. An unseen
-    /// texel whose corners share an axis is filled around it, texel by texel: from the texels seen on its own
-    /// ring (the same distance along the axis), between the nearest ones on either side. A stripe or a check
-    /// carries on around a sleeve, a trouser leg or the waist, where the fill over the mesh, one colour per
-    /// vertex, blurs it. Texels whose ring saw nothing keep the fill over the mesh.
+    /// texel whose corners share an axis is filled texel by texel from the seen texels nearest it on the surface
+    /// unrolled round that axis: on its own ring (the same distance along the axis) either side, and in its
+    /// column (the same angle) above and below, the nearer weighing more. A stripe or a check carries on around
+    /// a sleeve, a trouser leg or the waist, where the fill over the mesh, one colour per vertex, blurs it.
+    /// Texels whose ring and column saw too little keep the fill over the mesh.
     pub around: Vec<Option<Around>>,
 }
 
@@ -764,17 +765,8 @@ pub fn bake_with(
             continue;
         }
         let tri = triangles[t as usize];
-        let at = tri
-            .iter()
-            .zip(b)
-            .map(|(&v, bk)| positions[v as usize] * bk)
-            .sum::<Vec3>();
-        let normal = tri
-            .iter()
-            .zip(b)
-            .map(|(&v, bk)| normals[v as usize] * bk)
-            .sum::<Vec3>()
-            .normalize_or_zero();
+        let at = on_triangle(positions, tri, b);
+        let normal = on_triangle(&normals, tri, b).normalize_or_zero();
         let (mut acc, mut wsum, mut trusted) = (Vec3::ZERO, 0.0f32, 0.0f32);
         let (mut near, mut near_w, mut refused_w) = (Vec3::ZERO, 0.0f32, 0.0f32);
         for (k, (v, buf)) in views.iter().zip(&buffers).enumerate() {
@@ -908,16 +900,14 @@ pub fn bake_with(
                 let Some(c) = confidence[i].filter(|&c| c < 1.0) else {
                     continue;
                 };
-                let fill = rings
-                    .colour(texel_around(&options.around, triangles[t as usize], b))
-                    .unwrap_or_else(|| {
-                        triangles[t as usize]
-                            .iter()
-                            .zip(b)
-                            .map(|(&v, bk)| filled[v as usize] * bk.clamp(0.0, 1.0))
-                            .sum::<Vec3>()
-                            / b.iter().map(|bk| bk.clamp(0.0, 1.0)).sum::<f32>().max(1e-6)
-                    });
+                let fill = rings.colour(i).unwrap_or_else(|| {
+                    triangles[t as usize]
+                        .iter()
+                        .zip(b)
+                        .map(|(&v, bk)| filled[v as usize] * bk.clamp(0.0, 1.0))
+                        .sum::<Vec3>()
+                        / b.iter().map(|bk| bk.clamp(0.0, 1.0)).sum::<f32>().max(1e-6)
+                });
                 let fill = match nearby[i] {
                     Some((near, k)) => near * k + fill * (1.0 - k),
                     None => fill,
@@ -973,6 +963,23 @@ fn wrap_angle(a: f32) -> f32 {
     (a + PI).rem_euclid(TAU) - PI
 }
 
+/// The point `b` (barycentrics) of triangle `tri` of a per-vertex quantity `values`.
+fn on_triangle(values: &[Vec3], tri: [u32; 3], b: [f32; 3]) -> Vec3 {
+    tri.iter()
+        .zip(b)
+        .map(|(&v, bk)| values[v as usize] * bk)
+        .sum()
+}
+
+/// The median of `values` (reordered), `None` when there are none.
+fn median(values: &mut [f32]) -> Option<f32> {
+    if values.is_empty() {
+        return None;
+    }
+    let mid = values.len() / 2;
+    Some(*values.select_nth_unstable_by(mid, f32::total_cmp).1)
+}
+
 /// The median side of a texel on the surface, metres.
 fn texel_pitch(
     positions: &[Vec3],
@@ -994,11 +1001,7 @@ fn texel_pitch(
             (texels > 1e-6 && metres.is_finite()).then(|| (metres / texels).sqrt())
         })
         .collect();
-    if ratios.is_empty() {
-        return 0.0;
-    }
-    let mid = ratios.len() / 2;
-    *ratios.select_nth_unstable_by(mid, f32::total_cmp).1
+    median(&mut ratios).unwrap_or(0.0)
 }
 
 /// The seen texels around each axis ([`BakeOptions::around`]), on its surface unrolled: by ring (a slice of one
@@ -1006,6 +1009,8 @@ fn texel_pitch(
 /// sorted by distance along it.
 struct Rings {
     pitch: f32,
+    /// Per texel, where it lies around its axis (`(axis, along, angle)`), if it does.
+    places: Vec<Option<(u16, f32, f32)>>,
     /// Per axis and slice: the ring's radius (metres) and its seen texels' angles and colours.
     rings: HashMap<(u16, i64), (f32, Line)>,
     /// Per axis, how many columns go round it.
@@ -1030,89 +1035,86 @@ impl Rings {
         confidence: &[Option<f32>],
         pitch: f32,
     ) -> Self {
-        let mut rings = HashMap::new();
-        let mut columns_round = HashMap::new();
-        let mut columns: HashMap<(u16, i64), Line> = HashMap::new();
+        let mut rings = Self {
+            pitch,
+            places: Vec::new(),
+            rings: HashMap::new(),
+            columns_round: HashMap::new(),
+            columns: HashMap::new(),
+        };
         if around.is_empty() || pitch <= 0.0 {
-            return Self {
-                pitch,
-                rings,
-                columns_round,
-                columns,
-            };
+            return rings;
         }
-        // Every texel around an axis: its place, where it lies on the body, and whether it was seen.
-        let placed: Vec<(u16, f32, f32, Vec3, Option<Vec3>)> = owner
+        rings.places = owner
             .iter()
             .zip(confidence)
-            .zip(colour)
-            .filter_map(|((&(t, b, _), c), &rgb)| {
-                c.as_ref()?;
-                let (axis, along, angle) = texel_around(around, triangles[t as usize], b)?;
-                let at = triangles[t as usize]
-                    .iter()
-                    .zip(b)
-                    .map(|(&v, bk)| positions[v as usize] * bk)
-                    .sum::<Vec3>();
-                let seen = c.is_some_and(|c| c >= 1.0).then_some(rgb);
-                Some((axis, along, angle, at, seen))
-            })
+            .map(|(&(t, b, _), c)| c.and_then(|_| texel_around(around, triangles[t as usize], b)))
             .collect();
         // A ring's radius: the mean distance of its texels from their middle.
+        let at = |i: usize| {
+            let (t, b, _) = owner[i];
+            on_triangle(positions, triangles[t as usize], b)
+        };
+        let placed = || {
+            rings
+                .places
+                .iter()
+                .enumerate()
+                .filter_map(|(i, p)| p.map(|p| (i, p)))
+        };
         let mut middles: HashMap<(u16, i64), (Vec3, usize)> = HashMap::new();
-        for &(axis, along, _, at, _) in &placed {
-            let m = middles
-                .entry((axis, (along / pitch).floor() as i64))
-                .or_default();
-            m.0 += at;
+        for (i, (axis, along, _)) in placed() {
+            let m = middles.entry((axis, rings.slice(along))).or_default();
+            m.0 += at(i);
             m.1 += 1;
         }
-        let mut spread: HashMap<(u16, i64), f32> = HashMap::new();
-        for &(axis, along, _, at, _) in &placed {
-            let key = (axis, (along / pitch).floor() as i64);
+        let mut by_ring: HashMap<(u16, i64), (f32, Line)> = HashMap::new();
+        for (i, (axis, along, angle)) in placed() {
+            let key = (axis, rings.slice(along));
             let (sum, n) = middles[&key];
-            *spread.entry(key).or_default() += at.distance(sum / n as f32) / n as f32;
-        }
-        for &(axis, along, angle, _, seen) in &placed {
-            let key = (axis, (along / pitch).floor() as i64);
-            let ring = rings
-                .entry(key)
-                .or_insert_with(|| (spread[&key], Vec::new()));
-            if let Some(rgb) = seen {
-                ring.1.push((angle, rgb));
+            let ring = by_ring.entry(key).or_default();
+            ring.0 += at(i).distance(sum / n as f32) / n as f32;
+            if confidence[i].is_some_and(|c| c >= 1.0) {
+                ring.1.push((angle, colour[i]));
             }
-        }
-        for (_, ring) in rings.values_mut() {
-            ring.sort_by(|a, b| a.0.total_cmp(&b.0));
         }
         // Columns about one pitch wide at the axis's typical radius.
         let mut radii: HashMap<u16, Vec<f32>> = HashMap::new();
-        for (&(axis, _), &(r, _)) in &rings {
+        for (&(axis, _), &(r, _)) in &by_ring {
             radii.entry(axis).or_default().push(r);
         }
-        for (axis, mut r) in radii {
-            let mid = r.len() / 2;
-            let radius = *r.select_nth_unstable_by(mid, f32::total_cmp).1;
-            columns_round.insert(axis, ((TAU * radius / pitch).round() as usize).max(1));
-        }
-        for &(axis, along, angle, _, seen) in &placed {
-            if let Some(rgb) = seen {
+        let columns_round: HashMap<u16, usize> = radii
+            .into_iter()
+            .map(|(axis, mut r)| {
+                let radius = median(&mut r).unwrap_or(0.0);
+                (axis, ((TAU * radius / pitch).round() as usize).max(1))
+            })
+            .collect();
+        let mut columns: HashMap<(u16, i64), Line> = HashMap::new();
+        for (i, (axis, along, angle)) in placed() {
+            if confidence[i].is_some_and(|c| c >= 1.0) {
                 let column = Self::column(columns_round[&axis], angle);
                 columns
                     .entry((axis, column))
                     .or_default()
-                    .push((along, rgb));
+                    .push((along, colour[i]));
             }
         }
-        for column in columns.values_mut() {
-            column.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (_, line) in by_ring.values_mut() {
+            line.sort_by(|a, b| a.0.total_cmp(&b.0));
         }
-        Self {
-            pitch,
-            rings,
-            columns_round,
-            columns,
+        for line in columns.values_mut() {
+            line.sort_by(|a, b| a.0.total_cmp(&b.0));
         }
+        rings.rings = by_ring;
+        rings.columns_round = columns_round;
+        rings.columns = columns;
+        rings
+    }
+
+    /// The ring of a texel `along` the axis.
+    fn slice(&self, along: f32) -> i64 {
+        (along / self.pitch).floor() as i64
     }
 
     /// The column of `angle` among `round` going round.
@@ -1120,16 +1122,16 @@ impl Rings {
         ((wrap_angle(angle) + PI) / TAU * round as f32).floor() as i64 % round as i64
     }
 
-    /// The colour at `(axis, along, angle)` from the seen texels nearest it on the unrolled surface: on its ring
-    /// either side (round the axis) and in its column either side (along it), each the mean of a few, weighted
-    /// by how near each lies; `None` where neither saw enough.
-    fn colour(&self, at: Option<(u16, f32, f32)>) -> Option<Vec3> {
-        let (axis, along, angle) = at?;
+    /// The colour of texel `i` from the seen texels nearest it on the unrolled surface: on its ring either side
+    /// (round the axis) and in its column either side (along it), each the mean of a few, weighted by how near
+    /// each lies; `None` where it lies round no axis or neither saw enough.
+    fn colour(&self, i: usize) -> Option<Vec3> {
+        let (axis, along, angle) = self.places.get(i).copied().flatten()?;
         let mut sides: Vec<(Vec3, f32)> = Vec::with_capacity(4);
         let mean = |texels: &mut dyn Iterator<Item = Vec3>| {
             texels.take(Self::EACH_SIDE).sum::<Vec3>() / Self::EACH_SIDE as f32
         };
-        if let Some((radius, ring)) = self.rings.get(&(axis, (along / self.pitch).floor() as i64)) {
+        if let Some((radius, ring)) = self.rings.get(&(axis, self.slice(along))) {
             let n = ring.len();
             if n >= 2 * Self::EACH_SIDE {
                 let k = ring.partition_point(|&(a, _)| a < angle);
@@ -1486,19 +1488,25 @@ mod tests {
         (p, t, vt, ft, around)
     }
 
-    #[test]
-    fn stripes_carry_on_around_an_axis_where_no_view_sees_them() {
-        // Horizontal stripes 5 cm wide; each view shows the cylinder's middle only (|x| < 0.18 m), so four bands
-        // of 106° down its sides are unseen. The rows of vertices lie 0.25 m apart: one colour per vertex cannot
-        // hold the stripes.
+    /// Red and blue stripes 5 cm wide, by the place `s` across them (metres).
+    fn stripe(s: f32) -> Vec3 {
+        if (s / 0.1).rem_euclid(1.0) < 0.5 {
+            Vec3::new(230.0, 40.0, 40.0)
+        } else {
+            Vec3::new(30.0, 60.0, 220.0)
+        }
+    }
+
+    /// The [`cylinder`] seen by `views` of one image (`paint` at each point `(x, y)` of the frame, metres, or
+    /// nothing), baked into a 192 × 80 atlas with and without its axis: the error (RMS, 0–255) over the texels
+    /// no view saw for which `truth` (at each texel's angle and height) gives a colour, with its axis and
+    /// without, and how many texels it counted.
+    fn unseen_error(
+        views: &[View],
+        paint: impl Fn(f32, f32) -> Option<Vec3>,
+        truth: impl Fn(f32, f32) -> Option<Vec3>,
+    ) -> (f32, f32, usize) {
         let (p, t, vt, ft, around) = cylinder();
-        let stripe = |y: f32| {
-            if (y / 0.1).rem_euclid(1.0) < 0.5 {
-                Vec3::new(230.0, 40.0, 40.0)
-            } else {
-                Vec3::new(30.0, 60.0, 220.0)
-            }
-        };
         let frame = Frame {
             x0: -0.6,
             y0: 0.6,
@@ -1510,49 +1518,59 @@ mod tests {
                 -0.6 + (x as f32 + 0.5) * 0.01,
                 0.6 - (y as f32 + 0.5) * 0.01,
             );
-            if wx.abs() < 0.18 && wy.abs() < 0.5 {
-                let c = stripe(wy);
-                Rgba([c.x as u8, c.y as u8, c.z as u8, 255])
-            } else {
-                Rgba([0, 0, 0, 0])
+            match paint(wx, wy) {
+                Some(c) => Rgba([c.x as u8, c.y as u8, c.z as u8, 255]),
+                None => Rgba([0, 0, 0, 0]),
             }
         });
-        let views = [View::Front, View::Back].map(|view| Projected {
-            view,
-            image: &img,
-            frame,
-        });
+        let views: Vec<Projected> = views
+            .iter()
+            .map(|&view| Projected {
+                view,
+                image: &img,
+                frame,
+            })
+            .collect();
         let (w, h) = (192u32, 80u32);
-        let bake_around = |around: Vec<Option<Around>>| {
+        let error = |around: Vec<Option<Around>>| {
             let options = BakeOptions {
                 around,
                 ..BakeOptions::default()
             };
-            bake_with(&p, &t, &vt, &ft, &views, w, h, &options).unwrap()
-        };
-        // The error (RMS, 0–255) over the texels no view saw, against the true stripe at each texel's height.
-        let unseen_error = |atlas: &Atlas| {
+            let atlas = bake_with(&p, &t, &vt, &ft, &views, w, h, &options).unwrap();
             let (mut sq, mut n) = (0.0f32, 0usize);
             for (i, c) in atlas.confidence.iter().enumerate() {
                 let (x, y) = (i as u32 % w, i as u32 / w);
                 let angle = TAU * (x as f32 + 0.5) / w as f32;
                 let height = 0.5 - (y as f32 + 0.5) / h as f32;
-                // Away from the stripes' edges, where a texel straddles two.
-                let off_edge = ((height / 0.05).rem_euclid(1.0) - 0.5).abs() < 0.3;
-                if *c == Some(0.0) && angle.sin().abs() > 0.7 && off_edge {
+                if let (Some(0.0), Some(want)) = (c, truth(angle, height)) {
                     let q = atlas.image.get_pixel(x, y).0;
                     let got = Vec3::new(f32::from(q[0]), f32::from(q[1]), f32::from(q[2]));
-                    sq += (got - stripe(height)).length_squared() / 3.0;
+                    sq += (got - want).length_squared() / 3.0;
                     n += 1;
                 }
             }
-            assert!(n > 1000, "{n} unseen texels");
-            (sq / n as f32).sqrt()
+            ((sq / n.max(1) as f32).sqrt(), n)
         };
-        let (with, without) = (
-            unseen_error(&bake_around(around)),
-            unseen_error(&bake_around(Vec::new())),
+        let ((with, n), (without, _)) = (error(around), error(Vec::new()));
+        (with, without, n)
+    }
+
+    #[test]
+    fn stripes_carry_on_around_an_axis_where_no_view_sees_them() {
+        // Horizontal stripes 5 cm wide; each view shows the cylinder's middle only (|x| < 0.18 m), so four bands
+        // of 106° down its sides are unseen. The rows of vertices lie 0.25 m apart: one colour per vertex cannot
+        // hold the stripes.
+        let (with, without, n) = unseen_error(
+            &[View::Front, View::Back],
+            |x, y| (x.abs() < 0.18 && y.abs() < 0.5).then(|| stripe(y)),
+            // The sides, away from the stripes' edges, where a texel straddles two.
+            |angle, height| {
+                let off_edge = ((height / 0.05).rem_euclid(1.0) - 0.5).abs() < 0.3;
+                (angle.sin().abs() > 0.7 && off_edge).then(|| stripe(height))
+            },
         );
+        assert!(n > 1000, "{n} unseen texels");
         println!("unseen stripes: RMS error {with:.1} around the axis, {without:.1} over the mesh");
         assert!(
             without > 50.0,
@@ -1569,68 +1587,17 @@ mod tests {
         // Upright stripes 5 cm wide across the front, and a band 20 cm high round the middle that no view shows
         // (as an arm across the belly hides it): the band takes its colours from above and below it, where the
         // ring round it saw nothing. The vertices lie 3.9 cm apart round the cylinder: too far for the stripes.
-        let (p, t, vt, ft, around) = cylinder();
-        let stripe = |x: f32| {
-            if (x / 0.1).rem_euclid(1.0) < 0.5 {
-                Vec3::new(230.0, 40.0, 40.0)
-            } else {
-                Vec3::new(30.0, 60.0, 220.0)
-            }
-        };
-        let frame = Frame {
-            x0: -0.6,
-            y0: 0.6,
-            span: 1.2,
-            size: 120,
-        };
-        let img = RgbaImage::from_fn(120, 120, |x, y| {
-            let (wx, wy) = (
-                -0.6 + (x as f32 + 0.5) * 0.01,
-                0.6 - (y as f32 + 0.5) * 0.01,
-            );
-            if wx.abs() < 0.18 && wy.abs() < 0.5 && wy.abs() > 0.1 {
-                let c = stripe(wx);
-                Rgba([c.x as u8, c.y as u8, c.z as u8, 255])
-            } else {
-                Rgba([0, 0, 0, 0])
-            }
-        });
-        let views = [Projected {
-            view: View::Front,
-            image: &img,
-            frame,
-        }];
-        let (w, h) = (192u32, 80u32);
-        let bake_around = |around: Vec<Option<Around>>| {
-            let options = BakeOptions {
-                around,
-                ..BakeOptions::default()
-            };
-            bake_with(&p, &t, &vt, &ft, &views, w, h, &options).unwrap()
-        };
-        // The error (RMS, 0–255) over the band's front, against the true stripe at each texel's place across.
-        let band_error = |atlas: &Atlas| {
-            let (mut sq, mut n) = (0.0f32, 0usize);
-            for (i, c) in atlas.confidence.iter().enumerate() {
-                let (x, y) = (i as u32 % w, i as u32 / w);
-                let angle = TAU * (x as f32 + 0.5) / w as f32;
-                let height = 0.5 - (y as f32 + 0.5) / h as f32;
+        let (with, without, n) = unseen_error(
+            &[View::Front],
+            |x, y| (x.abs() < 0.18 && y.abs() < 0.5 && y.abs() > 0.1).then(|| stripe(x)),
+            // The band's front, away from the stripes' edges.
+            |angle, height| {
                 let across = 0.3 * angle.sin();
                 let off_edge = ((across / 0.05).rem_euclid(1.0) - 0.5).abs() < 0.3;
-                if *c == Some(0.0) && angle.cos() > 0.85 && height.abs() < 0.08 && off_edge {
-                    let q = atlas.image.get_pixel(x, y).0;
-                    let got = Vec3::new(f32::from(q[0]), f32::from(q[1]), f32::from(q[2]));
-                    sq += (got - stripe(across)).length_squared() / 3.0;
-                    n += 1;
-                }
-            }
-            assert!(n > 100, "{n} unseen texels");
-            (sq / n as f32).sqrt()
-        };
-        let (with, without) = (
-            band_error(&bake_around(around)),
-            band_error(&bake_around(Vec::new())),
+                (angle.cos() > 0.85 && height.abs() < 0.08 && off_edge).then(|| stripe(across))
+            },
         );
+        assert!(n > 100, "{n} unseen texels");
         println!("a band unseen: RMS error {with:.1} along the axis, {without:.1} over the mesh");
         assert!(
             without > 30.0,
